@@ -1,0 +1,10 @@
+# The CPU reference: a pure library (GLM only — no GL, files or images).
+add_library(phongcheck_reference STATIC
+  mesh.cpp
+  models.cpp
+  raster.cpp
+  reference_image.cpp
+  transforms.cpp)
+target_include_directories(phongcheck_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phongcheck_reference PUBLIC glm::glm)
+phongcheck_compile_options(phongcheck_reference)
