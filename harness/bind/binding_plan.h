@@ -1,0 +1,43 @@
+// Which semantic quantity (or constant) each active input of a program gets.
+// Made once per step from the program's interface, explicit bindings, the
+// conventions table and constant `set` values; checked against the declared
+// types and the step's required inputs.
+#pragma once
+
+#include "harness/bind/quantity.h"
+#include "harness/core/diagnostic.h"
+#include "harness/validate/validator.h"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct BindingRequest {
+  std::map<std::string, std::string> explicitBindings;  // variable name → quantity name (already parsed-valid)
+  std::map<std::string, std::vector<double>> constants;  // variable name → values (`set`)
+  std::vector<Quantity> required;                        // the step's required inputs
+  std::string fileForMessages;                           // where unplaceable-input messages point
+};
+
+struct InputBinding {
+  std::string variable;
+  GlslType type = GlslType::Other;
+  bool attribute = false;
+  std::optional<Quantity> quantity;   // empty for constants and unbound inputs
+  std::vector<double> constant;       // for `set`
+};
+
+struct BindingPlan {
+  std::vector<InputBinding> inputs;
+  std::vector<Diagnostic> diagnostics;  // errors make the step invalid
+  std::vector<std::string> warnings;    // unplaced inputs, bindings to nothing
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+  [[nodiscard]] const InputBinding* boundTo(QuantityKind kind) const;
+};
+
+[[nodiscard]] BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest& request);
+
+}  // namespace phongcheck

@@ -1,0 +1,62 @@
+// The `phongcheck` command: argument parsing only; the work is in commands.cpp.
+#include "harness/cli/commands.h"
+#include "harness/core/status.h"
+#include "harness/core/version.h"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+namespace {
+
+void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
+  app.add_option("--suite", common.suiteFile, "the ladder to check against (default: the bundled shaders/ladder.toml)");
+  app.add_option("--json", common.jsonFile, "write the JSON report to this file (whole or not at all)");
+  app.add_flag("--strict", common.strict, "compare at float precision instead of canvas (8-bit) precision");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"phongcheck: checks WebGL Phong-lighting shaders step by step against a CPU reference"};
+  app.set_version_flag("--version", phongcheck::kVersion);
+  app.require_subcommand(1);
+
+  phongcheck::CheckCommand check;
+  auto* checkApp = app.add_subcommand("check", "check one shader pair against one step");
+  checkApp->add_option("--step", check.step, "step id (see `phongcheck steps`)")->required();
+  checkApp->add_option("VERT", check.vertexFile, "vertex shader file")->required();
+  checkApp->add_option("FRAG", check.fragmentFile, "fragment shader file")->required();
+  checkApp->add_option("--bind", check.binds, "NAME=QUANTITY: what the shader's input NAME receives")->take_all();
+  checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all();
+  addCommon(*checkApp, check.common);
+
+  phongcheck::RunCommand run;
+  auto* runApp = app.add_subcommand("run", "check the bundled reference shaders on every step");
+  runApp->add_option("SUBMISSION", run.submission, "a submission folder (later)");
+  runApp->add_option("--steps", run.steps, "only these steps, comma-separated");
+  addCommon(*runApp, run.common);
+
+  std::string stepsSuite;
+  bool quantities = false;
+  auto* stepsApp = app.add_subcommand("steps", "list the ladder: what each step asks for, its inputs and scenes");
+  stepsApp->add_option("--suite", stepsSuite, "the ladder file");
+  stepsApp->add_flag("--quantities", quantities, "list the semantic quantities a binding can name");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : int(phongcheck::ExitCode::BadUsage);
+  }
+  try {
+    if (*checkApp) return phongcheck::runCheck(check);
+    if (*runApp) return phongcheck::runRun(run);
+    if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
+  } catch (const std::exception& e) {
+    std::cerr << "phongcheck: internal error: " << e.what() << "\n";
+    return int(phongcheck::ExitCode::InternalError);
+  }
+  return int(phongcheck::ExitCode::BadUsage);
+}

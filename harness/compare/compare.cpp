@@ -1,0 +1,98 @@
+#include "harness/compare/compare.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phongcheck {
+namespace {
+
+using reference::Coverage;
+
+std::array<double, 3> canvas(const glm::dvec3& c) {
+  return {std::clamp(c.r, 0.0, 1.0), std::clamp(c.g, 0.0, 1.0), std::clamp(c.b, 0.0, 1.0)};
+}
+
+// NaN stays NaN (the canvas would show black; we say NaN), the rest clamps.
+std::array<double, 3> canvas(const std::array<float, 4>& rgba) {
+  std::array<double, 3> out{};
+  for (int c = 0; c < 3; ++c) out[std::size_t(c)] = std::isnan(rgba[std::size_t(c)]) ? rgba[std::size_t(c)] : std::clamp(double(rgba[std::size_t(c)]), 0.0, 1.0);
+  return out;
+}
+
+double largestDifference(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[std::size_t(c)] - b[std::size_t(c)]));
+  return worst;
+}
+
+// An edge pixel may show the background or any surface colour near it.
+bool plausibleAtEdge(const std::array<double, 3>& actual, const reference::ReferenceImage& ref, int x, int y, double tolerance) {
+  std::array<double, 3> low = canvas(ref.colour.empty() ? glm::dvec3(0) : ref.colourAt(x, y)), high = low;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = x + dx, ny = y + dy;
+      if (nx < 0 || ny < 0 || nx >= ref.raster.width || ny >= ref.raster.height) continue;
+      const auto c = canvas(ref.colourAt(nx, ny));  // background where uncovered
+      for (int k = 0; k < 3; ++k) {
+        low[std::size_t(k)] = std::min(low[std::size_t(k)], c[std::size_t(k)]);
+        high[std::size_t(k)] = std::max(high[std::size_t(k)], c[std::size_t(k)]);
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (actual[std::size_t(k)] < low[std::size_t(k)] - tolerance || actual[std::size_t(k)] > high[std::size_t(k)] + tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Comparison compareImages(const FloatImage& actual, const reference::ReferenceImage& expected, const CompareSettings& settings) {
+  Comparison result;
+  const int width = expected.raster.width, height = expected.raster.height;
+  result.verdicts.assign(std::size_t(width) * height, PixelVerdict::NotCompared);
+  if (actual.width != width || actual.height != height) {
+    result.failingPixels = width * height;
+    return result;
+  }
+  double sumSquares = 0.0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const auto rgba = actual.at(x, y);
+      const auto shown = canvas(rgba);
+      const auto want = canvas(expected.colourAt(x, y));
+      PixelVerdict& verdict = result.verdicts[std::size_t(y) * width + x];
+      const bool nan = std::isnan(rgba[0]) || std::isnan(rgba[1]) || std::isnan(rgba[2]);
+      if (std::isinf(rgba[0]) || std::isinf(rgba[1]) || std::isinf(rgba[2])) ++result.infPixels;
+      if (!nan && std::any_of(rgba.begin(), rgba.begin() + 3, [](float v) { return v < 0.0f || v > 1.0f; })) ++result.outOfRangePixels;
+      if (!(rgba[3] == 1.0f)) ++result.alphaNotOnePixels;
+      if (nan) {
+        verdict = PixelVerdict::NotANumber;
+        ++result.nanPixels;
+        ++result.failingPixels;
+        if (!result.firstNan) result.firstNan = PixelDifference{x, y, want, shown, NAN};
+        continue;
+      }
+      if (expected.raster.coverageAt(x, y) == Coverage::Uncertain) {
+        ++result.edgePixels;
+        if (!plausibleAtEdge(shown, expected, x, y, settings.tolerance)) {
+          verdict = PixelVerdict::ImplausibleEdge;
+          ++result.implausibleEdgePixels;
+          ++result.failingPixels;
+        }
+        continue;
+      }
+      const double error = largestDifference(shown, want);
+      ++result.comparedPixels;
+      for (int c = 0; c < 3; ++c) sumSquares += (shown[std::size_t(c)] - want[std::size_t(c)]) * (shown[std::size_t(c)] - want[std::size_t(c)]);
+      verdict = error > settings.tolerance ? PixelVerdict::Fails : PixelVerdict::Ok;
+      if (verdict == PixelVerdict::Fails) ++result.failingPixels;
+      if (!result.worst || error > result.worst->error) result.worst = PixelDifference{x, y, want, shown, error};
+    }
+  }
+  result.maxError = result.worst ? result.worst->error : 0.0;
+  result.rmse = result.comparedPixels > 0 ? std::sqrt(sumSquares / (3.0 * result.comparedPixels)) : 0.0;
+  return result;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,23 @@
+#include "harness/core/status.h"
+
+namespace phongcheck {
+
+std::string_view statusName(Status status) {
+  switch (status) {
+    case Status::Error: return "error";
+    case Status::Crash: return "crash";
+    case Status::Timeout: return "timeout";
+    case Status::Invalid: return "invalid";
+    case Status::Fail: return "fail";
+    case Status::Pass: return "pass";
+    case Status::Skipped: return "skipped";
+  }
+  return "error";
+}
+
+ExitCode exitCodeFor(Status runStatus) {
+  if (runStatus == Status::Error) return ExitCode::InternalError;
+  return passed(runStatus) ? ExitCode::AllPassed : ExitCode::SomeDidNotPass;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,149 @@
+#include "harness/pipeline/check_step.h"
+
+#include "harness/bind/delivery.h"
+#include "harness/validate/info_log.h"
+#include "reference/mesh.h"
+#include "reference/reference_image.h"
+
+#include <chrono>
+#include <sstream>
+
+namespace phongcheck {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+std::string formatRgb(const std::array<double, 3>& c) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << "(" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+  return out.str();
+}
+
+StepResult invalid(StepResult result, std::string reason) {
+  result.status = Status::Invalid;
+  result.reason = std::move(reason);
+  return result;
+}
+
+// Mesa's compile of what glslang accepted: report only what Mesa adds.
+bool compileInMesa(const ValidationResult& validated, Renderer& renderer, StepResult& result) {
+  const CompileResult compiled = renderer.compile(validated.vertex.text, validated.fragment.text);
+  result.timings.compileMs = compiled.compileMs;
+  std::vector<Diagnostic> mesa = parseMesaLog(compiled.vertexLog, validated.vertex);
+  for (auto& d : parseMesaLog(compiled.fragmentLog, validated.fragment)) mesa.push_back(std::move(d));
+  for (auto& d : parseMesaLog(compiled.linkLog, validated.fragment)) mesa.push_back(std::move(d));
+  if (!compiled.ok && !hasErrors(mesa)) {
+    mesa.push_back({validated.fragment.map(1).file, 0, 0, Severity::Error,
+                    "Mesa refused the program: " + compiled.linkLog + compiled.vertexLog + compiled.fragmentLog, "mesa"});
+  }
+  for (auto& d : mesa) {
+    if (d.severity == Severity::Error) result.diagnostics.push_back(d);
+    else result.warnings.push_back(formatDiagnostic(d));
+  }
+  return compiled.ok;
+}
+
+SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
+                       Renderer& renderer, StepResult& stepResult) {
+  SceneResult result;
+  result.name = spec.name;
+  const reference::Mesh mesh = reference::makeUvSphere(spec.slices, spec.stacks);
+  const Delivery inputs = deliver(plan, spec.scene, mesh);
+
+  DrawRequest request;
+  request.width = spec.scene.width;
+  request.height = spec.scene.height;
+  request.background = {float(spec.scene.background.r), float(spec.scene.background.g), float(spec.scene.background.b)};
+  request.inputs = &inputs;
+  request.indices = &mesh.indices;
+  request.vertexCount = mesh.positionsModel.size();
+  DrawResult drawn = renderer.draw(request);
+  result.drawMs = drawn.drawMs;
+  result.readbackMs = drawn.readbackMs;
+  if (drawn.firstDrawOfProgram) stepResult.timings.firstDrawMs = drawn.drawMs;
+  for (auto& p : drawn.uploadProblems) stepResult.warnings.push_back("scene " + spec.name + ": " + p);
+  if (!drawn.error.empty()) {
+    result.status = Status::Error;
+    result.reason = "renderer: " + drawn.error;
+    return result;
+  }
+
+  const auto referenceStart = Clock::now();
+  const auto expected = reference::renderReference(sceneAsDelivered(plan, spec.scene), mesh, step.model, spec.edgeBandPixels);
+  result.referenceMs = msSince(referenceStart);
+  if (!expected.ok()) {
+    result.status = Status::Error;
+    result.reason = "reference: " + expected.error;
+    return result;
+  }
+
+  CompareSettings settings = spec.compare;
+  if (options.strict) settings.tolerance = spec.strictTolerance;
+  result.tolerance = settings.tolerance;
+  const auto compareStart = Clock::now();
+  Comparison comparison = compareImages(drawn.image, expected, settings);
+  result.compareMs = msSince(compareStart);
+
+  if (comparison.alphaNotOnePixels > 0) {
+    stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.alphaNotOnePixels) +
+                                  " pixels have alpha ≠ 1; on a web page the canvas would blend them");
+  }
+  if (comparison.infPixels > 0) {
+    stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.infPixels) + " pixels hold ±Inf");
+  }
+  result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
+  if (result.status == Status::Fail) {
+    std::ostringstream why;
+    why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
+        << settings.tolerance;
+    if (comparison.worst && comparison.worst->error > settings.tolerance) {
+      why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected "
+          << formatRgb(comparison.worst->expected) << ", got " << formatRgb(comparison.worst->actual);
+    }
+    if (comparison.nanPixels > 0) {
+      why << "; " << comparison.nanPixels << " NaN pixels, first at (" << comparison.firstNan->x << ", "
+          << comparison.firstNan->y << ")";
+    }
+    if (comparison.implausibleEdgePixels > 0) {
+      why << "; " << comparison.implausibleEdgePixels << " edge pixels are neither background nor surface";
+    }
+    result.reason = why.str();
+  }
+  result.comparison = std::move(comparison);
+  return result;
+}
+
+}  // namespace
+
+StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options, Validator& validator,
+                     Renderer& renderer) {
+  StepResult result;
+  result.id = step.id;
+
+  const auto validateStart = Clock::now();
+  const ValidationResult validated = validator.validate(shaders);
+  result.timings.validateMs = msSince(validateStart);
+  result.diagnostics = validated.diagnostics;
+  if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
+  for (const auto& d : validated.diagnostics) result.warnings.push_back(formatDiagnostic(d));
+
+  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file};
+  const BindingPlan plan = planBindings(validated.interface, request);
+  result.warnings.insert(result.warnings.end(), plan.warnings.begin(), plan.warnings.end());
+  if (!plan.ok()) {
+    result.diagnostics.insert(result.diagnostics.end(), plan.diagnostics.begin(), plan.diagnostics.end());
+    return invalid(std::move(result), "the shaders' inputs cannot be bound");
+  }
+
+  if (!compileInMesa(validated, renderer, result)) {
+    return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
+  }
+  for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result));
+  result.status = worstOf(result.scenes);
+  return result;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,28 @@
+// Checks one step of the ladder against one shader pair: validate (glslang),
+// bind, compile (Mesa), then for every scene render, compute the reference,
+// and compare. Never throws for a shader's fault: every outcome is a status.
+#pragma once
+
+#include "harness/bind/binding_plan.h"
+#include "harness/pipeline/step_result.h"
+#include "harness/render/renderer.h"
+#include "harness/source/shader_source.h"
+#include "harness/suite/suite.h"
+#include "harness/validate/validator.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct CheckOptions {
+  std::map<std::string, std::string> bindings;          // --bind NAME=QUANTITY
+  std::map<std::string, std::vector<double>> constants;  // --set NAME=VALUE
+  bool strict = false;                                   // float precision, not canvas precision
+};
+
+[[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,
+                                   Validator& validator, Renderer& renderer);
+
+}  // namespace phongcheck

@@ -1,0 +1,53 @@
+// What checking one step produced: its status, every diagnostic and warning,
+// per-stage timings, and one result per scene. Plain data for the reports.
+#pragma once
+
+#include "harness/compare/compare.h"
+#include "harness/core/diagnostic.h"
+#include "harness/core/float_image.h"
+#include "harness/core/status.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct SceneResult {
+  std::string name;
+  Status status = Status::Error;
+  std::string reason;                     // why, when not pass
+  std::optional<Comparison> comparison;   // when it was drawn and compared
+  double tolerance = 0.0;
+  double drawMs = 0.0;
+  double referenceMs = 0.0;
+  double compareMs = 0.0;
+  double readbackMs = 0.0;
+};
+
+struct StepTimings {
+  double validateMs = 0.0;
+  double compileMs = 0.0;    // Mesa compile + link
+  double firstDrawMs = 0.0;  // includes the LLVM JIT of the new program
+};
+
+struct StepResult {
+  std::string id;
+  Status status = Status::Error;
+  std::string reason;  // one line, for invalid / error / skipped
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> warnings;
+  StepTimings timings;
+  std::vector<SceneResult> scenes;
+};
+
+struct RunResult {
+  Status status = Status::Pass;
+  std::vector<StepResult> steps;
+  std::string renderer;  // which GL implementation drew
+};
+
+[[nodiscard]] Status worstOf(const std::vector<SceneResult>& scenes);
+[[nodiscard]] Status worstOf(const std::vector<StepResult>& steps);
+
+}  // namespace phongcheck

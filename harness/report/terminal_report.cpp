@@ -1,0 +1,70 @@
+#include "harness/report/terminal_report.h"
+
+#include <fmt/format.h>
+
+#include <map>
+
+namespace phongcheck {
+namespace {
+
+std::string ms(double v) { return v > 0.0 ? fmt::format("{:.1f} ms", v) : "-"; }
+
+std::string maxErrorOf(const StepResult& step) {
+  double worst = -1.0;
+  for (const auto& s : step.scenes)
+    if (s.comparison) worst = std::max(worst, s.comparison->maxError);
+  return worst < 0.0 ? "-" : fmt::format("{:.5f}", worst);
+}
+
+std::string failingOf(const StepResult& step) {
+  long failing = 0, compared = 0;
+  bool any = false;
+  for (const auto& s : step.scenes) {
+    if (!s.comparison) continue;
+    any = true;
+    failing += s.comparison->failingPixels;
+    compared += s.comparison->comparedPixels + s.comparison->edgePixels;
+  }
+  return any ? fmt::format("{}/{}", failing, compared) : "-";
+}
+
+}  // namespace
+
+std::string summaryLine(const RunResult& run) {
+  std::map<Status, int> counts;
+  for (const auto& s : run.steps) ++counts[s.status];
+  std::string parts;
+  for (Status s : kAllStatuses) {
+    if (counts[s] == 0) continue;
+    parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", counts[s], statusName(s));
+  }
+  return fmt::format("{}: {} step{}: {}", statusName(run.status), run.steps.size(), run.steps.size() == 1 ? "" : "s",
+                     parts.empty() ? "none checked" : parts);
+}
+
+void printTerminalReport(std::ostream& out, const RunResult& run) {
+  if (!run.renderer.empty()) out << "renderer: " << run.renderer << "\n";
+  out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", "STEP", "STATUS", "MAX ERR", "FAILING PX",
+                     "VALIDATE", "COMPILE", "FIRST DRAW");
+  for (const auto& step : run.steps) {
+    out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", step.id, statusName(step.status),
+                       maxErrorOf(step), failingOf(step), ms(step.timings.validateMs), ms(step.timings.compileMs),
+                       ms(step.timings.firstDrawMs));
+    for (const auto& scene : step.scenes) {
+      out << fmt::format("  {:<22} {:<8} {:>9} {:>15}   draw {}, reference {}, compare {}\n", scene.name,
+                         statusName(scene.status),
+                         scene.comparison ? fmt::format("{:.5f}", scene.comparison->maxError) : "-",
+                         scene.comparison ? fmt::format("{}/{}", scene.comparison->failingPixels,
+                                                        scene.comparison->comparedPixels + scene.comparison->edgePixels)
+                                          : "-",
+                         ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
+      if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
+    }
+    if (!step.reason.empty()) out << "  " << step.reason << "\n";
+    for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
+    for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
+  }
+  out << summaryLine(run) << "\n";
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,74 @@
+#include "harness/source/shader_source.h"
+
+#include <cctype>
+#include <sstream>
+
+namespace phongcheck {
+namespace {
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// The first preprocessor token, skipping white space and comments: a
+// `#version` must come before anything else.
+std::string firstDirective(const std::string& text, std::size_t& at) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) { ++i; continue; }
+    if (text.compare(i, 2, "//") == 0) { i = text.find('\n', i); if (i == std::string::npos) break; continue; }
+    if (text.compare(i, 2, "/*") == 0) { i = text.find("*/", i + 2); if (i == std::string::npos) break; i += 2; continue; }
+    break;
+  }
+  at = i;
+  if (i >= text.size() || text[i] != '#') return {};
+  std::size_t j = i + 1;
+  while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+  std::size_t k = j;
+  while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
+  return text.substr(j, k - j);
+}
+
+}  // namespace
+
+const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
+
+SourceLine PreparedSource::map(int compilerLine) const {
+  if (origin.empty()) return {};
+  if (compilerLine < 1) return origin.front();
+  if (std::size_t(compilerLine) > origin.size()) return origin.back();
+  return origin[std::size_t(compilerLine) - 1];
+}
+
+std::string PreparedSource::userLine(int line) const {
+  return line >= 1 && std::size_t(line) <= userLines.size() ? userLines[std::size_t(line) - 1] : std::string();
+}
+
+PreparedSource prepareForCompile(const ShaderSource& source) {
+  PreparedSource prepared;
+  prepared.userLines = splitLines(source.text);
+  std::size_t directiveAt = 0;
+  if (firstDirective(source.text, directiveAt) == "version") {
+    const std::size_t eol = source.text.find('\n', directiveAt);
+    const std::string versionLine = source.text.substr(directiveAt, eol == std::string::npos ? std::string::npos : eol - directiveAt);
+    if (versionLine.find("300") != std::string::npos) prepared.esVersion = 300;
+    prepared.text = source.text;
+  } else {
+    // One inserted line; its diagnostics (if any) belong to the user's line 1.
+    prepared.versionInserted = true;
+    prepared.text = "#version 100\n" + source.text;
+    prepared.origin.push_back({source.file, 1});
+  }
+  const std::size_t lines = std::max<std::size_t>(prepared.userLines.size(), 1);
+  for (std::size_t i = 1; i <= lines + 1; ++i) prepared.origin.push_back({source.file, int(i)});
+  return prepared;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,43 @@
+// Shader text as the user wrote it, and as it is handed to a compiler: a
+// `#version 100` line is inserted where the source has none (Mesa would read
+// it as desktop GLSL 1.10), and a line map takes every compiler line back to
+// the user's file and line, so diagnostics point where the user edits.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+enum class Stage { Vertex, Fragment };
+[[nodiscard]] const char* stageName(Stage stage);
+
+struct ShaderSource {
+  std::string file;  // as shown in diagnostics
+  std::string text;
+};
+
+struct ShaderPair {
+  ShaderSource vertex;
+  ShaderSource fragment;
+  [[nodiscard]] const ShaderSource& of(Stage s) const { return s == Stage::Vertex ? vertex : fragment; }
+};
+
+struct SourceLine {
+  std::string file;
+  int line = 0;  // in the user's file
+};
+
+struct PreparedSource {
+  std::string text;                 // what the compiler gets
+  std::vector<SourceLine> origin;   // origin[compilerLine - 1]
+  std::vector<std::string> userLines;  // the user's text, line by line (for columns)
+  int esVersion = 100;              // 100 or 300
+  bool versionInserted = false;
+  [[nodiscard]] SourceLine map(int compilerLine) const;
+  [[nodiscard]] std::string userLine(int line) const;
+};
+
+[[nodiscard]] PreparedSource prepareForCompile(const ShaderSource& source);
+
+}  // namespace phongcheck

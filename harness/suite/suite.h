@@ -1,0 +1,60 @@
+// The ladder as data (shaders/ladder.toml): steps, each with the lecture's
+// description, the reference model and its accepted variants, the inputs it
+// requires, the bundled reference shaders and its scenes (image, sphere
+// tessellation, camera, model placement, lights, material, tolerances).
+#pragma once
+
+#include "harness/bind/quantity.h"
+#include "harness/compare/compare.h"
+#include "harness/core/diagnostic.h"
+#include "reference/models.h"
+#include "reference/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct SceneSpec {
+  std::string name;
+  std::string purpose;  // what this scene catches
+  reference::Scene scene;
+  int slices = 32;
+  int stacks = 16;
+  CompareSettings compare;
+  double strictTolerance = 1e-4;
+  double edgeBandPixels = 0.01;
+};
+
+struct StepSpec {
+  std::string id;
+  std::string title;
+  std::string lecture;  // what it asks for, in the lecture's terms
+  reference::ShadingModel model;
+  std::vector<std::string> variants;  // accepted alternatives (later steps)
+  std::vector<Quantity> required;
+  std::filesystem::path vertexShader;    // bundled reference pair, absolute
+  std::filesystem::path fragmentShader;
+  std::vector<SceneSpec> scenes;
+};
+
+struct Suite {
+  std::filesystem::path file;
+  std::vector<StepSpec> steps;
+  [[nodiscard]] const StepSpec* find(const std::string& id) const;
+  [[nodiscard]] std::vector<std::string> ids() const;
+};
+
+struct SuiteOrError {
+  Suite suite;
+  std::vector<Diagnostic> errors;  // any error: the suite cannot be used
+};
+
+[[nodiscard]] SuiteOrError loadSuite(const std::filesystem::path& file);
+
+// Where the bundled suite lives: PHONGCHECK_SUITE, else beside the binary's
+// install, else the source tree it was built from.
+[[nodiscard]] std::filesystem::path defaultSuitePath();
+
+}  // namespace phongcheck

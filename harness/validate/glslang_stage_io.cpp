@@ -1,0 +1,187 @@
+#include "harness/validate/glslang_stage_io.h"
+
+#include "harness/validate/info_log.h"
+
+#include <glslang/Include/intermediate.h>
+#include <glslang/MachineIndependent/localintermediate.h>
+
+namespace phongcheck::glslang_detail {
+namespace {
+
+std::string typeName(const glslang::TType& type) {
+  std::string name;
+  if (type.isStruct()) {
+    name = type.getTypeName().c_str();
+  } else if (type.isMatrix()) {
+    name = "mat" + std::to_string(type.getMatrixCols());
+    if (type.getMatrixCols() != type.getMatrixRows()) name += "x" + std::to_string(type.getMatrixRows());
+  } else {
+    const char* prefix = "";
+    switch (type.getBasicType()) {
+      case glslang::EbtInt: prefix = "i"; break;
+      case glslang::EbtUint: prefix = "u"; break;
+      case glslang::EbtBool: prefix = "b"; break;
+      default: break;
+    }
+    if (type.getVectorSize() > 1) name = std::string(prefix) + "vec" + std::to_string(type.getVectorSize());
+    else name = type.getBasicTypeString().c_str();
+  }
+  if (type.isArray() && type.getArraySizes()->getNumDims() > 0) name += "[" + std::to_string(type.getOuterArraySize()) + "]";
+  return name;
+}
+
+std::string precisionName(const glslang::TType& type) {
+  switch (type.getQualifier().precision) {
+    case glslang::EpqLow: return "lowp";
+    case glslang::EpqMedium: return "mediump";
+    case glslang::EpqHigh: return "highp";
+    default: return "";
+  }
+}
+
+bool isAssignment(glslang::TOperator op) { return op >= glslang::EOpAssign && op <= glslang::EOpRightShiftAssign; }
+
+// The variable an l-value expression ends in: v, v.xy, v[i], s.member …
+const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node) {
+  while (node != nullptr) {
+    if (const auto* symbol = const_cast<TIntermNode*>(node)->getAsSymbolNode()) return symbol;
+    const auto* binary = const_cast<TIntermNode*>(node)->getAsBinaryNode();
+    if (binary == nullptr) return nullptr;
+    switch (binary->getOp()) {
+      case glslang::EOpIndexDirect: case glslang::EOpIndexIndirect:
+      case glslang::EOpIndexDirectStruct: case glslang::EOpVectorSwizzle:
+        node = binary->getLeft();
+        break;
+      default: return nullptr;
+    }
+  }
+  return nullptr;
+}
+
+class IoCollector : public glslang::TIntermTraverser {
+ public:
+  explicit IoCollector(StageIo& io) : io_(io) {}
+
+  void visitSymbol(glslang::TIntermSymbol* symbol) override {
+    if (auto* v = find(*symbol)) v->read = true;
+  }
+  bool visitBinary(glslang::TVisit, glslang::TIntermBinary* node) override {
+    if (isAssignment(node->getOp())) markWritten(node->getLeft());
+    return true;
+  }
+  bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
+    switch (node->getOp()) {
+      case glslang::EOpPostIncrement: case glslang::EOpPostDecrement:
+      case glslang::EOpPreIncrement: case glslang::EOpPreDecrement:
+        markWritten(node->getOperand());
+        break;
+      default: break;
+    }
+    return true;
+  }
+  bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
+    if (node->getOp() == glslang::EOpLinkerObjects) {
+      for (TIntermNode* child : node->getSequence()) declare(child->getAsSymbolNode());
+      return false;  // declarations, not uses
+    }
+    if (node->getOp() == glslang::EOpFunctionCall) {
+      // An argument may be an out parameter: count it as written (never a false "never written").
+      for (TIntermNode* child : node->getSequence()) markWritten(child);
+    }
+    return true;
+  }
+
+ private:
+  StageVariable* find(const glslang::TIntermSymbol& symbol) {
+    auto& table = tableFor(symbol.getQualifier().storage);
+    if (&table == &none_) return nullptr;
+    auto it = table.find(symbol.getName().c_str());
+    return it == table.end() ? nullptr : &it->second;
+  }
+  std::map<std::string, StageVariable>& tableFor(glslang::TStorageQualifier storage) {
+    switch (storage) {
+      case glslang::EvqVaryingIn: case glslang::EvqVaryingOut: return io_.varyings;
+      case glslang::EvqUniform: return io_.uniforms;
+      default: return none_;
+    }
+  }
+  void declare(const glslang::TIntermSymbol* symbol) {
+    if (symbol == nullptr || symbol->getName().compare(0, 3, "gl_") == 0) return;
+    auto& table = tableFor(symbol->getQualifier().storage);
+    if (&table == &none_) return;
+    StageVariable& v = table[symbol->getName().c_str()];
+    v.type = typeName(symbol->getType());
+    v.precision = precisionName(symbol->getType());
+    v.declaredLine = symbol->getLoc().line;
+  }
+  void markWritten(const TIntermNode* node) {
+    if (const auto* symbol = baseSymbol(node)) {
+      if (auto* v = find(*symbol)) v->written = true;
+    }
+  }
+
+  StageIo& io_;
+  std::map<std::string, StageVariable> none_;
+};
+
+Diagnostic at(const PreparedSource& source, int compilerLine, const std::string& name, std::string message) {
+  const SourceLine where = source.map(compilerLine);
+  return {where.file, where.line, columnOf(source.userLine(where.line), name), Severity::Error, std::move(message),
+          "phongcheck"};
+}
+
+}  // namespace
+
+StageIo collectStageIo(const glslang::TIntermediate& intermediate) {
+  StageIo io;
+  IoCollector collector(io);
+  // Declarations first (the linker-objects node is last in the tree), then uses.
+  if (auto* root = intermediate.getTreeRoot()) {
+    if (auto* sequence = root->getAsAggregate()) {
+      for (TIntermNode* child : sequence->getSequence()) {
+        if (auto* agg = child->getAsAggregate(); agg && agg->getOp() == glslang::EOpLinkerObjects) agg->traverse(&collector);
+      }
+    }
+    root->traverse(&collector);
+  }
+  return io;
+}
+
+std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fragment, const PreparedSource& vertexSource,
+                                       const PreparedSource& fragmentSource) {
+  std::vector<Diagnostic> out;
+  for (const auto& [name, in] : fragment.varyings) {
+    if (!in.read) continue;
+    const auto out_ = vertex.varyings.find(name);
+    if (out_ == vertex.varyings.end()) {
+      out.push_back(at(fragmentSource, in.declaredLine, name,
+                       "the fragment shader reads varying '" + name +
+                           "', which the vertex shader never declares; declare it there and write it (WebGL will not link this)"));
+    } else if (out_->second.type != in.type) {
+      out.push_back(at(fragmentSource, in.declaredLine, name,
+                       "varying '" + name + "' is " + in.type + " here but " + out_->second.type +
+                           " in the vertex shader; both stages must declare the same type"));
+    } else if (!out_->second.written) {
+      out.push_back(at(vertexSource, out_->second.declaredLine, name,
+                       "varying '" + name +
+                           "' is read by the fragment shader but the vertex shader never writes it, so its value is undefined; assign it in main()"));
+    }
+  }
+  for (const auto& [name, fu] : fragment.uniforms) {
+    const auto vu = vertex.uniforms.find(name);
+    if (vu == vertex.uniforms.end()) continue;
+    if (vu->second.type != fu.type) {
+      out.push_back(at(fragmentSource, fu.declaredLine, name,
+                       "uniform '" + name + "' is " + fu.type + " here but " + vu->second.type +
+                           " in the vertex shader; a uniform shared by both stages needs one type"));
+    } else if (vu->second.precision != fu.precision && fu.type.find("sampler") == std::string::npos) {
+      out.push_back(at(fragmentSource, fu.declaredLine, name,
+                       "uniform '" + name + "' is " + (fu.precision.empty() ? "without precision" : fu.precision) +
+                           " here but " + vu->second.precision +
+                           " in the vertex shader; WebGL refuses to link uniforms whose precisions differ (declare it highp in both)"));
+    }
+  }
+  return out;
+}
+
+}  // namespace phongcheck::glslang_detail

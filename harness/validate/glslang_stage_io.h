@@ -1,0 +1,41 @@
+// Internal to the glslang module: what each stage declares, reads and writes
+// among its varyings and uniforms, collected from glslang's AST. glslang
+// checks none of this between stages; Mesa's and browsers' linkers do.
+#pragma once
+
+#include "harness/core/diagnostic.h"
+#include "harness/source/shader_source.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace glslang {
+class TIntermediate;
+}
+
+namespace phongcheck::glslang_detail {
+
+struct StageVariable {
+  std::string type;       // "vec3", "mat4", "float[2]", "LampT"
+  std::string precision;  // "highp", "mediump", "lowp" or ""
+  int declaredLine = 0;   // compiler line
+  bool read = false;
+  bool written = false;
+};
+
+struct StageIo {
+  std::map<std::string, StageVariable> varyings;  // outputs in a vertex shader, inputs in a fragment shader
+  std::map<std::string, StageVariable> uniforms;
+};
+
+[[nodiscard]] StageIo collectStageIo(const glslang::TIntermediate& intermediate);
+
+// Cross-stage rules of GLSL ES 1.00 and WebGL: every varying the fragment
+// shader reads is declared and written by the vertex shader with the same
+// type; a uniform in both stages has the same type and precision.
+[[nodiscard]] std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fragment,
+                                                     const PreparedSource& vertexSource,
+                                                     const PreparedSource& fragmentSource);
+
+}  // namespace phongcheck::glslang_detail

@@ -1,0 +1,45 @@
+// Front-end validation of a shader pair, the way a WebGL browser would judge
+// it: every error (not just the first) at the user's line, and the active
+// attributes and uniforms with their declared types. The harness sees this
+// interface only; glslang stays inside glslang_*.cpp.
+#pragma once
+
+#include "harness/core/diagnostic.h"
+#include "harness/core/glsl_type.h"
+#include "harness/source/shader_source.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct ActiveVariable {
+  std::string name;  // as GL names it: "u_Kd", "u_LampSet[0].pos", "u_light[1]"
+  GlslType type = GlslType::Other;
+};
+
+struct ProgramInterface {
+  std::vector<ActiveVariable> attributes;
+  std::vector<ActiveVariable> uniforms;  // arrays expanded to one entry per element
+  [[nodiscard]] const ActiveVariable* findAttribute(const std::string& name) const;
+  [[nodiscard]] const ActiveVariable* findUniform(const std::string& name) const;
+};
+
+struct ValidationResult {
+  std::vector<Diagnostic> diagnostics;
+  ProgramInterface interface;
+  PreparedSource vertex;    // what the compilers get, with the line map
+  PreparedSource fragment;
+  [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
+};
+
+class Validator {
+ public:
+  virtual ~Validator() = default;
+  [[nodiscard]] virtual ValidationResult validate(const ShaderPair& pair) = 0;
+};
+
+[[nodiscard]] std::unique_ptr<Validator> makeGlslangValidator();
+
+}  // namespace phongcheck
