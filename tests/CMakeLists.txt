@@ -8,3 +8,26 @@ add_executable(reference_tests
 target_link_libraries(reference_tests PRIVATE phongcheck_reference GTest::gtest_main)
 phongcheck_compile_options(reference_tests)
 gtest_discover_tests(reference_tests TEST_PREFIX "reference.")
+
+add_executable(harness_tests
+  validate/golden_test.cpp
+  validate/info_log_test.cpp
+  bind/binding_test.cpp
+  compare/compare_test.cpp
+  pipeline/check_step_test.cpp)
+target_link_libraries(harness_tests PRIVATE phongcheck_glslang GTest::gtest_main)
+target_compile_definitions(harness_tests PRIVATE
+  PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+phongcheck_compile_options(harness_tests)
+gtest_discover_tests(harness_tests TEST_PREFIX "harness.")
+
+add_executable(e2e_tests e2e/e2e_test.cpp)
+target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(e2e_tests PRIVATE
+  PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  PHONGCHECK_BINARY="$<TARGET_FILE:phongcheck>")
+add_dependencies(e2e_tests phongcheck)
+phongcheck_compile_options(e2e_tests)
+gtest_discover_tests(e2e_tests TEST_PREFIX "e2e.")

@@ -7,7 +7,7 @@
 namespace phongcheck {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 // NaN is written as null (JSON has no NaN).
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -43,8 +43,8 @@ json sceneJson(const SceneResult& s) {
 
 }  // namespace
 
-json toJson(const RunResult& run) {
-  json counts;
+nlohmann::ordered_json toJson(const RunResult& run) {
+  json counts = json::object();
   for (Status s : kAllStatuses) counts[std::string(statusName(s))] = 0;
   json steps = json::array();
   for (const auto& step : run.steps) {

@@ -7,6 +7,6 @@
 
 namespace phongcheck {
 
-[[nodiscard]] nlohmann::json toJson(const RunResult& run);
+[[nodiscard]] nlohmann::ordered_json toJson(const RunResult& run);
 
 }  // namespace phongcheck

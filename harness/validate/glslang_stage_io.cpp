@@ -60,7 +60,7 @@ const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node) {
 
 class IoCollector : public glslang::TIntermTraverser {
  public:
-  explicit IoCollector(StageIo& io) : io_(io) {}
+  IoCollector(StageIo& io, glslang::TStorageQualifier varyingStorage) : io_(io), varyingStorage_(varyingStorage) {}
 
   void visitSymbol(glslang::TIntermSymbol* symbol) override {
     if (auto* v = find(*symbol)) v->read = true;
@@ -99,11 +99,8 @@ class IoCollector : public glslang::TIntermTraverser {
     return it == table.end() ? nullptr : &it->second;
   }
   std::map<std::string, StageVariable>& tableFor(glslang::TStorageQualifier storage) {
-    switch (storage) {
-      case glslang::EvqVaryingIn: case glslang::EvqVaryingOut: return io_.varyings;
-      case glslang::EvqUniform: return io_.uniforms;
-      default: return none_;
-    }
+    if (storage == varyingStorage_) return io_.varyings;
+    return storage == glslang::EvqUniform ? io_.uniforms : none_;
   }
   void declare(const glslang::TIntermSymbol* symbol) {
     if (symbol == nullptr || symbol->getName().compare(0, 3, "gl_") == 0) return;
@@ -112,7 +109,6 @@ class IoCollector : public glslang::TIntermTraverser {
     StageVariable& v = table[symbol->getName().c_str()];
     v.type = typeName(symbol->getType());
     v.precision = precisionName(symbol->getType());
-    v.declaredLine = symbol->getLoc().line;
   }
   void markWritten(const TIntermNode* node) {
     if (const auto* symbol = baseSymbol(node)) {
@@ -121,20 +117,22 @@ class IoCollector : public glslang::TIntermTraverser {
   }
 
   StageIo& io_;
+  glslang::TStorageQualifier varyingStorage_;  // out in a vertex shader, in in a fragment shader
   std::map<std::string, StageVariable> none_;
 };
 
-Diagnostic at(const PreparedSource& source, int compilerLine, const std::string& name, std::string message) {
-  const SourceLine where = source.map(compilerLine);
-  return {where.file, where.line, columnOf(source.userLine(where.line), name), Severity::Error, std::move(message),
-          "phongcheck"};
+Diagnostic at(const PreparedSource& source, const std::string& name, std::string message) {
+  const int line = declarationLine(source, name);
+  const std::string file = source.origin.empty() ? std::string() : source.origin.front().file;
+  return {file, line, line > 0 ? columnOf(source.userLine(line), name) : 0, Severity::Error, std::move(message), "phongcheck"};
 }
 
 }  // namespace
 
 StageIo collectStageIo(const glslang::TIntermediate& intermediate) {
   StageIo io;
-  IoCollector collector(io);
+  const bool vertex = intermediate.getStage() == EShLangVertex;
+  IoCollector collector(io, vertex ? glslang::EvqVaryingOut : glslang::EvqVaryingIn);
   // Declarations first (the linker-objects node is last in the tree), then uses.
   if (auto* root = intermediate.getTreeRoot()) {
     if (auto* sequence = root->getAsAggregate()) {
@@ -154,15 +152,15 @@ std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fra
     if (!in.read) continue;
     const auto out_ = vertex.varyings.find(name);
     if (out_ == vertex.varyings.end()) {
-      out.push_back(at(fragmentSource, in.declaredLine, name,
+      out.push_back(at(fragmentSource, name,
                        "the fragment shader reads varying '" + name +
                            "', which the vertex shader never declares; declare it there and write it (WebGL will not link this)"));
     } else if (out_->second.type != in.type) {
-      out.push_back(at(fragmentSource, in.declaredLine, name,
+      out.push_back(at(fragmentSource, name,
                        "varying '" + name + "' is " + in.type + " here but " + out_->second.type +
                            " in the vertex shader; both stages must declare the same type"));
     } else if (!out_->second.written) {
-      out.push_back(at(vertexSource, out_->second.declaredLine, name,
+      out.push_back(at(vertexSource, name,
                        "varying '" + name +
                            "' is read by the fragment shader but the vertex shader never writes it, so its value is undefined; assign it in main()"));
     }
@@ -171,11 +169,11 @@ std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fra
     const auto vu = vertex.uniforms.find(name);
     if (vu == vertex.uniforms.end()) continue;
     if (vu->second.type != fu.type) {
-      out.push_back(at(fragmentSource, fu.declaredLine, name,
+      out.push_back(at(fragmentSource, name,
                        "uniform '" + name + "' is " + fu.type + " here but " + vu->second.type +
                            " in the vertex shader; a uniform shared by both stages needs one type"));
     } else if (vu->second.precision != fu.precision && fu.type.find("sampler") == std::string::npos) {
-      out.push_back(at(fragmentSource, fu.declaredLine, name,
+      out.push_back(at(fragmentSource, name,
                        "uniform '" + name + "' is " + (fu.precision.empty() ? "without precision" : fu.precision) +
                            " here but " + vu->second.precision +
                            " in the vertex shader; WebGL refuses to link uniforms whose precisions differ (declare it highp in both)"));

@@ -19,7 +19,6 @@ namespace phongcheck::glslang_detail {
 struct StageVariable {
   std::string type;       // "vec3", "mat4", "float[2]", "LampT"
   std::string precision;  // "highp", "mediump", "lowp" or ""
-  int declaredLine = 0;   // compiler line
   bool read = false;
   bool written = false;
 };

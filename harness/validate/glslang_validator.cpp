@@ -92,22 +92,27 @@ class GlslangValidator final : public Validator {
     const bool fragmentOk = parseStage(fragment, result.fragment, result.diagnostics);
     if (!vertexOk || !fragmentOk) return result;
 
-    glslang::TProgram program;
-    program.addShader(&vertex);
-    program.addShader(&fragment);
-    if (!program.link(kMessages)) {
-      auto linkErrors = parseGlslangLog(program.getInfoLog(), result.fragment);
-      result.diagnostics.insert(result.diagnostics.end(), linkErrors.begin(), linkErrors.end());
-      if (!hasErrors(result.diagnostics)) {
-        result.diagnostics.push_back({pair.fragment.file, 0, 0, Severity::Error, "the shaders do not link", "glslang"});
-      }
-      return result;
-    }
+    // The cross-stage rules, checked by us with the user's lines and names.
+    // glslang's linker catches some of them too, but says neither where nor
+    // which variable; its words are kept only when ours find nothing.
     const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate());
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
     auto interfaceErrors = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
     result.diagnostics.insert(result.diagnostics.end(), interfaceErrors.begin(), interfaceErrors.end());
 
+    glslang::TProgram program;
+    program.addShader(&vertex);
+    program.addShader(&fragment);
+    if (!program.link(kMessages)) {
+      if (interfaceErrors.empty()) {
+        auto linkErrors = parseGlslangLog(program.getInfoLog(), result.fragment);
+        result.diagnostics.insert(result.diagnostics.end(), linkErrors.begin(), linkErrors.end());
+      }
+      if (!hasErrors(result.diagnostics)) {
+        result.diagnostics.push_back({pair.fragment.file, 0, 0, Severity::Error, "the shaders do not link", "glslang"});
+      }
+      return result;
+    }
     program.buildReflection(EShReflectionBasicArraySuffix);
     result.interface.uniforms = reflectUniforms(program);
     result.interface.attributes = reflectAttributes(program);

@@ -15,7 +15,42 @@ Diagnostic located(const PreparedSource& source, int compilerLine, Severity seve
   return {where.file, where.line, 0, severity, std::move(message), origin};
 }
 
+// glslang pads its messages ("'=' :  cannot convert …  "); an empty token
+// ("'' : syntax error") says nothing.
+std::string tidy(std::string message) {
+  if (message.rfind("'' : ", 0) == 0) message.erase(0, 5);
+  std::string out;
+  for (char c : message) {
+    if (c == ' ' && (out.empty() || out.back() == ' ')) continue;
+    out += c;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+// A parser that expected ';' met the next line's first token: the fix is at
+// the end of the previous non-blank line, so say so.
+void addSemicolonHint(Diagnostic& d, const PreparedSource& source) {
+  if (d.message.find("syntax error") == std::string::npos || d.message.find("SEMICOLON") == std::string::npos) return;
+  for (int line = d.line - 1; line >= 1; --line) {
+    const std::string text = source.userLine(line);
+    if (text.find_first_not_of(" \t") == std::string::npos) continue;
+    if (text.find(';') == std::string::npos && text.find('{') == std::string::npos && text.find('}') == std::string::npos) {
+      d.message += " (is a ';' missing at the end of line " + std::to_string(line) + "?)";
+    }
+    return;
+  }
+}
+
 }  // namespace
+
+int declarationLine(const PreparedSource& source, const std::string& name) {
+  const std::regex declaration("\\b(varying|uniform|attribute|in|out)\\b[^;]*\\b" + name + "\\b");
+  for (std::size_t i = 0; i < source.userLines.size(); ++i) {
+    if (std::regex_search(source.userLines[i], declaration)) return int(i) + 1;
+  }
+  return 0;
+}
 
 int columnOf(const std::string& line, const std::string& token) {
   if (!token.empty()) {
@@ -40,11 +75,12 @@ std::vector<Diagnostic> parseGlslangLog(const std::string& log, const PreparedSo
     std::smatch m;
     if (std::regex_match(line, m, located_)) {
       const Severity severity = m[1] == "ERROR" ? Severity::Error : Severity::Warning;
-      std::string message = m[3];
-      Diagnostic d = located(source, std::stoi(m[2]), severity, message, "glslang");
+      const std::string message = m[3];
+      Diagnostic d = located(source, std::stoi(m[2]), severity, tidy(message), "glslang");
       std::smatch q;
       const std::string token = std::regex_search(message, q, quoted) ? q[1].str() : std::string();
       d.column = columnOf(source.userLine(d.line), token);
+      addSemicolonHint(d, source);
       out.push_back(std::move(d));
     } else if (line.rfind("ERROR: ", 0) == 0 && line.find("compilation errors") == std::string::npos &&
                line.find("compilation terminated") == std::string::npos) {
@@ -65,7 +101,7 @@ std::vector<Diagnostic> parseMesaLog(const std::string& log, const PreparedSourc
     if (!line.empty() && line.back() == '\n') line.pop_back();
     std::smatch m;
     if (std::regex_match(line, m, located_)) {
-      Diagnostic d = located(source, std::stoi(m[1]), m[3] == "error" ? Severity::Error : Severity::Warning, m[4], "mesa");
+      Diagnostic d = located(source, std::stoi(m[1]), m[3] == "error" ? Severity::Error : Severity::Warning, tidy(m[4]), "mesa");
       d.column = std::stoi(m[2]);
       out.push_back(std::move(d));
     } else if (line.find("error:") != std::string::npos) {

@@ -21,6 +21,10 @@ namespace phongcheck {
 [[nodiscard]] std::vector<Diagnostic> parseGlslangLog(const std::string& log, const PreparedSource& source);
 [[nodiscard]] std::vector<Diagnostic> parseMesaLog(const std::string& log, const PreparedSource& source);
 
+// The user's line declaring `name` as a varying/uniform/attribute/in/out,
+// 0 if none (glslang's AST keeps no place for a global's declaration).
+[[nodiscard]] int declarationLine(const PreparedSource& source, const std::string& name);
+
 // 1-based column of `token` in `line` as a whole word, else of the first
 // non-blank character, else 1.
 [[nodiscard]] int columnOf(const std::string& line, const std::string& token);

@@ -1,0 +1,152 @@
+#include "harness/bind/binding_plan.h"
+#include "harness/bind/delivery.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <gtest/gtest.h>
+
+namespace {
+
+using phongcheck::GlslType;
+using phongcheck::ProgramInterface;
+
+phongcheck::BindingRequest request(std::map<std::string, std::string> binds = {}) {
+  phongcheck::BindingRequest r;
+  r.explicitBindings = std::move(binds);
+  r.fileForMessages = "s.vert";
+  return r;
+}
+
+reference::Scene sceneWithRotation() {
+  reference::Scene scene;
+  scene.model.rotationDegrees = 30;
+  scene.model.rotationAxis = {1, 1, 0};
+  scene.model.scale = {2, 1, 0.5};
+  scene.model.translateWorld = {0.3, 0, 0};
+  scene.material.shininess = 27.9;
+  return scene;
+}
+
+const phongcheck::UniformValue* uniform(const phongcheck::Delivery& d, const std::string& name) {
+  for (const auto& u : d.uniforms)
+    if (u.name == name) return &u;
+  return nullptr;
+}
+
+TEST(Binding, ConventionNamesBindWithoutHelp) {
+  ProgramInterface interface;
+  interface.attributes = {{"a_Position", GlslType::Vec4}, {"a_Normal", GlslType::Vec3}};
+  interface.uniforms = {{"u_MvpMatrix", GlslType::Mat4}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_TRUE(plan.ok());
+  EXPECT_TRUE(plan.warnings.empty());
+  ASSERT_NE(plan.boundTo(phongcheck::QuantityKind::Normal), nullptr);
+  EXPECT_EQ(plan.boundTo(phongcheck::QuantityKind::Normal)->variable, "a_Normal");
+}
+
+TEST(Binding, ImpossibleTypeIsAnErrorNamingBoth) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_MvpMatrix", GlslType::Mat3}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  ASSERT_FALSE(plan.ok());
+  EXPECT_NE(plan.diagnostics[0].message.find("u_MvpMatrix is declared mat3"), std::string::npos);
+  EXPECT_NE(plan.diagnostics[0].message.find("needs mat4"), std::string::npos);
+}
+
+TEST(Binding, MissingRequiredInputIsAnErrorSayingHowToBind) {
+  ProgramInterface interface;
+  interface.attributes = {{"a_Position", GlslType::Vec4}};
+  auto r = request();
+  r.required = {*phongcheck::parseQuantity("position"), *phongcheck::parseQuantity("normal")};
+  const auto plan = phongcheck::planBindings(interface, r);
+  ASSERT_EQ(plan.diagnostics.size(), 1u);
+  EXPECT_NE(plan.diagnostics[0].message.find("needs normal"), std::string::npos);
+  EXPECT_NE(plan.diagnostics[0].message.find("--bind NAME=normal"), std::string::npos);
+}
+
+TEST(Binding, UnplacedNameWarnsWithClosestGuess) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_MvpMatrx", GlslType::Mat4}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  ASSERT_EQ(plan.warnings.size(), 1u);
+  EXPECT_NE(plan.warnings[0].find("u_MvpMatrix"), std::string::npos) << plan.warnings[0];
+}
+
+TEST(Binding, AttributeQuantityOnAUniformIsRefused) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_n", GlslType::Vec3}};
+  const auto plan = phongcheck::planBindings(interface, request({{"u_n", "normal"}}));
+  EXPECT_FALSE(plan.ok());
+}
+
+TEST(Delivery, Vec4NormalHasWZeroAndVec4PositionWOne) {
+  ProgramInterface interface;
+  interface.attributes = {{"p", GlslType::Vec4}, {"n", GlslType::Vec4}};
+  const auto plan = phongcheck::planBindings(interface, request({{"p", "position"}, {"n", "normal"}}));
+  const auto mesh = reference::makeUvSphere(4, 2);
+  const auto d = phongcheck::deliver(plan, reference::Scene{}, mesh);
+  ASSERT_EQ(d.attributes.size(), 2u);
+  EXPECT_EQ(d.attributes[0].components, 4);
+  EXPECT_EQ(d.attributes[0].data[3], 1.0f);
+  EXPECT_EQ(d.attributes[1].data[3], 0.0f);
+  EXPECT_EQ(d.attributes[1].data[1], mesh.normalsModel[0].y);
+}
+
+TEST(Delivery, NormalMatrixAsMat3IsTheInverseTransposeOfTheModelMatrix) {
+  // Under non-uniform scale the normal matrix is not the model matrix: check
+  // it against GLM's inverse transpose of the same placement.
+  ProgramInterface interface;
+  interface.uniforms = {{"u_NormalMatrix", GlslType::Mat3}, {"u_N4", GlslType::Mat4}};
+  const auto plan = phongcheck::planBindings(interface, request({{"u_N4", "normal_world_from_model"}}));
+  const auto scene = sceneWithRotation();
+  const auto d = phongcheck::deliver(plan, scene, reference::makeUvSphere(4, 2));
+  const glm::dmat4 model = reference::worldFromModel(scene.model);
+  const glm::dmat3 expected3 = glm::inverseTranspose(glm::dmat3(model));
+  const glm::dmat4 expected4 = glm::inverseTranspose(model);
+  const auto* n3 = uniform(d, "u_NormalMatrix");
+  const auto* n4 = uniform(d, "u_N4");
+  ASSERT_TRUE(n3 && n4);
+  ASSERT_EQ(n3->floats.size(), 9u);
+  ASSERT_EQ(n4->floats.size(), 16u);
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(n3->floats[std::size_t(i)], glm::value_ptr(expected3)[i], 1e-6);
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(n4->floats[std::size_t(i)], glm::value_ptr(expected4)[i], 1e-6);
+}
+
+TEST(Delivery, IntShininessIsTruncatedAndTheReferenceUsesIt) {
+  // uniform1i(loc, 27.9) delivers 27 in WebGL; the reference must light with 27.
+  ProgramInterface interface;
+  interface.uniforms = {{"u_shiny", GlslType::Int}, {"u_shinyF", GlslType::Float}};
+  const auto plan = phongcheck::planBindings(interface, request({{"u_shiny", "material.shininess"}, {"u_shinyF", "material.shininess"}}));
+  const auto scene = sceneWithRotation();
+  const auto d = phongcheck::deliver(plan, scene, reference::makeUvSphere(4, 2));
+  EXPECT_EQ(uniform(d, "u_shiny")->ints, std::vector<int>{27});
+  EXPECT_FLOAT_EQ(uniform(d, "u_shinyF")->floats[0], 27.9f);
+  EXPECT_EQ(phongcheck::sceneAsDelivered(plan, scene).material.shininess, 27.0);
+}
+
+TEST(Delivery, AbsentLightIsNeutral) {
+  // Light 1 is not in the scene: black, disabled, attenuation (1, 0, 0).
+  ProgramInterface interface;
+  interface.uniforms = {{"d", GlslType::Vec4}, {"on", GlslType::Bool}, {"att", GlslType::Vec3}};
+  const auto plan = phongcheck::planBindings(
+      interface, request({{"d", "light[1].diffuse"}, {"on", "light[1].enabled"}, {"att", "light[1].attenuation"}}));
+  reference::Scene scene;
+  scene.lights.push_back(reference::Light{{1, 1, 1}, {0.1, 0.1, 0.1}, {1, 1, 1}, {1, 1, 1}});
+  const auto d = phongcheck::deliver(plan, scene, reference::makeUvSphere(4, 2));
+  EXPECT_EQ(uniform(d, "d")->floats, (std::vector<float>{0, 0, 0, 1}));
+  EXPECT_EQ(uniform(d, "on")->ints, std::vector<int>{0});
+  EXPECT_EQ(uniform(d, "att")->floats, (std::vector<float>{1, 0, 0}));
+}
+
+TEST(Delivery, ConstantsFollowTheDeclaredType) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_isBlinn", GlslType::Bool}, {"u_mode", GlslType::Int}, {"u_gain", GlslType::Float}};
+  auto r = request();
+  r.constants = {{"u_isBlinn", {2.0}}, {"u_mode", {1.7}}, {"u_gain", {0.25}}};
+  const auto d = phongcheck::deliver(phongcheck::planBindings(interface, r), reference::Scene{}, reference::makeUvSphere(4, 2));
+  EXPECT_EQ(uniform(d, "u_isBlinn")->ints, std::vector<int>{1});
+  EXPECT_EQ(uniform(d, "u_mode")->ints, std::vector<int>{1});
+  EXPECT_EQ(uniform(d, "u_gain")->floats, std::vector<float>{0.25f});
+}
+
+}  // namespace

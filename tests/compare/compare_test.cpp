@@ -1,0 +1,116 @@
+#include "harness/compare/compare.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using reference::Coverage;
+
+// A 4×3 reference: left half covered with colour (0.2, 0.4, 0.6), right half
+// background (0, 0.2, 0.1), column 2 uncertain.
+reference::ReferenceImage makeReference() {
+  reference::ReferenceImage ref;
+  ref.raster.width = 4;
+  ref.raster.height = 3;
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      ref.raster.coverage.push_back(x < 2 ? Coverage::Covered : x == 2 ? Coverage::Uncertain : Coverage::Background);
+      ref.colour.push_back(x < 2 ? glm::dvec3(0.2, 0.4, 0.6) : glm::dvec3(0.0, 0.2, 0.1));
+    }
+  ref.raster.fragments.resize(12);
+  return ref;
+}
+
+phongcheck::FloatImage imageFrom(const reference::ReferenceImage& ref) {
+  phongcheck::FloatImage img{ref.raster.width, ref.raster.height, {}};
+  for (const auto& c : ref.colour) img.rgba.insert(img.rgba.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
+  return img;
+}
+
+void set(phongcheck::FloatImage& img, int x, int y, float r, float g, float b) {
+  float* p = &img.rgba[(std::size_t(y) * img.width + x) * 4];
+  p[0] = r, p[1] = g, p[2] = b;
+}
+
+TEST(Compare, MatchingImagePasses) {
+  const auto ref = makeReference();
+  const auto c = phongcheck::compareImages(imageFrom(ref), ref, {});
+  EXPECT_EQ(c.failingPixels, 0);
+  EXPECT_EQ(c.comparedPixels, 9);  // 12 less the uncertain column
+  EXPECT_EQ(c.edgePixels, 3);
+  EXPECT_LT(c.maxError, 1e-7);
+}
+
+TEST(Compare, OnePixelOffIsLocatedInImageCoordinates) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  set(img, 1, 2, 0.2f, 0.5f, 0.6f);  // green off by 0.1 at x=1, y=2 (bottom row)
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.failingPixels, 1);
+  ASSERT_TRUE(c.worst);
+  EXPECT_EQ(c.worst->x, 1);
+  EXPECT_EQ(c.worst->y, 2);
+  EXPECT_NEAR(c.worst->error, 0.1, 1e-6);
+  EXPECT_NEAR(c.worst->expected[1], 0.4, 1e-9);
+  EXPECT_NEAR(c.worst->actual[1], 0.5, 1e-6);
+  // RMSE over 9 pixels · 3 channels with one channel off by 0.1.
+  EXPECT_NEAR(c.rmse, std::sqrt(0.01 / 27.0), 1e-6);
+}
+
+TEST(Compare, WithinToleranceIsNotFailing) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 0.2f + 0.003f, 0.4f, 0.6f);
+  EXPECT_EQ(phongcheck::compareImages(img, ref, {}).failingPixels, 0);
+  phongcheck::CompareSettings strict;
+  strict.tolerance = 1e-4;
+  EXPECT_EQ(phongcheck::compareImages(img, ref, strict).failingPixels, 1);
+}
+
+TEST(Compare, CanvasClampsBeforeComparing) {
+  // Expected 1.0 (clamped from 1.3); the shader's 2.0 also shows as 1.0.
+  auto ref = makeReference();
+  ref.colour[0] = {1.3, 0.4, 0.6};
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 2.0f, 0.4f, 0.6f);
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.failingPixels, 0);
+  EXPECT_EQ(c.outOfRangePixels, 1);
+}
+
+TEST(Compare, NanIsCountedLocatedAndFailing) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  set(img, 3, 1, NAN, 0.2f, 0.1f);
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.nanPixels, 1);
+  EXPECT_EQ(c.failingPixels, 1);
+  ASSERT_TRUE(c.firstNan);
+  EXPECT_EQ(c.firstNan->x, 3);
+  EXPECT_EQ(c.firstNan->y, 1);
+  EXPECT_TRUE(std::isfinite(c.rmse));
+}
+
+TEST(Compare, EdgePixelMayBeBackgroundOrSurfaceButNotAnythingElse) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  set(img, 2, 0, 0.0f, 0.2f, 0.1f);  // background: fine
+  set(img, 2, 1, 0.2f, 0.4f, 0.6f);  // neighbouring surface: fine
+  set(img, 2, 2, 1.0f, 0.0f, 1.0f);  // magenta: neither
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.implausibleEdgePixels, 1);
+  EXPECT_EQ(c.failingPixels, 1);
+}
+
+TEST(Compare, AlphaOtherThanOneIsCounted) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  img.rgba[3] = 0.5f;
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.alphaNotOnePixels, 1);
+  EXPECT_EQ(c.failingPixels, 0);
+}
+
+}  // namespace

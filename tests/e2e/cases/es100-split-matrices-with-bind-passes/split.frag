@@ -1,0 +1,3 @@
+precision highp float;
+varying vec3 vNormalColour;
+void main() { gl_FragColor = vec4(vNormalColour, 1.0); }
