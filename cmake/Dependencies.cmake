@@ -7,12 +7,13 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
+find_package(pugixml CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # OpenImageIO is only linked into the image plug-in, which is loaded at run
 # time when an image is written (it costs ~0.5 s of start-up otherwise).
-find_package(OpenImageIO CONFIG QUIET)
+find_package(OpenImageIO CONFIG REQUIRED)
 if(TARGET OpenImageIO::OpenImageIO)
   # Its config lists /usr/include/opencv4, absent without libopencv-dev.
   foreach(tgt OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)

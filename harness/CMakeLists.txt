@@ -7,23 +7,28 @@ add_library(phongcheck_core STATIC
   bind/delivery.cpp
   bind/quantity.cpp
   compare/compare.cpp
+  images/artifacts.cpp
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/status.cpp
   pipeline/check_step.cpp
   pipeline/step_result.cpp
+  pipeline/step_result_json.cpp
   report/atomic_file.cpp
   report/json_report.cpp
+  report/junit_report.cpp
   report/terminal_report.cpp
   source/read_source.cpp
   source/shader_source.cpp
+  submission/manifest.cpp
   suite/suite.cpp
   suite/toml_reader.cpp
   validate/info_log.cpp
-  validate/program_interface.cpp)
+  validate/program_interface.cpp
+  worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(phongcheck_core PUBLIC phongcheck_reference tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(phongcheck_core PUBLIC phongcheck_reference tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml ${CMAKE_DL_LIBS})
 phongcheck_compile_options(phongcheck_core)
 
 # The glslang seam.
@@ -46,3 +51,12 @@ add_executable(phongcheck
   cli/arguments.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render CLI11::CLI11)
 phongcheck_compile_options(phongcheck)
+
+# The image plug-in: the only target that links OpenImageIO, loaded with
+# dlopen from beside the executable when an artifact is written.
+add_library(phongcheck_images MODULE images/image_plugin.cpp)
+set_target_properties(phongcheck_images PROPERTIES PREFIX "lib" OUTPUT_NAME phongcheck_images)
+target_include_directories(phongcheck_images PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phongcheck_images PRIVATE OpenImageIO::OpenImageIO)
+phongcheck_compile_options(phongcheck_images)
+add_dependencies(phongcheck phongcheck_images)

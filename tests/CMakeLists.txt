@@ -23,7 +23,7 @@ phongcheck_compile_options(harness_tests)
 gtest_discover_tests(harness_tests TEST_PREFIX "harness.")
 
 add_executable(e2e_tests e2e/e2e_test.cpp)
-target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
 target_compile_definitions(e2e_tests PRIVATE
   PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders"

@@ -5,17 +5,33 @@
 #include "harness/pipeline/check_step.h"
 #include "harness/report/atomic_file.h"
 #include "harness/report/json_report.h"
+#include "harness/report/junit_report.h"
 #include "harness/report/terminal_report.h"
 #include "harness/source/read_source.h"
+#include "harness/submission/manifest.h"
 #include "harness/suite/suite.h"
+#include "harness/worker/worker_pool.h"
 
 #include <fmt/format.h>
 
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <thread>
 
 namespace phongcheck {
 namespace {
+
+// One row of the report: a step to check in a worker, or one already decided
+// (its sources could not be read, or --require asked for a step not mapped).
+struct PlannedStep {
+  const StepSpec* spec = nullptr;
+  std::optional<StepResult> decided;
+  ShaderPair shaders;
+  CheckOptions options;
+};
 
 int usageError(const std::string& message) {
   std::cerr << "phongcheck: error: " << message << "\n";
@@ -43,25 +59,120 @@ std::string unknownStepMessage(const std::string& id, const Suite& suite) {
          "; `phongcheck steps` lists them";
 }
 
-// Finishes any command that checked steps: report, JSON, exit code.
-int finish(RunResult run, const CommonOptions& common) {
-  run.status = worstOf(run.steps);
-  printTerminalReport(std::cout, run);
-  if (!common.jsonFile.empty()) {
-    if (auto error = writeFileAtomically(common.jsonFile, toJson(run).dump(2) + "\n"); !error.empty()) {
-      std::cerr << "phongcheck: error: " << error << "\n";
-      return int(ExitCode::InternalError);
-    }
+// "a,b,c" → ids, each known to the suite; else a usage message.
+std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error) {
+  std::set<std::string> ids;
+  if (list == "all") {
+    for (const auto& s : suite.steps) ids.insert(s.id);
+    return ids;
   }
-  return int(exitCodeFor(run.status));
+  std::stringstream in(list);
+  std::string id;
+  while (std::getline(in, id, ',')) {
+    if (id.empty()) continue;
+    if (!suite.find(id)) {
+      error = unknownStepMessage(id, suite);
+      return std::nullopt;
+    }
+    ids.insert(id);
+  }
+  return ids;
 }
 
-StepResult environmentError(const std::string& id, const std::string& why) {
+StepResult decidedStep(const std::string& id, Status status, std::string reason, std::vector<Diagnostic> diagnostics = {}) {
   StepResult r;
   r.id = id;
-  r.status = Status::Error;
-  r.reason = why;
+  r.status = status;
+  r.reason = std::move(reason);
+  r.diagnostics = std::move(diagnostics);
   return r;
+}
+
+// A per-step source problem: that step is invalid, the run goes on.
+std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment, ShaderPair& pair) {
+  const std::filesystem::path paths[2] = {vertex ? vertex->file : spec.vertexShader, fragment ? fragment->file : spec.fragmentShader};
+  const SourceRef* refs[2] = {vertex, fragment};
+  std::vector<Diagnostic> problems;
+  ShaderSource* out[2] = {&pair.vertex, &pair.fragment};
+  for (int i = 0; i < 2; ++i) {
+    if (refs[i] && !refs[i]->selector.empty()) {
+      problems.push_back({refs[i]->shown, 0, 0, Severity::Error,
+                          "reading shaders out of JavaScript or HTML ('" + refs[i]->selector +
+                              "') is not supported by this version; give a .vert/.frag file",
+                          "phongcheck"});
+      continue;
+    }
+    auto read = readShaderFile(paths[i]);
+    if (!read.error.empty()) {
+      problems.push_back({paths[i].string(), 0, 0, Severity::Error, read.error, "phongcheck"});
+      continue;
+    }
+    *out[i] = std::move(read.source);
+    if (refs[i]) out[i]->file = refs[i]->shown;  // diagnostics name the file as the manifest does
+  }
+  if (problems.empty()) return std::nullopt;
+  return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
+}
+
+PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {
+  PoolOptions o;
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  o.workers = std::max(1, std::min<int>(common.jobs > 0 ? common.jobs : cores, int(std::max<std::size_t>(jobs, 1))));
+  o.timeoutSeconds = common.timeoutSeconds;
+  o.memoryLimitMiB = common.memoryLimitMiB;
+  return o;
+}
+
+// Each worker process makes its own validator and GL context on first use.
+struct WorkerState {
+  std::unique_ptr<Validator> validator;
+  std::optional<RendererOrError> renderer;
+};
+
+int checkPlanned(std::vector<PlannedStep> planned, const CommonOptions& common) {
+  std::vector<std::size_t> jobRows;
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    if (!planned[i].decided) jobRows.push_back(i);
+
+  auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
+  const WorkerJob job = [&planned, &jobRows, state](std::size_t index) -> JobResult {
+    const PlannedStep& p = planned[jobRows[index]];
+    injectFaultFor(p.spec->id);
+    if (!state->renderer) state->renderer = makeRenderer({});
+    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
+    if (!state->validator) state->validator = makeGlslangValidator();
+    return {checkStep(*p.spec, p.shaders, p.options, *state->validator, *state->renderer->renderer),
+            state->renderer->renderer->describe()};
+  };
+  auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
+                         poolOptions(common, jobRows.size()));
+
+  RunResult run;
+  for (std::size_t i = 0; i < jobRows.size(); ++i) {
+    planned[jobRows[i]].decided = std::move(results[i].step);
+    if (run.renderer.empty()) run.renderer = results[i].renderer;
+  }
+  for (auto& p : planned) run.steps.push_back(std::move(*p.decided));
+  run.status = worstOf(run.steps);
+
+  printTerminalReport(std::cout, run);
+  int code = int(exitCodeFor(run.status));
+  const std::pair<std::string, std::string> reports[] = {
+      {common.jsonFile, common.jsonFile.empty() ? "" : toJson(run).dump(2) + "\n"},
+      {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")}};
+  for (const auto& [file, contents] : reports) {
+    if (file.empty()) continue;
+    if (auto error = writeFileAtomically(file, contents); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      code = int(ExitCode::InternalError);
+    }
+  }
+  return code;
+}
+
+CheckOptions optionsFor(const CommonOptions& common, std::map<std::string, std::string> bindings,
+                        std::map<std::string, std::vector<double>> constants) {
+  return {std::move(bindings), std::move(constants), common.strict, common.artifactsDirectory};
 }
 
 }  // namespace
@@ -74,62 +185,57 @@ int runCheck(const CheckCommand& command) {
   const auto assignments = parseAssignments(command.binds, command.sets);
   for (const auto& e : assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
   if (!assignments.errors.empty()) return int(ExitCode::BadUsage);
+  PlannedStep p;
+  p.spec = step;
   auto vertex = readShaderFile(command.vertexFile);
   auto fragment = readShaderFile(command.fragmentFile);
-  for (const auto* s : {&vertex, &fragment})
-    if (!s->error.empty()) return usageError(s->error);
-
-  RunResult run;
-  auto made = makeRenderer({});
-  if (!made.renderer) {
-    run.steps.push_back(environmentError(step->id, "no GL renderer: " + made.error));
-    return finish(std::move(run), command.common);
-  }
-  run.renderer = made.renderer->describe();
-  auto validator = makeGlslangValidator();
-  const CheckOptions options{assignments.bindings, assignments.constants, command.common.strict};
-  run.steps.push_back(checkStep(*step, {vertex.source, fragment.source}, options, *validator, *made.renderer));
-  return finish(std::move(run), command.common);
+  for (const auto* read : {&vertex, &fragment})
+    if (!read->error.empty()) return usageError(read->error);
+  p.shaders = {std::move(vertex.source), std::move(fragment.source)};
+  p.options = optionsFor(command.common, assignments.bindings, assignments.constants);
+  std::vector<PlannedStep> planned;
+  planned.push_back(std::move(p));
+  return checkPlanned(std::move(planned), command.common);
 }
 
 int runRun(const RunCommand& command) {
-  if (!command.submission.empty()) {
-    return usageError("checking a submission folder (" + command.submission +
-                      ") needs a phongcheck.toml manifest, which this version cannot read yet; use `phongcheck check`");
-  }
   const auto suite = loadSuiteOrReport(command.common.suiteFile);
   if (!suite) return int(ExitCode::BadUsage);
-  std::vector<const StepSpec*> steps;
-  if (command.steps.empty()) {
-    for (const auto& s : suite->steps) steps.push_back(&s);
-  } else {
-    std::stringstream ids(command.steps);
-    std::string id;
-    while (std::getline(ids, id, ',')) {
-      const StepSpec* s = suite->find(id);
-      if (!s) return usageError(unknownStepMessage(id, *suite));
-      steps.push_back(s);
+  std::string error;
+  std::optional<std::set<std::string>> only, required = std::set<std::string>{};
+  if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
+  if (!command.require.empty() && !(required = stepIds(command.require, *suite, error))) return usageError(error);
+
+  std::optional<Manifest> manifest;
+  if (!command.submission.empty()) {
+    auto loaded = loadManifest(command.submission, *suite);
+    if (!loaded.errors.empty()) {
+      for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+      std::cerr << "phongcheck: error: the manifest cannot be used; nothing was checked\n";
+      return int(ExitCode::BadUsage);
     }
+    manifest = std::move(loaded.manifest);
   }
-  RunResult run;
-  auto made = makeRenderer({});
-  if (made.renderer) run.renderer = made.renderer->describe();
-  auto validator = makeGlslangValidator();
-  for (const StepSpec* step : steps) {
-    if (!made.renderer) {
-      run.steps.push_back(environmentError(step->id, "no GL renderer: " + made.error));
-      continue;
+
+  std::vector<PlannedStep> planned;
+  for (const auto& spec : suite->steps) {  // suite order: the report's order
+    if (only && !only->count(spec.id)) continue;
+    PlannedStep p;
+    p.spec = &spec;
+    const ManifestStep* mapped = manifest ? manifest->find(spec.id) : nullptr;
+    if (manifest && !mapped) {
+      if (!required->count(spec.id)) continue;
+      p.decided = decidedStep(spec.id, Status::Invalid,
+                              "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec.id +
+                                  "\"] to " + manifest->file.string());
+    } else {
+      p.decided = readPair(spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
+      p.options = manifest ? optionsFor(command.common, manifest->bindings, mapped->constants) : optionsFor(command.common, {}, {});
     }
-    auto vertex = readShaderFile(step->vertexShader);
-    auto fragment = readShaderFile(step->fragmentShader);
-    if (!vertex.error.empty() || !fragment.error.empty()) {
-      run.steps.push_back(environmentError(step->id, "bundled shader missing: " + vertex.error + fragment.error));
-      continue;
-    }
-    run.steps.push_back(checkStep(*step, {vertex.source, fragment.source}, {{}, {}, command.common.strict}, *validator,
-                                  *made.renderer));
+    planned.push_back(std::move(p));
   }
-  return finish(std::move(run), command.common);
+  if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
+  return checkPlanned(std::move(planned), command.common);
 }
 
 int runSteps(const std::string& suiteFile, bool quantities) {

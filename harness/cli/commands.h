@@ -2,16 +2,20 @@
 // these and main() print or decide exit codes.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace phongcheck {
 
 struct CommonOptions {
-  std::string suiteFile;  // empty: the bundled ladder
-  std::string jsonFile;   // empty: no JSON report
+  std::string suiteFile;   // empty: the bundled ladder
+  std::string jsonFile;    // empty: no JSON report
+  std::string junitFile;   // empty: no JUnit report
+  std::string artifactsDirectory;
   bool strict = false;
+  double timeoutSeconds = 5.0;
+  std::size_t memoryLimitMiB = 4096;
+  int jobs = 0;            // workers; 0: one per core
 };
 
 struct CheckCommand {
@@ -25,8 +29,9 @@ struct CheckCommand {
 
 struct RunCommand {
   CommonOptions common;
-  std::string submission;
-  std::string steps;  // comma-separated ids, empty: all
+  std::string submission;  // folder or manifest; empty: the bundled shaders
+  std::string steps;       // comma-separated ids; empty: all the manifest maps
+  std::string require;     // comma-separated ids or "all"
 };
 
 [[nodiscard]] int runCheck(const CheckCommand& command);

@@ -16,6 +16,13 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--suite", common.suiteFile, "the ladder to check against (default: the bundled shaders/ladder.toml)");
   app.add_option("--json", common.jsonFile, "write the JSON report to this file (whole or not at all)");
   app.add_flag("--strict", common.strict, "compare at float precision instead of canvas (8-bit) precision");
+  app.add_option("--junit", common.junitFile, "write a JUnit XML report to this file (whole or not at all)");
+  app.add_option("--artifacts", common.artifactsDirectory,
+                 "for each failing scene, write the rendered and expected images and an error map (PNG) here");
+  app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)");
+  app.add_option("--jobs", common.jobs, "worker processes (default: one per core)")->check(CLI::Range(1, 64));
 }
 
 }  // namespace
@@ -40,9 +47,11 @@ int main(int argc, char** argv) {
   addCommon(*checkApp, check.common);
 
   phongcheck::RunCommand run;
-  auto* runApp = app.add_subcommand("run", "check the bundled reference shaders on every step");
-  runApp->add_option("SUBMISSION", run.submission, "a submission folder (later)");
+  auto* runApp = app.add_subcommand("run", "check a submission (or, with none, the bundled shaders) step by step");
+  runApp->add_option("SUBMISSION", run.submission, "a folder holding phongcheck.toml, or the manifest itself");
   runApp->add_option("--steps", run.steps, "only these steps, comma-separated");
+  runApp->add_option("--require", run.require,
+                     "STEPS|all: a listed step the manifest does not map is `invalid` instead of left out (a course's CI gate)");
   addCommon(*runApp, run.common);
 
   std::string stepsSuite;

@@ -1,6 +1,7 @@
 #include "harness/pipeline/check_step.h"
 
 #include "harness/bind/delivery.h"
+#include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
 #include "reference/mesh.h"
 #include "reference/reference_image.h"
@@ -111,6 +112,12 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       why << "; " << comparison.implausibleEdgePixels << " edge pixels are neither background nor surface";
     }
     result.reason = why.str();
+    if (!options.artifactsDirectory.empty()) {
+      const auto written = writeSceneArtifacts(options.artifactsDirectory, step.id, spec.name, drawn.image, expected,
+                                               comparison, settings.tolerance);
+      result.artifacts = written.files;
+      if (!written.error.empty()) stepResult.warnings.push_back("scene " + spec.name + ": artifacts: " + written.error);
+    }
   }
   result.comparison = std::move(comparison);
   return result;

@@ -20,6 +20,7 @@ struct CheckOptions {
   std::map<std::string, std::string> bindings;          // --bind NAME=QUANTITY
   std::map<std::string, std::vector<double>> constants;  // --set NAME=VALUE
   bool strict = false;                                   // float precision, not canvas precision
+  std::string artifactsDirectory;                        // failing scenes' images go here; empty: none
 };
 
 [[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,

@@ -23,6 +23,7 @@ struct SceneResult {
   double referenceMs = 0.0;
   double compareMs = 0.0;
   double readbackMs = 0.0;
+  std::vector<std::string> artifacts;  // image files written for this scene
 };
 
 struct StepTimings {

@@ -2,18 +2,29 @@
 // the command's arguments and what must come out (exit code, step status,
 // scene statuses, an exact diagnostic line, text on stdout or stderr), plus
 // the shaders it uses. "@shaders/" in an argument is the bundled shaders'
-// folder; other paths are relative to the case's folder, where it runs.
+// folder, "@out/" a scratch folder for what the run writes; other paths are
+// relative to the case's folder, where it runs. Optional keys: env (extra
+// environment), step_status and scene_status (per id, from the JSON report),
+// junit (the JUnit report at @out/r.xml must agree with the JSON one),
+// junit_contains, out_files (files the run must write under @out/),
+// max_seconds (wall-clock bound on the whole run).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <pugixml.hpp>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -39,8 +50,12 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-Outcome runInFolder(const fs::path& folder, const std::vector<std::string>& args, const fs::path& scratch) {
-  std::string command = "cd " + quoted(folder.string()) + " && " + quoted(PHONGCHECK_BINARY);
+Outcome runInFolder(const fs::path& folder, const std::vector<std::string>& args, const fs::path& scratch,
+                    const toml::table* env) {
+  std::string command = "cd " + quoted(folder.string()) + " && env";
+  if (env)
+    for (const auto& [k, v] : *env) command += " " + quoted(std::string(k.str()) + "=" + v.value_or(std::string()));
+  command += " " + quoted(PHONGCHECK_BINARY);
   for (const auto& a : args) command += " " + quoted(a);
   command += " >" + quoted((scratch / "out").string()) + " 2>" + quoted((scratch / "err").string());
   const int status = std::system(command.c_str());
@@ -59,6 +74,43 @@ std::vector<std::string> caseNames() {
   return names;
 }
 
+// JUnit and JSON must tell the same story: one testcase per step, with a
+// <failure> exactly for fail/invalid/timeout/crash, <error> for error,
+// <skipped> for skipped, and the suite's counts summing up.
+void expectJunitAgrees(const fs::path& file, const nlohmann::json& json, const toml::array* mustContain,
+                       const std::string& context) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(file.c_str())) << "JUnit report missing or not XML" << context;
+  const auto suite = doc.child("testsuites").child("testsuite");
+  ASSERT_TRUE(suite) << context;
+  int failures = 0, errors = 0, skipped = 0;
+  std::size_t cases = 0;
+  for (const auto& test : suite.children("testcase")) {
+    const auto step = std::find_if(json["steps"].begin(), json["steps"].end(),
+                                   [&](const auto& s) { return s["id"] == test.attribute("name").value(); });
+    ASSERT_NE(step, json["steps"].end()) << test.attribute("name").value();
+    const std::string status = (*step)["status"];
+    const bool failed = status == "fail" || status == "invalid" || status == "timeout" || status == "crash";
+    EXPECT_EQ(bool(test.child("failure")), failed) << status;
+    EXPECT_EQ(bool(test.child("error")), status == "error") << status;
+    EXPECT_EQ(bool(test.child("skipped")), status == "skipped") << status;
+    failures += failed, errors += status == "error", skipped += status == "skipped";
+    ++cases;
+  }
+  EXPECT_EQ(cases, json["steps"].size());
+  EXPECT_EQ(suite.attribute("tests").as_int(), int(cases));
+  EXPECT_EQ(suite.attribute("failures").as_int(), failures);
+  EXPECT_EQ(suite.attribute("errors").as_int(), errors);
+  EXPECT_EQ(suite.attribute("skipped").as_int(), skipped);
+  if (mustContain) {
+    const std::string text = slurp(file);
+    for (const auto& w : *mustContain) {
+      const std::string needle = w.value_or(std::string());
+      EXPECT_NE(text.find(needle), std::string::npos) << needle << context;
+    }
+  }
+}
+
 class EndToEnd : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EndToEnd, BehavesAsTheCaseSays) {
@@ -71,14 +123,26 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
   for (const auto& a : *spec["args"].as_array()) {
     std::string arg = a.value_or(std::string());
     if (arg.rfind("@shaders/", 0) == 0) arg = std::string(PHONGCHECK_SHADERS_DIR) + "/" + arg.substr(9);
+    if (arg.rfind("@out/", 0) == 0) arg = (scratch / arg.substr(5)).string();
     args.push_back(arg);
   }
   const bool wantsReport = spec.contains("status");
   const fs::path report = scratch / "report.json";
   if (wantsReport) args.insert(args.end(), {"--json", report.string()});
 
-  const Outcome o = runInFolder(folder, args, scratch);
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome o = runInFolder(folder, args, scratch, spec["env"].as_table());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string context = "\n--- stdout\n" + o.out + "--- stderr\n" + o.err;
+  if (auto limit = spec["max_seconds"].value<double>()) {
+    EXPECT_LT(seconds, *limit) << context;
+  }
+  if (const auto* files = spec["out_files"].as_array()) {
+    for (const auto& f : *files) {
+      const std::string file = f.value_or(std::string());
+      EXPECT_TRUE(fs::exists(scratch / file)) << file << context;
+    }
+  }
   EXPECT_EQ(o.exit, spec["exit"].value_or(-99)) << context;
   for (const auto& [key, text] : {std::pair{"stdout_contains", &o.out}, std::pair{"stderr_contains", &o.err}}) {
     const auto* wanted = spec[key].as_array();
@@ -96,6 +160,15 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
     const auto json = nlohmann::json::parse(slurp(report));
     EXPECT_EQ(json["tool"], "phongcheck");
     EXPECT_EQ(json["summary"]["status"], *spec["status"].value<std::string>()) << context;
+    if (const auto* steps = spec["step_status"].as_table()) {
+      ASSERT_EQ(json["steps"].size(), steps->size()) << context;
+      for (const auto& [id, status] : *steps) {
+        const auto step = std::find_if(json["steps"].begin(), json["steps"].end(), [&](const auto& s) { return s["id"] == std::string(id.str()); });
+        ASSERT_NE(step, json["steps"].end()) << "no step " << id.str() << context;
+        EXPECT_EQ((*step)["status"], status.value_or(std::string())) << id.str() << context;
+      }
+    }
+    if (spec["junit"].value_or(false)) expectJunitAgrees(scratch / "r.xml", json, spec["junit_contains"].as_array(), context);
     if (const auto* scenes = spec["scene_status"].as_table()) {
       for (const auto& [name, status] : *scenes) {
         bool found = false;
@@ -116,5 +189,47 @@ INSTANTIATE_TEST_SUITE_P(Cases, EndToEnd, ::testing::ValuesIn(caseNames()), [](c
   for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return n;
 });
+
+}  // namespace
+
+namespace {
+
+bool anyProcessMentions(const std::string& needle) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0])) || name == std::to_string(::getpid())) continue;
+    std::ifstream in(entry.path() / "cmdline", std::ios::binary);
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(needle) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// A run killed while a worker spins in a shader leaves neither a report
+// (written whole or not at all) nor a worker (they die with the parent).
+TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
+  const fs::path folder = kCases / "run-endless-loop-times-out-and-run-goes-on";
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-killed-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const std::string json = (scratch / "r.json").string(), junit = (scratch / "r.xml").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (chdir(folder.c_str()) != 0) _exit(127);
+    execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "run", "submission", "--suite", "../../suites/two-steps.toml", "--timeout",
+          "60", "--json", json.c_str(), "--junit", junit.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the good step is done, the bad one spins
+  EXPECT_TRUE(anyProcessMentions(json)) << "the run should still be going";
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_FALSE(fs::exists(json));
+  EXPECT_FALSE(fs::exists(junit));
+  EXPECT_FALSE(anyProcessMentions(json)) << "a worker outlived its parent";
+  fs::remove_all(scratch);
+}
 
 }  // namespace

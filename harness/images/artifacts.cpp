@@ -1,0 +1,97 @@
+#include "harness/images/artifacts.h"
+
+#include "harness/images/image_plugin.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+namespace phongcheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+using WriteRgb = decltype(&phongcheck_write_rgb_png);
+using WriteErrorMap = decltype(&phongcheck_write_error_map_png);
+
+struct Plugin {
+  WriteRgb writeRgb = nullptr;
+  WriteErrorMap writeErrorMap = nullptr;
+  std::string error;
+};
+
+// Beside the executable, unless PHONGCHECK_IMAGE_PLUGIN says where.
+fs::path pluginPath() {
+  if (const char* env = std::getenv("PHONGCHECK_IMAGE_PLUGIN"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return exe.parent_path() / "libphongcheck_images.so";
+}
+
+const Plugin& plugin() {
+  static const Plugin loaded = [] {
+    Plugin p;
+    const fs::path path = pluginPath();
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      p.error = std::string("cannot load the image plug-in: ") + dlerror();
+      return p;
+    }
+    p.writeRgb = reinterpret_cast<WriteRgb>(dlsym(handle, "phongcheck_write_rgb_png"));
+    p.writeErrorMap = reinterpret_cast<WriteErrorMap>(dlsym(handle, "phongcheck_write_error_map_png"));
+    if (!p.writeRgb || !p.writeErrorMap) p.error = "the image plug-in " + path.string() + " lacks its functions";
+    return p;
+  }();
+  return loaded;
+}
+
+std::string safeName(std::string s) {
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  return s;
+}
+
+}  // namespace
+
+ArtifactsWritten writeSceneArtifacts(const std::string& directory, const std::string& stepId, const std::string& sceneName,
+                                     const FloatImage& actual, const reference::ReferenceImage& expected,
+                                     const Comparison& comparison, double tolerance) {
+  ArtifactsWritten out;
+  const Plugin& p = plugin();
+  if (!p.error.empty()) {
+    out.error = p.error;
+    return out;
+  }
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  const std::size_t pixels = std::size_t(actual.width) * actual.height;
+  std::vector<float> actualRgb(pixels * 3), expectedRgb(pixels * 3);
+  std::vector<unsigned char> flags(pixels, 0);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = actual.rgba[i * 4 + std::size_t(c)];
+      actualRgb[i * 3 + std::size_t(c)] = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);  // as an 8-bit canvas stores it
+      expectedRgb[i * 3 + std::size_t(c)] = float(std::clamp(expected.colour[i][c], 0.0, 1.0));
+    }
+    if (comparison.verdicts[i] == PixelVerdict::NotANumber) flags[i] = 1;
+    if (comparison.verdicts[i] == PixelVerdict::ImplausibleEdge) flags[i] = 2;
+  }
+  const std::string stem = (fs::path(directory) / (safeName(stepId) + "--" + safeName(sceneName))).string();
+  char error[512] = {0};
+  auto keep = [&](int rc, const std::string& file) {
+    if (rc == 0) out.files.push_back(file);
+    else out.error = file + ": " + error;
+  };
+  keep(p.writeRgb((stem + ".actual.png").c_str(), actual.width, actual.height, actualRgb.data(), error, sizeof error), stem + ".actual.png");
+  keep(p.writeRgb((stem + ".expected.png").c_str(), actual.width, actual.height, expectedRgb.data(), error, sizeof error), stem + ".expected.png");
+  keep(p.writeErrorMap((stem + ".error.png").c_str(), actual.width, actual.height, actualRgb.data(), expectedRgb.data(),
+                       flags.data(), float(tolerance), error, sizeof error),
+       stem + ".error.png");
+  return out;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,130 @@
+#include "harness/pipeline/step_result_json.h"
+
+#include <cmath>
+#include <limits>
+
+namespace phongcheck {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+using nlohmann::json;
+
+// NaN is written as null (JSON has no NaN) and read back as NaN.
+ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+double numberFrom(const json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+
+ojson rgb(const std::array<double, 3>& c) { return ojson::array({number(c[0]), number(c[1]), number(c[2])}); }
+std::array<double, 3> rgbFrom(const json& j) { return {numberFrom(j[0]), numberFrom(j[1]), numberFrom(j[2])}; }
+
+Status statusFrom(const std::string& name) {
+  for (Status s : kAllStatuses)
+    if (statusName(s) == name) return s;
+  return Status::Error;
+}
+
+Severity severityFrom(const std::string& name) {
+  if (name == "warning") return Severity::Warning;
+  if (name == "note") return Severity::Note;
+  return Severity::Error;
+}
+
+ojson pixelJson(const PixelDifference& p) {
+  return {{"x", p.x}, {"y", p.y}, {"expected", rgb(p.expected)}, {"actual", rgb(p.actual)}};
+}
+PixelDifference pixelFrom(const json& j) {
+  return {j.at("x").get<int>(), j.at("y").get<int>(), rgbFrom(j.at("expected")), rgbFrom(j.at("actual")), 0.0};
+}
+
+ojson sceneJson(const SceneResult& s) {
+  ojson j{{"name", s.name}, {"status", statusName(s.status)}};
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  if (const auto& c = s.comparison) {
+    j["max_error"] = number(c->maxError);
+    j["rmse"] = number(c->rmse);
+    j["tolerance"] = s.tolerance;
+    j["failing_pixels"] = c->failingPixels;
+    j["compared_pixels"] = c->comparedPixels;
+    j["edge_pixels"] = c->edgePixels;
+    j["nan_pixels"] = c->nanPixels;
+    j["inf_pixels"] = c->infPixels;
+    j["out_of_range_pixels"] = c->outOfRangePixels;
+    j["implausible_edge_pixels"] = c->implausibleEdgePixels;
+    j["alpha_not_one_pixels"] = c->alphaNotOnePixels;
+    if (c->worst) j["worst"] = pixelJson(*c->worst);
+    if (c->firstNan) j["first_nan"] = pixelJson(*c->firstNan);
+  }
+  if (!s.artifacts.empty()) j["artifacts"] = s.artifacts;
+  j["timings_ms"] = {{"draw", s.drawMs}, {"readback", s.readbackMs}, {"reference", s.referenceMs}, {"compare", s.compareMs}};
+  return j;
+}
+
+SceneResult sceneFrom(const json& j) {
+  SceneResult s;
+  s.name = j.at("name").get<std::string>();
+  s.status = statusFrom(j.at("status").get<std::string>());
+  s.reason = j.value("reason", std::string());
+  if (j.contains("failing_pixels")) {
+    Comparison c;
+    c.maxError = numberFrom(j.at("max_error"));
+    c.rmse = numberFrom(j.at("rmse"));
+    c.failingPixels = j.at("failing_pixels").get<int>();
+    c.comparedPixels = j.at("compared_pixels").get<int>();
+    c.edgePixels = j.value("edge_pixels", 0);
+    c.nanPixels = j.value("nan_pixels", 0);
+    c.infPixels = j.value("inf_pixels", 0);
+    c.outOfRangePixels = j.value("out_of_range_pixels", 0);
+    c.implausibleEdgePixels = j.value("implausible_edge_pixels", 0);
+    c.alphaNotOnePixels = j.value("alpha_not_one_pixels", 0);
+    if (j.contains("worst")) {
+      c.worst = pixelFrom(j.at("worst"));
+      c.worst->error = c.maxError;
+    }
+    if (j.contains("first_nan")) c.firstNan = pixelFrom(j.at("first_nan"));
+    s.tolerance = j.value("tolerance", 0.0);
+    s.comparison = std::move(c);
+  }
+  if (j.contains("artifacts")) s.artifacts = j.at("artifacts").get<std::vector<std::string>>();
+  const auto& t = j.at("timings_ms");
+  s.drawMs = t.value("draw", 0.0);
+  s.readbackMs = t.value("readback", 0.0);
+  s.referenceMs = t.value("reference", 0.0);
+  s.compareMs = t.value("compare", 0.0);
+  return s;
+}
+
+}  // namespace
+
+ojson stepToJson(const StepResult& step) {
+  ojson j{{"id", step.id}, {"status", statusName(step.status)}};
+  if (!step.reason.empty()) j["reason"] = step.reason;
+  j["diagnostics"] = ojson::array();
+  for (const auto& d : step.diagnostics) {
+    j["diagnostics"].push_back({{"file", d.file}, {"line", d.line}, {"column", d.column},
+                                {"severity", severityName(d.severity)}, {"message", d.message}, {"origin", d.origin}});
+  }
+  j["warnings"] = step.warnings;
+  j["timings_ms"] = {{"validate", step.timings.validateMs}, {"compile", step.timings.compileMs},
+                     {"first_draw", step.timings.firstDrawMs}};
+  j["scenes"] = ojson::array();
+  for (const auto& s : step.scenes) j["scenes"].push_back(sceneJson(s));
+  return j;
+}
+
+StepResult stepFromJson(const json& j) {
+  StepResult step;
+  step.id = j.at("id").get<std::string>();
+  step.status = statusFrom(j.at("status").get<std::string>());
+  step.reason = j.value("reason", std::string());
+  for (const auto& d : j.at("diagnostics")) {
+    step.diagnostics.push_back({d.at("file").get<std::string>(), d.at("line").get<int>(), d.at("column").get<int>(),
+                                severityFrom(d.at("severity").get<std::string>()), d.at("message").get<std::string>(),
+                                d.value("origin", std::string())});
+  }
+  step.warnings = j.at("warnings").get<std::vector<std::string>>();
+  const auto& t = j.at("timings_ms");
+  step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
+  for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));
+  return step;
+}
+
+}  // namespace phongcheck

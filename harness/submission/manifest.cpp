@@ -1,0 +1,146 @@
+#include "harness/submission/manifest.h"
+
+#include "harness/bind/quantity.h"
+#include "harness/suite/toml_reader.h"
+
+#include <algorithm>
+
+namespace phongcheck {
+namespace {
+
+namespace fs = std::filesystem;
+using toml_reader::Reader;
+
+bool inside(const fs::path& child, const fs::path& folder) {
+  const auto c = fs::weakly_canonical(child), f = fs::weakly_canonical(folder);
+  auto [fi, ci] = std::mismatch(f.begin(), f.end(), c.begin(), c.end());
+  return fi == f.end();
+}
+
+// "gouraud.vert", or "ProjC.js:VSHADER_SOURCE" (a variable in a script).
+SourceRef readSourceRef(Reader& r, const toml::node* node, const char* key, const fs::path& directory) {
+  SourceRef ref;
+  if (!node) return ref;
+  ref.shown = r.string(node, "");
+  if (ref.shown.empty()) {
+    r.error(node, std::string(key) + " must name a shader file");
+    return ref;
+  }
+  std::string path = ref.shown;
+  if (const auto colon = path.rfind(':'); colon != std::string::npos) {
+    ref.selector = path.substr(colon + 1);
+    path = path.substr(0, colon);
+  }
+  if (fs::path(path).is_absolute()) {
+    r.error(node, std::string(key) + " '" + ref.shown + "': use a path relative to the manifest's folder");
+    return ref;
+  }
+  ref.file = fs::absolute(directory / path).lexically_normal();
+  if (!inside(ref.file, directory)) {
+    r.error(node, std::string(key) + " '" + ref.shown + "' is outside the manifest's folder; keep the submission's files inside it");
+  } else if (!fs::is_regular_file(ref.file)) {
+    r.error(node, std::string(key) + " '" + ref.shown + "': no such file in " + directory.string());
+  }
+  return ref;
+}
+
+std::map<std::string, std::vector<double>> readConstants(Reader& r, const toml::table& table) {
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [key, node] : table) {
+    std::vector<double> values;
+    if (const auto* b = node.as_boolean()) values.push_back(b->get() ? 1.0 : 0.0);
+    else if (node.is_number()) values.push_back(r.number(&node, 0.0));
+    else if (const auto* a = node.as_array(); a && !a->empty() && a->size() <= 16) {
+      for (const auto& item : *a) values.push_back(r.number(&item, 0.0));
+    } else {
+      r.error(&node, "set " + std::string(key.str()) + ": a number, true/false, or a list of up to 16 numbers");
+      continue;
+    }
+    out[std::string(key.str())] = values;
+  }
+  return out;
+}
+
+std::vector<std::string> quantityNames() {
+  std::vector<std::string> names;
+  for (const auto& q : allQuantities()) names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
+  return names;
+}
+
+}  // namespace
+
+const ManifestStep* Manifest::find(const std::string& id) const {
+  auto it = std::find_if(steps.begin(), steps.end(), [&](const ManifestStep& s) { return s.id == id; });
+  return it == steps.end() ? nullptr : &*it;
+}
+
+ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
+  ManifestOrError out;
+  Manifest& m = out.manifest;
+  m.file = fs::is_directory(path) ? path / kManifestName : path;
+  m.file = fs::absolute(m.file).lexically_normal();
+  m.directory = m.file.parent_path();
+  Reader r(m.file.string());
+  if (!fs::is_regular_file(m.file)) {
+    out.errors.push_back({m.file.string(), 0, 0, Severity::Error,
+                          fs::is_directory(path) ? "no phongcheck.toml in this folder (phongcheck init writes one later; see the README for the format)"
+                                                 : "no such manifest file",
+                          "phongcheck"});
+    return out;
+  }
+  const auto root = r.parseFile(m.file);
+  if (!root) {
+    out.errors = r.errors();
+    return out;
+  }
+  r.allowOnly(*root, {"step", "bind", "set"});
+  if (const auto* bind = root->get("bind")) {
+    if (const auto* t = bind->as_table()) {
+      for (const auto& [name, node] : *t) {
+        const std::string quantity = r.string(&node, "");
+        if (!parseQuantity(quantity)) {
+          const auto guesses = closestNames(quantity, quantityNames(), 1);
+          r.error(&node, "[bind] " + std::string(name.str()) + ": unknown quantity '" + quantity + "'" +
+                             (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)"));
+        }
+        m.bindings[std::string(name.str())] = quantity;
+      }
+    } else {
+      r.error(bind, "[bind] is a table of NAME = \"quantity\"");
+    }
+  }
+  if (const auto* set = root->get_as<toml::table>("set")) m.constants = readConstants(r, *set);
+  if (const auto* steps = root->get("step")) {
+    const auto* t = steps->as_table();
+    if (!t) r.error(steps, "write each step as [step.\"ID\"]");
+    for (const auto& [id, node] : t ? *t : toml::table{}) {
+      const auto* st = node.as_table();
+      if (!st) {
+        r.error(&node, "[step.\"" + std::string(id.str()) + "\"] must be a table with vertex and fragment");
+        continue;
+      }
+      if (!suite.find(std::string(id.str()))) {
+        const auto guesses = closestNames(id.str(), suite.ids(), 1);
+        r.error(&node, "unknown step '" + std::string(id.str()) + "'" +
+                           (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)") + "; `phongcheck steps` lists them");
+        continue;
+      }
+      r.allowOnly(*st, {"vertex", "fragment", "set"});
+      ManifestStep step;
+      step.id = std::string(id.str());
+      if (!st->get("vertex") || !st->get("fragment")) r.error(&node, "step '" + step.id + "' needs both vertex and fragment");
+      step.vertex = readSourceRef(r, st->get("vertex"), "vertex", m.directory);
+      step.fragment = readSourceRef(r, st->get("fragment"), "fragment", m.directory);
+      step.constants = m.constants;
+      if (const auto* set = st->get_as<toml::table>("set")) {
+        for (auto& [name, values] : readConstants(r, *set)) step.constants[name] = values;
+      }
+      m.steps.push_back(std::move(step));
+    }
+  }
+  if (m.steps.empty() && r.errors().empty()) r.error(root.get(), "the manifest maps no step; add [step.\"1-normals\"] with vertex and fragment");
+  out.errors = r.errors();
+  return out;
+}
+
+}  // namespace phongcheck

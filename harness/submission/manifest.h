@@ -1,0 +1,50 @@
+// A submission's phongcheck.toml (DESIGN.md "The submission manifest"):
+// which shader files serve which step, the student's names for semantic
+// quantities ([bind]) and constant uniforms ([set], and `set` per step).
+// A manifest that cannot be used at all is an error list (exit 2); a
+// problem inside one step's sources is left for that step (invalid).
+#pragma once
+
+#include "harness/core/diagnostic.h"
+#include "harness/suite/suite.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+struct SourceRef {
+  std::filesystem::path file;  // absolute, inside the manifest's folder
+  std::string shown;           // as written in the manifest, for messages
+  std::string selector;        // "VSHADER_SOURCE" in "ProjC.js:VSHADER_SOURCE"; empty for a plain file
+};
+
+struct ManifestStep {
+  std::string id;
+  SourceRef vertex;
+  SourceRef fragment;
+  std::map<std::string, std::vector<double>> constants;  // this step's `set`, over [set]
+};
+
+struct Manifest {
+  std::filesystem::path file;
+  std::filesystem::path directory;
+  std::vector<ManifestStep> steps;
+  std::map<std::string, std::string> bindings;
+  std::map<std::string, std::vector<double>> constants;
+  [[nodiscard]] const ManifestStep* find(const std::string& id) const;
+};
+
+struct ManifestOrError {
+  Manifest manifest;
+  std::vector<Diagnostic> errors;
+};
+
+inline constexpr const char* kManifestName = "phongcheck.toml";
+
+// `path` is the manifest itself or the folder holding phongcheck.toml.
+[[nodiscard]] ManifestOrError loadManifest(const std::filesystem::path& path, const Suite& suite);
+
+}  // namespace phongcheck

@@ -1,0 +1,271 @@
+#include "harness/worker/worker_pool.h"
+
+#include "harness/pipeline/step_result_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <optional>
+#include <vector>
+
+namespace phongcheck {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kOutOfMemoryExit = 86;
+
+bool writeAll(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= std::size_t(n);
+  }
+  return true;
+}
+
+bool readAll(int fd, void* data, std::size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= std::size_t(n);
+  }
+  return true;
+}
+
+[[noreturn]] void workerLoop(int jobsIn, int resultsOut, const WorkerJob& job, std::size_t memoryLimitMiB) {
+  if (memoryLimitMiB > 0) {
+    const rlim_t bytes = rlim_t(memoryLimitMiB) << 20;
+    const rlimit limit{bytes, bytes};
+    setrlimit(RLIMIT_AS, &limit);
+  }
+  std::uint32_t index = 0;
+  while (readAll(jobsIn, &index, sizeof index)) {
+    std::string message;
+    try {
+      const JobResult r = job(index);
+      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}}.dump();
+    } catch (const std::bad_alloc&) {
+      _exit(kOutOfMemoryExit);
+    } catch (const std::exception& e) {
+      StepResult failed;
+      failed.status = Status::Error;
+      failed.reason = std::string("internal error in the worker: ") + e.what();
+      message = nlohmann::json{{"renderer", ""}, {"step", stepToJson(failed)}}.dump();
+    }
+    const auto size = std::uint32_t(message.size());
+    if (!writeAll(resultsOut, &size, sizeof size) || !writeAll(resultsOut, message.data(), message.size())) _exit(0);
+  }
+  _exit(0);  // the parent closed the job pipe: no more work
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int jobsOut = -1;    // parent writes job indices
+  int resultsIn = -1;  // parent reads results
+  std::optional<std::size_t> job;
+  Clock::time_point deadline;
+  std::string buffer;
+};
+
+std::optional<Worker> spawnWorker(const WorkerJob& job, std::size_t memoryLimitMiB, const std::vector<Worker>& others) {
+  int jobs[2], results[2];
+  if (pipe(jobs) != 0) return std::nullopt;
+  if (pipe(results) != 0) {
+    close(jobs[0]), close(jobs[1]);
+    return std::nullopt;
+  }
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    for (int fd : {jobs[0], jobs[1], results[0], results[1]}) close(fd);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(0);  // the parent died before prctl took hold
+    // Hold no other worker's pipe ends, or that worker never sees EOF.
+    for (const auto& other : others) {
+      if (other.pid < 0) continue;
+      close(other.jobsOut);
+      close(other.resultsIn);
+    }
+    close(jobs[1]);
+    close(results[0]);
+    workerLoop(jobs[0], results[1], job, memoryLimitMiB);
+  }
+  close(jobs[0]);
+  close(results[1]);
+  Worker w;
+  w.pid = pid;
+  w.jobsOut = jobs[1];
+  w.resultsIn = results[0];
+  return w;
+}
+
+void retire(Worker& w) {
+  close(w.jobsOut);
+  close(w.resultsIn);
+  w.pid = -1;
+}
+
+std::string deathReason(int status, std::size_t memoryLimitMiB) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "the worker died of signal " + std::to_string(sig) + " (" + strsignal(sig) +
+           ") while checking this step; a driver or shader crash";
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kOutOfMemoryExit) {
+    return "the worker ran out of memory (limit " + std::to_string(memoryLimitMiB) + " MiB) while checking this step";
+  }
+  return "the worker exited (status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+         ") without answering";
+}
+
+JobResult failedJob(std::string id, Status status, std::string reason) {
+  JobResult r;
+  r.step.id = std::move(id);
+  r.step.status = status;
+  r.step.reason = std::move(reason);
+  return r;
+}
+
+}  // namespace
+
+void injectFaultFor(const std::string& stepId) {
+  const char* spec = std::getenv("PHONGCHECK_FAULT_INJECT");
+  if (!spec) return;
+  const std::string s(spec);
+  const auto colon = s.find(':');
+  if (colon == std::string::npos || s.substr(colon + 1) != stepId) return;
+  const std::string kind = s.substr(0, colon);
+  if (kind == "crash") raise(SIGSEGV);
+  if (kind == "abort") std::abort();
+  if (kind == "hang") for (;;) pause();
+  if (kind == "oom") {
+    std::vector<std::vector<char>> hog;
+    for (;;) hog.emplace_back(std::size_t(64) << 20, 'x');
+  }
+}
+
+std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
+                               const std::function<std::string(std::size_t)>& fallbackId, const PoolOptions& options) {
+  signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
+  std::vector<std::optional<JobResult>> results(jobCount);
+  std::vector<Worker> workers;
+  std::size_t next = 0, done = 0;
+  const int poolSize = std::max(1, std::min<int>(options.workers, int(jobCount)));
+  const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeoutSeconds));
+
+  auto finish = [&](Worker& w, JobResult r) {
+    results[*w.job] = std::move(r);
+    w.job.reset();
+    ++done;
+  };
+  auto bury = [&](Worker& w, Status status, const std::string& reason) {
+    kill(w.pid, SIGKILL);
+    int wstatus = 0;
+    waitpid(w.pid, &wstatus, 0);
+    if (w.job) finish(w, failedJob(fallbackId(*w.job), status, reason.empty() ? deathReason(wstatus, options.memoryLimitMiB) : reason));
+    retire(w);
+  };
+
+  while (done < jobCount) {
+    // Start workers as needed and hand out jobs.
+    std::erase_if(workers, [](const Worker& w) { return w.pid < 0; });
+    while (int(workers.size()) < poolSize && next < jobCount) {
+      auto w = spawnWorker(job, options.memoryLimitMiB, workers);
+      if (!w) {
+        results[next] = failedJob(fallbackId(next), Status::Error, std::string("cannot start a worker: ") + std::strerror(errno));
+        ++next, ++done;
+        continue;
+      }
+      workers.push_back(std::move(*w));
+    }
+    for (auto& w : workers) {
+      if (w.job || next >= jobCount) continue;
+      const auto index = std::uint32_t(next);
+      w.job = next++;
+      w.deadline = Clock::now() + timeout;
+      if (!writeAll(w.jobsOut, &index, sizeof index)) bury(w, Status::Crash, "");
+    }
+
+    std::vector<pollfd> fds;
+    auto soonest = Clock::time_point::max();
+    for (const auto& w : workers) {
+      if (w.pid < 0 || !w.job) continue;
+      fds.push_back({w.resultsIn, POLLIN, 0});
+      soonest = std::min(soonest, w.deadline);
+    }
+    if (fds.empty()) continue;
+    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(soonest - Clock::now()).count();
+    const int ready = poll(fds.data(), fds.size(), int(std::clamp<long long>(wait + 1, 0, 60000)));
+    if (ready < 0 && errno != EINTR) break;
+
+    for (auto& w : workers) {
+      if (w.pid < 0 || !w.job) continue;
+      const auto fd = std::find_if(fds.begin(), fds.end(), [&](const pollfd& p) { return p.fd == w.resultsIn; });
+      if (fd != fds.end() && (fd->revents & (POLLIN | POLLHUP | POLLERR))) {
+        char chunk[65536];
+        const ssize_t n = ::read(w.resultsIn, chunk, sizeof chunk);
+        if (n <= 0) {
+          bury(w, Status::Crash, "");
+          continue;
+        }
+        w.buffer.append(chunk, std::size_t(n));
+        std::uint32_t size = 0;
+        if (w.buffer.size() >= sizeof size) {
+          std::memcpy(&size, w.buffer.data(), sizeof size);
+          if (w.buffer.size() >= sizeof size + size) {
+            const auto message = nlohmann::json::parse(w.buffer.substr(sizeof size, size), nullptr, false);
+            w.buffer.erase(0, sizeof size + size);
+            if (message.is_discarded()) {
+              bury(w, Status::Error, "the worker sent a malformed result");
+              continue;
+            }
+            JobResult r{stepFromJson(message.at("step")), message.value("renderer", std::string())};
+            finish(w, std::move(r));
+            continue;
+          }
+        }
+      }
+      if (w.job && Clock::now() >= w.deadline) {
+        bury(w, Status::Timeout,
+             "did not finish within " + std::to_string(int(options.timeoutSeconds)) +
+                 " s (an endless or very long loop in a shader?); its worker was stopped");
+      }
+    }
+  }
+  for (auto& w : workers) {
+    if (w.pid < 0) continue;
+    close(w.jobsOut);  // EOF: the worker exits by itself
+    int wstatus = 0;
+    waitpid(w.pid, &wstatus, 0);
+    close(w.resultsIn);
+  }
+  std::vector<JobResult> out;
+  out.reserve(jobCount);
+  for (std::size_t i = 0; i < jobCount; ++i) out.push_back(results[i] ? std::move(*results[i]) : failedJob(fallbackId(i), Status::Error, "not run"));
+  return out;
+}
+
+}  // namespace phongcheck
