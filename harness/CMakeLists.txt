@@ -33,6 +33,7 @@ phongcheck_compile_options(phongcheck_core)
 
 # The glslang seam.
 add_library(phongcheck_glslang STATIC
+  validate/glslang_loop_check.cpp
   validate/glslang_stage_io.cpp
   validate/glslang_validator.cpp)
 target_link_libraries(phongcheck_glslang PUBLIC phongcheck_core PRIVATE glslang::glslang glslang::glslang-default-resource-limits)

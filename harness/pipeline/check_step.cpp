@@ -40,10 +40,7 @@ bool compileInMesa(const ValidationResult& validated, Renderer& renderer, StepRe
     mesa.push_back({validated.fragment.map(1).file, 0, 0, Severity::Error,
                     "Mesa refused the program: " + compiled.linkLog + compiled.vertexLog + compiled.fragmentLog, "mesa"});
   }
-  for (auto& d : mesa) {
-    if (d.severity == Severity::Error) result.diagnostics.push_back(d);
-    else result.warnings.push_back(formatDiagnostic(d));
-  }
+  result.diagnostics.insert(result.diagnostics.end(), mesa.begin(), mesa.end());
   return compiled.ok;
 }
 
@@ -134,8 +131,8 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   const ValidationResult validated = validator.validate(shaders);
   result.timings.validateMs = msSince(validateStart);
   result.diagnostics = validated.diagnostics;
+  // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
-  for (const auto& d : validated.diagnostics) result.warnings.push_back(formatDiagnostic(d));
 
   BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file};
   const BindingPlan plan = planBindings(validated.interface, request);

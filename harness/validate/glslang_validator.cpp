@@ -1,6 +1,7 @@
 // The glslang-backed Validator. GLSL ES 1.00 is judged under WebGL 1's rules:
 // glslang enforces ES 1.00 Appendix A (loops with a constant bound, constant
 // indexing) only when the resource limits switch the general forms off.
+#include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_stage_io.h"
 #include "harness/validate/info_log.h"
 #include "harness/validate/validator.h"
@@ -99,6 +100,10 @@ class GlslangValidator final : public Validator {
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
     auto interfaceErrors = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
     result.diagnostics.insert(result.diagnostics.end(), interfaceErrors.begin(), interfaceErrors.end());
+    for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {
+      auto loops = glslang_detail::checkLoopBounds(*shader->getIntermediate(), *source);
+      result.diagnostics.insert(result.diagnostics.end(), loops.begin(), loops.end());
+    }
 
     glslang::TProgram program;
     program.addShader(&vertex);
