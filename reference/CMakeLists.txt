@@ -1,5 +1,7 @@
 # The CPU reference: a pure library (GLM only — no GL, files or images).
 add_library(phongcheck_reference STATIC
+  catalogue.cpp
+  lighting.cpp
   mesh.cpp
   models.cpp
   raster.cpp

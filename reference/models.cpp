@@ -1,26 +1,68 @@
 #include "reference/models.h"
 
 namespace reference {
+namespace {
+
+glm::dvec3 colourAt(const ShadingModel& model, const glm::dvec3& positionEye, const glm::dvec3& normalEye,
+                    const ShadingContext& context) {
+  if (model.kind == ModelKind::NDotL) {
+    if (context.lights.empty()) return glm::dvec3(0.0);
+    const glm::dvec3 L = glm::normalize(context.lights.front().positionEye - positionEye);
+    const double nDotL = glm::dot(normalEye, L);
+    return glm::dvec3(model.lighting.clampNDotL ? std::max(0.0, nDotL) : nDotL);
+  }
+  return lightPoint(positionEye, normalEye, context.lights, context.scene->material, model.lighting).sum();
+}
+
+}  // namespace
 
 std::optional<ModelKind> modelKindFromName(std::string_view name) {
   if (name == "normals") return ModelKind::NormalsAsColour;
+  if (name == "n-dot-l") return ModelKind::NDotL;
+  if (name == "lighting") return ModelKind::Lighting;
   return std::nullopt;
 }
 
 std::string_view modelKindName(ModelKind kind) {
   switch (kind) {
     case ModelKind::NormalsAsColour: return "normals";
+    case ModelKind::NDotL: return "n-dot-l";
+    case ModelKind::Lighting: return "lighting";
   }
   return "?";
 }
 
-glm::dvec3 shade(const ShadingModel& model, const SurfacePoint& point, const Scene& /*scene*/,
-                 const SceneTransforms& /*transforms*/) {
-  switch (model.kind) {
-    case ModelKind::NormalsAsColour:
-      return (point.normalModel + glm::dvec3(1.0)) * 0.5;  // the lecture's step-1 test colour
+ShadingContext makeShadingContext(const Scene& scene) {
+  ShadingContext c;
+  c.scene = &scene;
+  c.transforms = deriveTransforms(scene);
+  for (const auto& light : scene.lights) {
+    c.lights.push_back({light, glm::dvec3(c.transforms.eyeFromWorld * glm::dvec4(light.positionWorld, 1.0))});
   }
-  return glm::dvec3(0.0);
+  return c;
+}
+
+VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionModel, const glm::dvec3& normalModel,
+                         const ShadingContext& context) {
+  VertexOutput out;
+  if (model.kind == ModelKind::NormalsAsColour) {
+    out.colour = (normalModel + glm::dvec3(1.0)) * 0.5;  // the lecture's step-1 test colour
+    return out;
+  }
+  const SceneTransforms& t = context.transforms;
+  out.positionEye = glm::dvec3(t.eyeFromModel * glm::dvec4(positionModel, 1.0));
+  const glm::dmat3 normalMatrix = model.modelMatrixForNormals ? glm::dmat3(t.eyeFromModel) : t.normalEyeFromModel;
+  out.normalEye = normalMatrix * normalModel;
+  if (model.normaliseAtVertex) out.normalEye = glm::normalize(out.normalEye);
+  if (model.evaluation == Evaluation::PerVertex) {
+    out.colour = colourAt(model, out.positionEye, glm::normalize(out.normalEye), context);
+  }
+  return out;
+}
+
+glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolated, const ShadingContext& context) {
+  const glm::dvec3 N = model.renormalisePerPixel ? glm::normalize(interpolated.normalEye) : interpolated.normalEye;
+  return colourAt(model, interpolated.positionEye, N, context);
 }
 
 }  // namespace reference

@@ -1,7 +1,11 @@
-// The lighting models the ladder checks, evaluated in double precision.
-// Each step names one model; later steps add kinds here, never plumbing.
+// What a step's correct shader computes, as the reference evaluates it:
+// which quantity becomes the colour, per vertex (Gouraud) or per pixel
+// (Phong shading), and with which reading of the lighting formula. Accepted
+// variants and the catalogue of wrong models (catalogue.h) are switches on
+// this description, so each is one change away from the correct model.
 #pragma once
 
+#include "reference/lighting.h"
 #include "reference/scene.h"
 #include "reference/transforms.h"
 
@@ -17,23 +21,42 @@ enum class Evaluation {
 
 enum class ModelKind {
   NormalsAsColour,  // step 1: (N + 1) / 2 of the model-space normal attribute
+  NDotL,            // step 2: N·L of the first light as a grey
+  Lighting,         // steps 3–5: the lecture's Phong sum
 };
 
 struct ShadingModel {
   ModelKind kind = ModelKind::NormalsAsColour;
   Evaluation evaluation = Evaluation::PerVertex;
+  LightingOptions lighting;
+  bool normaliseAtVertex = true;      // N normalised in the vertex shader (per pixel: before interpolating)
+  bool renormalisePerPixel = true;    // wrong model when false
+  bool modelMatrixForNormals = false; // wrong model: N by the model-view matrix, not its inverse transpose
 };
 
 [[nodiscard]] std::optional<ModelKind> modelKindFromName(std::string_view name);
 [[nodiscard]] std::string_view modelKindName(ModelKind kind);
 
-// What a model may read at one surface point (a vertex, or an interpolated pixel).
-struct SurfacePoint {
-  glm::dvec3 positionModel{0.0};
-  glm::dvec3 normalModel{0.0};
+// What the vertex shader hands on, in eye space.
+struct VertexOutput {
+  glm::dvec3 positionEye{0.0};
+  glm::dvec3 normalEye{0.0};  // as the vertex stage left it (unit when normaliseAtVertex)
+  glm::dvec3 colour{0.0};     // per-vertex models
 };
 
-[[nodiscard]] glm::dvec3 shade(const ShadingModel& model, const SurfacePoint& point, const Scene& scene,
-                               const SceneTransforms& transforms);
+// The per-scene inputs every evaluation shares, derived once per image.
+struct ShadingContext {
+  const Scene* scene = nullptr;
+  SceneTransforms transforms;
+  std::vector<EyeLight> lights;
+};
+
+[[nodiscard]] ShadingContext makeShadingContext(const Scene& scene);
+
+[[nodiscard]] VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionModel,
+                                       const glm::dvec3& normalModel, const ShadingContext& context);
+// Per-pixel models: the colour from interpolated vertex outputs.
+[[nodiscard]] glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolated,
+                                    const ShadingContext& context);
 
 }  // namespace reference

@@ -15,6 +15,7 @@ namespace reference {
 struct ReferenceImage {
   Raster raster;
   std::vector<glm::dvec3> colour;  // image order; background where not covered
+  glm::dvec3 background{0.0};
   std::string error;               // non-empty: the scene cannot be modelled
   [[nodiscard]] bool ok() const { return error.empty(); }
   [[nodiscard]] const glm::dvec3& colourAt(int x, int y) const { return colour[std::size_t(y) * raster.width + x]; }

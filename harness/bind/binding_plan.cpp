@@ -65,7 +65,7 @@ BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest
   for (const auto& u : interface.uniforms) bindOne(u, false, request, plan);
 
   for (const auto& [variable, quantity] : request.explicitBindings) {
-    if (!interface.findAttribute(variable) && !interface.findUniform(variable)) {
+    if (request.warnUnmatchedBindings && !interface.findAttribute(variable) && !interface.findUniform(variable)) {
       plan.warnings.push_back("binding " + variable + "=" + quantity +
                               ": the shaders have no active input of that name (declared but unused, or misspelt?)");
     }

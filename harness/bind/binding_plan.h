@@ -20,6 +20,9 @@ struct BindingRequest {
   std::map<std::string, std::vector<double>> constants;  // variable name → values (`set`)
   std::vector<Quantity> required;                        // the step's required inputs
   std::string fileForMessages;                           // where unplaceable-input messages point
+  // Bindings typed for these shaders (--bind) warn when they match nothing;
+  // shared tables ([bind] of a manifest or suite) hold names other steps use.
+  bool warnUnmatchedBindings = true;
 };
 
 struct InputBinding {

@@ -171,8 +171,8 @@ int checkPlanned(std::vector<PlannedStep> planned, const CommonOptions& common) 
 }
 
 CheckOptions optionsFor(const CommonOptions& common, std::map<std::string, std::string> bindings,
-                        std::map<std::string, std::vector<double>> constants) {
-  return {std::move(bindings), std::move(constants), common.strict, common.artifactsDirectory};
+                        std::map<std::string, std::vector<double>> constants, bool shared) {
+  return {std::move(bindings), std::move(constants), common.strict, common.artifactsDirectory, shared};
 }
 
 }  // namespace
@@ -192,7 +192,7 @@ int runCheck(const CheckCommand& command) {
   for (const auto* read : {&vertex, &fragment})
     if (!read->error.empty()) return usageError(read->error);
   p.shaders = {std::move(vertex.source), std::move(fragment.source)};
-  p.options = optionsFor(command.common, assignments.bindings, assignments.constants);
+  p.options = optionsFor(command.common, assignments.bindings, assignments.constants, false);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
   return checkPlanned(std::move(planned), command.common);
@@ -230,7 +230,8 @@ int runRun(const RunCommand& command) {
                                   "\"] to " + manifest->file.string());
     } else {
       p.decided = readPair(spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
-      p.options = manifest ? optionsFor(command.common, manifest->bindings, mapped->constants) : optionsFor(command.common, {}, {});
+      p.options = manifest ? optionsFor(command.common, manifest->bindings, mapped->constants, true)
+                           : optionsFor(command.common, spec.bundledBindings, {}, true);
     }
     planned.push_back(std::move(p));
   }

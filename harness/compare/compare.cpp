@@ -25,24 +25,36 @@ double largestDifference(const std::array<double, 3>& a, const std::array<double
   return worst;
 }
 
-// An edge pixel may show the background or any surface colour near it.
+bool within(const std::array<double, 3>& a, const std::array<double, 3>& low, const std::array<double, 3>& high, double slack) {
+  for (std::size_t k = 0; k < 3; ++k)
+    if (a[k] < low[k] - slack || a[k] > high[k] + slack) return false;
+  return true;
+}
+
+// An edge pixel may show the background, or the surface as it is near there.
+// Its centre lies within the edge band of the silhouette, where the surface
+// colour can run past its covered neighbours' by up to about one pixel's
+// change: the neighbours' range is widened by its own spread.
 bool plausibleAtEdge(const std::array<double, 3>& actual, const reference::ReferenceImage& ref, int x, int y, double tolerance) {
-  std::array<double, 3> low = canvas(ref.colour.empty() ? glm::dvec3(0) : ref.colourAt(x, y)), high = low;
+  if (largestDifference(actual, canvas(ref.background)) <= tolerance) return true;
+  std::array<double, 3> low{1e300, 1e300, 1e300}, high{-1e300, -1e300, -1e300};
+  bool anySurface = false;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = x + dx, ny = y + dy;
-      if (nx < 0 || ny < 0 || nx >= ref.raster.width || ny >= ref.raster.height) continue;
-      const auto c = canvas(ref.colourAt(nx, ny));  // background where uncovered
-      for (int k = 0; k < 3; ++k) {
-        low[std::size_t(k)] = std::min(low[std::size_t(k)], c[std::size_t(k)]);
-        high[std::size_t(k)] = std::max(high[std::size_t(k)], c[std::size_t(k)]);
-      }
+      if (nx < 0 || ny < 0 || nx >= ref.raster.width || ny >= ref.raster.height || ref.raster.at(nx, ny).triangle < 0) continue;
+      const auto c = canvas(ref.colourAt(nx, ny));
+      anySurface = true;
+      for (std::size_t k = 0; k < 3; ++k) low[k] = std::min(low[k], c[k]), high[k] = std::max(high[k], c[k]);
     }
   }
-  for (int k = 0; k < 3; ++k) {
-    if (actual[std::size_t(k)] < low[std::size_t(k)] - tolerance || actual[std::size_t(k)] > high[std::size_t(k)] + tolerance) return false;
+  if (!anySurface) return false;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double spread = high[k] - low[k];
+    low[k] -= spread;
+    high[k] += spread;
   }
-  return true;
+  return within(actual, low, high, tolerance);
 }
 
 }  // namespace

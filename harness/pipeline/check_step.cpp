@@ -4,9 +4,11 @@
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
 #include "reference/mesh.h"
+#include "reference/catalogue.h"
 #include "reference/reference_image.h"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 namespace phongcheck {
@@ -21,6 +23,35 @@ std::string formatRgb(const std::array<double, 3>& c) {
   out.precision(3);
   out << std::fixed << "(" << c[0] << ", " << c[1] << ", " << c[2] << ")";
   return out.str();
+}
+
+// A wrong model is named when it explains the image at least this many times
+// better (in failing pixels) than the lecture's model, or passes outright.
+constexpr int kDiagnosisMargin = 10;
+
+std::string diagnose(const FloatImage& image, const reference::Scene& scene, const reference::Mesh& mesh,
+                     const StepSpec& step, const SceneSpec& spec, const CompareSettings& settings, int correctFailing) {
+  const reference::StepTraits traits = step.traits();
+  const reference::ModelChange* bestChange = nullptr;
+  int bestFailing = correctFailing;
+  for (const auto& change : reference::wrongModels()) {
+    if (!change.appliesTo(step.model, traits)) continue;
+    reference::ShadingModel wrong = step.model;
+    change.apply(wrong);
+    const auto ref = reference::renderReference(scene, mesh, wrong, spec.edgeBandPixels);
+    if (!ref.ok()) continue;
+    const int failing = compareImages(image, ref, settings).failingPixels;
+    if (failing < bestFailing) {
+      bestFailing = failing;
+      bestChange = &change;
+    }
+  }
+  if (!bestChange) return {};
+  const bool matches = bestFailing <= settings.allowedFailingPixels;
+  if (!matches && bestFailing * kDiagnosisMargin > correctFailing) return {};
+  return "looks like: " + std::string(bestChange->lecture) + " (wrong model '" + std::string(bestChange->id) + "': " +
+         std::to_string(bestFailing) + " pixels off, against " + std::to_string(correctFailing) +
+         " for the lecture's model; a hypothesis, the verdict stands)";
 }
 
 StepResult invalid(StepResult result, std::string reason) {
@@ -69,22 +100,35 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     return result;
   }
 
-  const auto referenceStart = Clock::now();
-  const auto expected = reference::renderReference(sceneAsDelivered(plan, spec.scene), mesh, step.model, spec.edgeBandPixels);
-  result.referenceMs = msSince(referenceStart);
-  if (!expected.ok()) {
-    result.status = Status::Error;
-    result.reason = "reference: " + expected.error;
-    return result;
-  }
-
   CompareSettings settings = spec.compare;
   if (options.strict) settings.tolerance = spec.strictTolerance;
   result.tolerance = settings.tolerance;
-  const auto compareStart = Clock::now();
-  Comparison comparison = compareImages(drawn.image, expected, settings);
-  result.compareMs = msSince(compareStart);
 
+  // The lecture's model first, then each combination of the step's accepted
+  // variants: the first that passes wins; else the closest is reported.
+  const reference::Scene delivered = sceneAsDelivered(plan, spec.scene);
+  std::optional<Comparison> best;
+  reference::ReferenceImage expected;
+  for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
+    const auto referenceStart = Clock::now();
+    auto image = reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
+    result.referenceMs += msSince(referenceStart);
+    if (!image.ok()) {
+      result.status = Status::Error;
+      result.reason = "reference: " + image.error;
+      return result;
+    }
+    const auto compareStart = Clock::now();
+    Comparison c = compareImages(drawn.image, image, settings);
+    result.compareMs += msSince(compareStart);
+    if (!best || c.failingPixels < best->failingPixels) {
+      best = std::move(c);
+      expected = std::move(image);
+      result.variant = candidate.name;
+    }
+    if (best->passed(settings)) break;
+  }
+  Comparison comparison = std::move(*best);
   if (comparison.alphaNotOnePixels > 0) {
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.alphaNotOnePixels) +
                                   " pixels have alpha ≠ 1; on a web page the canvas would blend them");
@@ -94,6 +138,8 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   }
   result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
   if (result.status == Status::Fail) {
+    result.variant.clear();
+    result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
         << settings.tolerance;
@@ -134,7 +180,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
 
-  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file};
+  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file, !options.bindingsAreShared};
   const BindingPlan plan = planBindings(validated.interface, request);
   result.warnings.insert(result.warnings.end(), plan.warnings.begin(), plan.warnings.end());
   if (!plan.ok()) {
@@ -147,6 +193,12 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   }
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result));
   result.status = worstOf(result.scenes);
+  for (const auto& s : result.scenes) {
+    if (!s.diagnosis.empty()) {
+      result.diagnosis = "scene " + s.name + ": " + s.diagnosis;
+      break;
+    }
+  }
   return result;
 }
 

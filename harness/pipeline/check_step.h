@@ -21,6 +21,7 @@ struct CheckOptions {
   std::map<std::string, std::vector<double>> constants;  // --set NAME=VALUE
   bool strict = false;                                   // float precision, not canvas precision
   std::string artifactsDirectory;                        // failing scenes' images go here; empty: none
+  bool bindingsAreShared = false;                        // from a manifest or suite table, not --bind
 };
 
 [[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,

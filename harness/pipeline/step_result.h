@@ -24,6 +24,8 @@ struct SceneResult {
   double compareMs = 0.0;
   double readbackMs = 0.0;
   std::vector<std::string> artifacts;  // image files written for this scene
+  std::string variant;    // the accepted variant that matched ("" for the model itself)
+  std::string diagnosis;  // a hypothesis, when it failed: which wrong model the image looks like
 };
 
 struct StepTimings {
@@ -40,6 +42,7 @@ struct StepResult {
   std::vector<std::string> warnings;
   StepTimings timings;
   std::vector<SceneResult> scenes;
+  std::string diagnosis;  // the first failing scene's, if any
 };
 
 struct RunResult {

@@ -54,6 +54,8 @@ ojson sceneJson(const SceneResult& s) {
     if (c->firstNan) j["first_nan"] = pixelJson(*c->firstNan);
   }
   if (!s.artifacts.empty()) j["artifacts"] = s.artifacts;
+  if (!s.variant.empty()) j["variant"] = s.variant;
+  if (!s.diagnosis.empty()) j["diagnosis"] = s.diagnosis;
   j["timings_ms"] = {{"draw", s.drawMs}, {"readback", s.readbackMs}, {"reference", s.referenceMs}, {"compare", s.compareMs}};
   return j;
 }
@@ -84,6 +86,8 @@ SceneResult sceneFrom(const json& j) {
     s.comparison = std::move(c);
   }
   if (j.contains("artifacts")) s.artifacts = j.at("artifacts").get<std::vector<std::string>>();
+  s.variant = j.value("variant", std::string());
+  s.diagnosis = j.value("diagnosis", std::string());
   const auto& t = j.at("timings_ms");
   s.drawMs = t.value("draw", 0.0);
   s.readbackMs = t.value("readback", 0.0);
@@ -107,6 +111,7 @@ ojson stepToJson(const StepResult& step) {
                      {"first_draw", step.timings.firstDrawMs}};
   j["scenes"] = ojson::array();
   for (const auto& s : step.scenes) j["scenes"].push_back(sceneJson(s));
+  if (!step.diagnosis.empty()) j["diagnosis"] = step.diagnosis;
   return j;
 }
 
@@ -124,6 +129,7 @@ StepResult stepFromJson(const json& j) {
   const auto& t = j.at("timings_ms");
   step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
   for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));
+  step.diagnosis = j.value("diagnosis", std::string());
   return step;
 }
 

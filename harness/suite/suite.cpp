@@ -114,7 +114,8 @@ const std::initializer_list<std::string_view> kSceneKeys{
 
 StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, const toml::table* materials,
                   const std::filesystem::path& directory) {
-  r.allowOnly(t, {"id", "title", "lecture", "model", "evaluation", "variants", "requires", "vertex", "fragment", "scene"});
+  r.allowOnly(t, {"id", "title", "lecture", "model", "evaluation", "specular", "variants", "requires", "bind", "vertex",
+                  "fragment", "scene"});
   StepSpec step;
   step.id = r.string(t.get("id"), "");
   if (step.id.empty()) r.error(&t, "a step needs an id");
@@ -127,7 +128,24 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
   if (evaluation == "per-vertex") step.model.evaluation = reference::Evaluation::PerVertex;
   else if (evaluation == "per-pixel") step.model.evaluation = reference::Evaluation::PerPixel;
   else r.error(t.get("evaluation"), "evaluation is per-vertex or per-pixel");
+  const std::string specular = r.string(t.get("specular"), "none");
+  if (specular == "none") step.model.lighting.specular = reference::Specular::None;
+  else if (specular == "phong") step.model.lighting.specular = reference::Specular::Phong;
+  else if (specular == "blinn-phong") step.model.lighting.specular = reference::Specular::BlinnPhong;
+  else r.error(t.get("specular"), "specular is none, phong or blinn-phong");
   step.variants = r.strings(t.get("variants"));
+  for (const auto& v : step.variants) {
+    const auto accepted = reference::acceptedVariants();
+    if (std::none_of(accepted.begin(), accepted.end(), [&](const auto& c) { return c.id == v; }))
+      r.error(t.get("variants"), "unknown accepted variant '" + v + "'");
+  }
+  if (const auto* bind = t.get_as<toml::table>("bind")) {
+    for (const auto& [name, node] : *bind) {
+      const std::string quantity = r.string(&node, "");
+      if (!parseQuantity(quantity)) r.error(&node, "unknown quantity '" + quantity + "'");
+      step.bundledBindings[std::string(name.str())] = quantity;
+    }
+  }
   for (const auto& name : r.strings(t.get("requires"))) {
     if (auto q = parseQuantity(name)) step.required.push_back(*q);
     else r.error(t.get("requires"), "unknown quantity '" + name + "' in requires");
@@ -155,6 +173,19 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
 
 }  // namespace
 
+reference::StepTraits StepSpec::traits() const {
+  reference::StepTraits t;
+  for (const auto& s : scenes) {
+    t.severalLights = t.severalLights || s.scene.lights.size() > 1;
+    t.emissive = t.emissive || s.scene.material.emissive != glm::dvec3(0.0);
+    for (const auto& l : s.scene.lights) {
+      t.attenuated = t.attenuated || l.attenuation != reference::Attenuation::None;
+      t.ambient = t.ambient || l.ambient * s.scene.material.ambient != glm::dvec3(0.0);
+    }
+  }
+  return t;
+}
+
 const StepSpec* Suite::find(const std::string& id) const {
   auto it = std::find_if(steps.begin(), steps.end(), [&](const StepSpec& s) { return s.id == id; });
   return it == steps.end() ? nullptr : &*it;
@@ -175,7 +206,7 @@ SuiteOrError loadSuite(const std::filesystem::path& file) {
     out.errors = r.errors();
     return out;
   }
-  std::vector<std::string_view> topKeys{"version", "defaults", "materials", "step"};
+  std::vector<std::string_view> topKeys{"version", "defaults", "materials", "bind", "step"};
   r.allowOnly(*root, topKeys);
   SceneSpec defaults;
   const toml::table* materials = root->get_as<toml::table>("materials");
@@ -189,6 +220,14 @@ SuiteOrError loadSuite(const std::filesystem::path& file) {
     }
   }
   if (out.suite.steps.empty()) r.error(root.get(), "the suite has no [[step]]");
+  // [bind]: names the bundled shaders share; a step's own bind wins.
+  if (const auto* bind = root->get_as<toml::table>("bind")) {
+    for (const auto& [name, node] : *bind) {
+      const std::string quantity = r.string(&node, "");
+      if (!parseQuantity(quantity)) r.error(&node, "unknown quantity '" + quantity + "'");
+      for (auto& step : out.suite.steps) step.bundledBindings.try_emplace(std::string(name.str()), quantity);
+    }
+  }
   out.errors = r.errors();
   return out;
 }

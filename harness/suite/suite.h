@@ -7,10 +7,12 @@
 #include "harness/bind/quantity.h"
 #include "harness/compare/compare.h"
 #include "harness/core/diagnostic.h"
+#include "reference/catalogue.h"
 #include "reference/models.h"
 #include "reference/scene.h"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,11 +34,13 @@ struct StepSpec {
   std::string title;
   std::string lecture;  // what it asks for, in the lecture's terms
   reference::ShadingModel model;
-  std::vector<std::string> variants;  // accepted alternatives (later steps)
+  std::vector<std::string> variants;  // accepted alternatives, from reference/catalogue.h
   std::vector<Quantity> required;
+  std::map<std::string, std::string> bundledBindings;  // names the bundled pair uses
   std::filesystem::path vertexShader;    // bundled reference pair, absolute
   std::filesystem::path fragmentShader;
   std::vector<SceneSpec> scenes;
+  [[nodiscard]] reference::StepTraits traits() const;
 };
 
 struct Suite {

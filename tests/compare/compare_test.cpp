@@ -20,6 +20,9 @@ reference::ReferenceImage makeReference() {
       ref.colour.push_back(x < 2 ? glm::dvec3(0.2, 0.4, 0.6) : glm::dvec3(0.0, 0.2, 0.1));
     }
   ref.raster.fragments.resize(12);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 2; ++x) ref.raster.fragments[std::size_t(y) * 4 + x].triangle = 0;  // covered by a surface
+  ref.background = {0.0, 0.2, 0.1};
   return ref;
 }
 

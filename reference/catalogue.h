@@ -1,0 +1,44 @@
+// Accepted variants of the lecture's model and the wrong models real course
+// code shows, each a named change to a ShadingModel, with the condition under
+// which it differs from the model it changes at all. The harness accepts a
+// shader matching any combination of a step's variants, and names the wrong
+// model a failing image looks like.
+#pragma once
+
+#include "reference/models.h"
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace reference {
+
+// What a step's scenes contain, for deciding which changes can matter.
+struct StepTraits {
+  bool attenuated = false;  // some light has distance attenuation
+  bool ambient = false;     // some scene has Ia·Ka ≠ 0
+  bool emissive = false;
+  bool severalLights = false;
+};
+
+struct ModelChange {
+  std::string_view id;
+  std::string_view lecture;  // what it means, in the lecture's terms
+  bool (*appliesTo)(const ShadingModel&, const StepTraits&);
+  void (*apply)(ShadingModel&);
+};
+
+[[nodiscard]] std::span<const ModelChange> acceptedVariants();
+[[nodiscard]] std::span<const ModelChange> wrongModels();
+[[nodiscard]] const ModelChange* findChange(std::string_view id);  // either list
+
+// The correct model with every combination of the given variants (the
+// correct model itself first), each with its name ("" for the model itself).
+struct NamedModel {
+  std::string name;
+  ShadingModel model;
+};
+[[nodiscard]] std::vector<NamedModel> acceptedModels(const ShadingModel& correct, const std::vector<std::string>& variants);
+
+}  // namespace reference

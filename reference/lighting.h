@@ -1,0 +1,60 @@
+// The lecture's lighting model, per point, in double precision:
+//
+//   RGB = Ke + Σ_i [ Ia·Ka + Id·Kd·Att·max(0, N·L) + Is·Ks·Att·max(0, R·V)^Se ]
+//   R = reflect(−L, N) = 2(N·L)N − L   (Phong)   or   (N·H)^Se, H = (L+V)/|L+V|
+//   Att = 1 | 1/d | 1/d² | min(1, 1/(c1 + c2·d + c3·d²)); ambient is not attenuated
+//
+// Everything is in eye space (the eye at the origin); eye space is world
+// space moved rigidly, so the result is the same. The switches below are the
+// accepted readings of the lecture and the mistakes real course code makes;
+// each wrong model is one switch away from the correct one.
+#pragma once
+
+#include "reference/scene.h"
+
+#include <vector>
+
+namespace reference {
+
+enum class Specular { None, Phong, BlinnPhong };
+enum class AttenuationDistance { ToLight, ToEye, OfUnitVector };
+
+struct LightingOptions {
+  Specular specular = Specular::Phong;
+  // Accepted readings.
+  bool clampNDotL = true;          // max(0, N·L)
+  bool gateSpecularByNDotL = false;  // no highlight where N·L ≤ 0
+  bool emissivePerLight = false;   // the lecture's literal Σ_i (Ke + …)
+  // Wrong models (false/default = correct).
+  bool lightPositionsInWorld = false;  // light world position used with eye-space points
+  bool reflectLAboutN = false;         // reflect(L, N) instead of reflect(−L, N)
+  bool pointNormalised = false;        // P normalised before L = light − P
+  bool halfVectorUnit = true;          // H normalised
+  bool clampSpecular = true;           // max(0, R·V)
+  double fixedShininess = 0.0;         // > 0: Se replaced by this
+  AttenuationDistance attenuationDistance = AttenuationDistance::ToLight;
+  bool ambientAttenuated = false;
+  bool lightAsViewer = false;          // V = L
+};
+
+// One point light in eye space, with its world position kept for the
+// wrong model that mixes the two.
+struct EyeLight {
+  Light light;
+  glm::dvec3 positionEye{0.0};
+};
+
+struct LightingTerms {
+  glm::dvec3 emissive{0.0}, ambient{0.0}, diffuse{0.0}, specular{0.0};
+  [[nodiscard]] glm::dvec3 sum() const { return emissive + ambient + diffuse + specular; }
+};
+
+// P and N in eye space; N need not be unit (a caller that forgets to
+// renormalise passes it as it is).
+[[nodiscard]] LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye,
+                                       const std::vector<EyeLight>& lights, const Material& material,
+                                       const LightingOptions& options);
+
+[[nodiscard]] double attenuation(const Light& light, double distance);
+
+}  // namespace reference
