@@ -47,7 +47,7 @@ struct Fixture {
     pair = {readShaderFile(step.vertexShader).source, readShaderFile(step.fragmentShader).source};
     renderer = makeRenderer({}).renderer;
     validated = validator->validate(pair);
-    plan = planBindings(validated.interface, {{}, {}, step.required, pair.vertex.file});
+    plan = planBindings(validated.interface, {{}, {}, step.required, pair.vertex.file, step.bundledBindings});
     mesh = reference::makeUvSphere(scene.slices, scene.stacks);
     inputs = deliver(plan, scene.scene, mesh);
     request = {scene.scene.width, scene.scene.height, {0.0f, 0.2f, 0.1f}, &inputs, &mesh.indices, mesh.positionsModel.size()};

@@ -18,6 +18,11 @@ double attenuation(const Light& light, double d) {
   return 1.0;
 }
 
+glm::dvec3 towardsLight(const glm::dvec3& positionEye, const EyeLight& light, const LightingOptions& o) {
+  const glm::dvec3 P = o.pointNormalised ? glm::normalize(positionEye) : positionEye;
+  return (o.lightPositionsInWorld ? light.light.positionWorld : light.positionEye) - P;
+}
+
 LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
                          const Material& m, const LightingOptions& o) {
   LightingTerms t;
@@ -25,9 +30,9 @@ LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normal
   const glm::dvec3 P = o.pointNormalised ? glm::normalize(positionEye) : positionEye;
   const double shininess = o.fixedShininess > 0.0 ? o.fixedShininess : m.shininess;
   if (!o.emissivePerLight) t.emissive = m.emissive;
-  for (const auto& [light, lightEye] : lights) {
-    const glm::dvec3 lightPos = o.lightPositionsInWorld ? light.positionWorld : lightEye;
-    const glm::dvec3 toLight = lightPos - P;
+  for (const auto& eyeLight : lights) {
+    const Light& light = eyeLight.light;
+    const glm::dvec3 toLight = towardsLight(positionEye, eyeLight, o);
     const glm::dvec3 L = glm::normalize(toLight);                     // unit vector towards the light
     const glm::dvec3 V = o.lightAsViewer ? L : glm::normalize(-P);     // unit vector towards the eye
     const double d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)

@@ -57,4 +57,8 @@ struct LightingTerms {
 
 [[nodiscard]] double attenuation(const Light& light, double distance);
 
+// L = light − P as the options read it (which light position, which P):
+// the one place both the N·L and the full model take it from.
+[[nodiscard]] glm::dvec3 towardsLight(const glm::dvec3& positionEye, const EyeLight& light, const LightingOptions& options);
+
 }  // namespace reference

@@ -7,7 +7,7 @@ glm::dvec3 colourAt(const ShadingModel& model, const glm::dvec3& positionEye, co
                     const ShadingContext& context) {
   if (model.kind == ModelKind::NDotL) {
     if (context.lights.empty()) return glm::dvec3(0.0);
-    const glm::dvec3 L = glm::normalize(context.lights.front().positionEye - positionEye);
+    const glm::dvec3 L = glm::normalize(towardsLight(positionEye, context.lights.front(), model.lighting));
     const double nDotL = glm::dot(normalEye, L);
     return glm::dvec3(model.lighting.clampNDotL ? std::max(0.0, nDotL) : nDotL);
   }

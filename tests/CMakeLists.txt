@@ -15,7 +15,8 @@ add_executable(harness_tests
   validate/info_log_test.cpp
   bind/binding_test.cpp
   compare/compare_test.cpp
-  pipeline/check_step_test.cpp)
+  pipeline/check_step_test.cpp
+  ladder/discriminability_test.cpp)
 target_link_libraries(harness_tests PRIVATE phongcheck_glslang GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE
   PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

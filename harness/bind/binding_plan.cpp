@@ -21,10 +21,13 @@ std::string joined(const std::vector<std::string>& names) {
 
 void bindOne(const ActiveVariable& variable, bool attribute, const BindingRequest& request, BindingPlan& plan) {
   InputBinding binding{variable.name, variable.type, attribute, std::nullopt, {}};
+  // The user's own words first (--bind, then --set/[set]), then shared tables, then conventions.
   if (auto it = request.explicitBindings.find(variable.name); it != request.explicitBindings.end()) {
     binding.quantity = parseQuantity(it->second);
   } else if (auto c = request.constants.find(variable.name); c != request.constants.end() && !attribute) {
     binding.constant = c->second;
+  } else if (auto shared = request.sharedBindings.find(variable.name); shared != request.sharedBindings.end()) {
+    binding.quantity = parseQuantity(shared->second);
   } else {
     binding.quantity = conventionalQuantity(variable.name);
   }
@@ -65,7 +68,7 @@ BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest
   for (const auto& u : interface.uniforms) bindOne(u, false, request, plan);
 
   for (const auto& [variable, quantity] : request.explicitBindings) {
-    if (request.warnUnmatchedBindings && !interface.findAttribute(variable) && !interface.findUniform(variable)) {
+    if (!interface.findAttribute(variable) && !interface.findUniform(variable)) {
       plan.warnings.push_back("binding " + variable + "=" + quantity +
                               ": the shaders have no active input of that name (declared but unused, or misspelt?)");
     }

@@ -20,9 +20,10 @@ struct BindingRequest {
   std::map<std::string, std::vector<double>> constants;  // variable name → values (`set`)
   std::vector<Quantity> required;                        // the step's required inputs
   std::string fileForMessages;                           // where unplaceable-input messages point
-  // Bindings typed for these shaders (--bind) warn when they match nothing;
-  // shared tables ([bind] of a manifest or suite) hold names other steps use.
-  bool warnUnmatchedBindings = true;
+  // Shared tables ([bind] of a manifest, the ladder's own names), consulted
+  // after explicitBindings; they hold names other steps use, so a name no
+  // shader here has is not worth a warning (an explicit --bind's is).
+  std::map<std::string, std::string> sharedBindings;
 };
 
 struct InputBinding {

@@ -170,9 +170,12 @@ int checkPlanned(std::vector<PlannedStep> planned, const CommonOptions& common) 
   return code;
 }
 
-CheckOptions optionsFor(const CommonOptions& common, std::map<std::string, std::string> bindings,
-                        std::map<std::string, std::vector<double>> constants, bool shared) {
-  return {std::move(bindings), std::move(constants), common.strict, common.artifactsDirectory, shared};
+// Explicit bindings (--bind) first, then `shared` (a manifest's [bind]),
+// then the names the ladder's own shaders use.
+CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step, std::map<std::string, std::string> explicitBindings,
+                        std::map<std::string, std::string> shared, std::map<std::string, std::vector<double>> constants) {
+  for (const auto& [name, quantity] : step.bundledBindings) shared.try_emplace(name, quantity);
+  return {std::move(explicitBindings), std::move(constants), common.strict, common.artifactsDirectory, std::move(shared)};
 }
 
 }  // namespace
@@ -192,7 +195,7 @@ int runCheck(const CheckCommand& command) {
   for (const auto* read : {&vertex, &fragment})
     if (!read->error.empty()) return usageError(read->error);
   p.shaders = {std::move(vertex.source), std::move(fragment.source)};
-  p.options = optionsFor(command.common, assignments.bindings, assignments.constants, false);
+  p.options = optionsFor(command.common, *step, assignments.bindings, {}, assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
   return checkPlanned(std::move(planned), command.common);
@@ -230,8 +233,8 @@ int runRun(const RunCommand& command) {
                                   "\"] to " + manifest->file.string());
     } else {
       p.decided = readPair(spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
-      p.options = manifest ? optionsFor(command.common, manifest->bindings, mapped->constants, true)
-                           : optionsFor(command.common, spec.bundledBindings, {}, true);
+      p.options = manifest ? optionsFor(command.common, spec, {}, manifest->bindings, mapped->constants)
+                           : optionsFor(command.common, spec, {}, {}, {});
     }
     planned.push_back(std::move(p));
   }

@@ -180,7 +180,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
 
-  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file, !options.bindingsAreShared};
+  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings};
   const BindingPlan plan = planBindings(validated.interface, request);
   result.warnings.insert(result.warnings.end(), plan.warnings.begin(), plan.warnings.end());
   if (!plan.ok()) {

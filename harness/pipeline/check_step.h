@@ -21,7 +21,7 @@ struct CheckOptions {
   std::map<std::string, std::vector<double>> constants;  // --set NAME=VALUE
   bool strict = false;                                   // float precision, not canvas precision
   std::string artifactsDirectory;                        // failing scenes' images go here; empty: none
-  bool bindingsAreShared = false;                        // from a manifest or suite table, not --bind
+  std::map<std::string, std::string> sharedBindings;     // a manifest's [bind], the ladder's names
 };
 
 [[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,

@@ -114,7 +114,7 @@ const std::initializer_list<std::string_view> kSceneKeys{
 
 StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, const toml::table* materials,
                   const std::filesystem::path& directory) {
-  r.allowOnly(t, {"id", "title", "lecture", "model", "evaluation", "specular", "variants", "requires", "bind", "vertex",
+  r.allowOnly(t, {"id", "title", "lecture", "model", "evaluation", "specular", "variants", "requires", "bind", "caught_later", "vertex",
                   "fragment", "scene"});
   StepSpec step;
   step.id = r.string(t.get("id"), "");
@@ -144,6 +144,12 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
       const std::string quantity = r.string(&node, "");
       if (!parseQuantity(quantity)) r.error(&node, "unknown quantity '" + quantity + "'");
       step.bundledBindings[std::string(name.str())] = quantity;
+    }
+  }
+  if (const auto* later = t.get_as<toml::table>("caught_later")) {
+    for (const auto& [wrong, node] : *later) {
+      if (!reference::findChange(wrong.str())) r.error(&node, "unknown wrong model '" + std::string(wrong.str()) + "'");
+      step.caughtLater[std::string(wrong.str())] = r.string(&node, "");
     }
   }
   for (const auto& name : r.strings(t.get("requires"))) {

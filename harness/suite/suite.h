@@ -37,6 +37,7 @@ struct StepSpec {
   std::vector<std::string> variants;  // accepted alternatives, from reference/catalogue.h
   std::vector<Quantity> required;
   std::map<std::string, std::string> bundledBindings;  // names the bundled pair uses
+  std::map<std::string, std::string> caughtLater;      // wrong model → the later step whose scenes show it
   std::filesystem::path vertexShader;    // bundled reference pair, absolute
   std::filesystem::path fragmentShader;
   std::vector<SceneSpec> scenes;

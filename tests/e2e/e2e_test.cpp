@@ -6,7 +6,7 @@
 // relative to the case's folder, where it runs. Optional keys: env (extra
 // environment), step_status and scene_status (per id, from the JSON report),
 // junit (the JUnit report at @out/r.xml must agree with the JSON one),
-// junit_contains, out_files (files the run must write under @out/),
+// diagnosis_contains (the first step's diagnosis), junit_contains, out_files (files the run must write under @out/),
 // max_seconds (wall-clock bound on the whole run).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -167,6 +167,10 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
         ASSERT_NE(step, json["steps"].end()) << "no step " << id.str() << context;
         EXPECT_EQ((*step)["status"], status.value_or(std::string())) << id.str() << context;
       }
+    }
+    if (auto wanted = spec["diagnosis_contains"].value<std::string>()) {
+      const std::string diagnosis = json["steps"][0].value("diagnosis", std::string());
+      EXPECT_NE(diagnosis.find(*wanted), std::string::npos) << "diagnosis: " << diagnosis << context;
     }
     if (spec["junit"].value_or(false)) expectJunitAgrees(scratch / "r.xml", json, spec["junit_contains"].as_array(), context);
     if (const auto* scenes = spec["scene_status"].as_table()) {
