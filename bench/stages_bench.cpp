@@ -122,19 +122,46 @@ void Compare(benchmark::State& state) {
 }
 BENCHMARK(Compare)->Unit(benchmark::kMillisecond);
 
-// The whole step (both scenes), with a program Mesa has not seen each time.
-void WholeStep(benchmark::State& state) {
+// Leaving out unused terms: one per-pixel scene (4-phong-diffuse "front",
+// 192², 12×6 sphere) referenced with the diffuse-only model its step asks
+// for, and with the full model (Phong specular on) that a step-5 shader needs.
+void ReferenceTerms(benchmark::State& state, reference::Specular specular) {
+  static const auto suite = loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml").suite;
+  const SceneSpec& scene = suite.find("4-phong-diffuse")->scenes.front();
+  reference::ShadingModel model = suite.find("4-phong-diffuse")->model;
+  model.lighting.specular = specular;
+  const auto mesh = reference::makeUvSphere(scene.slices, scene.stacks);
+  for (auto _ : state) benchmark::DoNotOptimize(reference::renderReference(scene.scene, mesh, model, scene.edgeBandPixels));
+}
+BENCHMARK_CAPTURE(ReferenceTerms, diffuse_only, reference::Specular::None)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ReferenceTerms, with_phong_specular, reference::Specular::Phong)->Unit(benchmark::kMillisecond);
+
+// One whole step with its bundled pair (all scenes), with a program Mesa has
+// not seen each time: what a student's `check` costs after start-up.
+void WholeStep(benchmark::State& state, const std::string& id) {
   auto& f = fixture();
+  static const auto suite = loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml").suite;
+  const StepSpec& step = *suite.find(id);
+  ShaderPair pair{readShaderFile(step.vertexShader).source, readShaderFile(step.fragmentShader).source};
+  CheckOptions options;
+  options.sharedBindings = step.bundledBindings;
   long n = 5000;
   for (auto _ : state) {
-    ShaderPair pair = f.pair;
-    pair.fragment.text = freshFragment(pair.fragment.text, ++n);
-    const auto r = checkStep(f.step, pair, {}, *f.validator, *f.renderer);
+    ShaderPair fresh = pair;
+    fresh.fragment.text = freshFragment(pair.fragment.text, ++n);
+    const auto r = checkStep(step, fresh, options, *f.validator, *f.renderer);
     if (r.status != Status::Pass) state.SkipWithError("step did not pass");
   }
 }
-BENCHMARK(WholeStep)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const auto& step : loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml").suite.steps) {
+    benchmark::RegisterBenchmark(("WholeStep/" + step.id).c_str(), WholeStep, step.id)->Unit(benchmark::kMillisecond)->Iterations(5);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -178,6 +178,33 @@ CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step, std::
   return {std::move(explicitBindings), std::move(constants), common.strict, common.artifactsDirectory, std::move(shared)};
 }
 
+// The lecture's quantities a step's scenes give a value; the rest are sent
+// neutral (Ke = Ka = Ks = 0, Ia = 0, Se = 1), so a step never asks for them.
+std::string termsUsed(const StepSpec& step) {
+  if (step.model.kind == reference::ModelKind::NormalsAsColour) return "the normal attribute";
+  if (step.model.kind == reference::ModelKind::NDotL) return "N, the light position";
+  bool ke = false, ia = false, id = false, is = false, att = false;
+  std::size_t lights = 0;
+  for (const auto& scene : step.scenes) {
+    lights = std::max(lights, scene.scene.lights.size());
+    ke = ke || scene.scene.material.emissive != glm::dvec3(0.0);
+    for (const auto& l : scene.scene.lights) {
+      ia = ia || l.ambient * scene.scene.material.ambient != glm::dvec3(0.0);
+      id = id || l.diffuse * scene.scene.material.diffuse != glm::dvec3(0.0);
+      is = is || (step.model.lighting.specular != reference::Specular::None && l.specular * scene.scene.material.specular != glm::dvec3(0.0));
+      att = att || l.attenuation != reference::Attenuation::None;
+    }
+  }
+  std::string out = std::to_string(lights) + (lights == 1 ? " light" : " lights");
+  if (ke) out += ", Ke";
+  if (ia) out += ", Ia·Ka";
+  if (id) out += ", Id·Kd";
+  if (is) out += std::string(", Is·Ks·") + (step.model.lighting.specular == reference::Specular::Phong ? "(R·V)^Se" : "(N·H)^Se");
+  if (att) out += ", attenuation";
+  out += step.model.evaluation == reference::Evaluation::PerVertex ? "; per vertex" : "; per pixel";
+  return out;
+}
+
 }  // namespace
 
 int runCheck(const CheckCommand& command) {
@@ -258,6 +285,12 @@ int runSteps(const std::string& suiteFile, bool quantities) {
     std::string needs;
     for (const auto& q : step.required) needs += (needs.empty() ? "" : ", ") + quantityName(q);
     std::cout << "    needs: " << (needs.empty() ? "-" : needs) << "\n";
+    std::cout << "    uses: " << termsUsed(step) << "\n";
+    if (!step.variants.empty()) {
+      std::string accepted;
+      for (const auto& v : step.variants) accepted += (accepted.empty() ? "" : ", ") + v;
+      std::cout << "    also accepted: " << accepted << "\n";
+    }
     for (const auto& scene : step.scenes) {
       std::cout << fmt::format("    scene {:<16} {}x{}, sphere {}x{}{}{}\n", scene.name, scene.scene.width, scene.scene.height,
                                scene.slices, scene.stacks, scene.purpose.empty() ? "" : ": ", scene.purpose);
