@@ -1,5 +1,6 @@
 # The CPU reference: a pure library (GLM only — no GL, files or images).
 add_library(phongcheck_reference STATIC
+  analytic_sphere.cpp
   catalogue.cpp
   lighting.cpp
   mesh.cpp

@@ -65,4 +65,11 @@ glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolate
   return colourAt(model, interpolated.positionEye, N, context);
 }
 
+glm::dvec3 shadeExact(const ShadingModel& model, const glm::dvec3& pointModel, const ShadingContext& context) {
+  if (model.kind == ModelKind::NormalsAsColour) return (pointModel + glm::dvec3(1.0)) * 0.5;  // normal = point on a unit sphere
+  const glm::dvec3 positionEye(context.transforms.eyeFromModel * glm::dvec4(pointModel, 1.0));
+  const glm::dvec3 normalEye = glm::normalize(context.transforms.normalEyeFromModel * pointModel);
+  return colourAt(model, positionEye, normalEye, context);
+}
+
 }  // namespace reference

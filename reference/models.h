@@ -59,4 +59,8 @@ struct ShadingContext {
 [[nodiscard]] glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolated,
                                     const ShadingContext& context);
 
+// The exact colour at a point of the unit sphere (model space), lit with its
+// true normal, per pixel whatever the model's evaluation.
+[[nodiscard]] glm::dvec3 shadeExact(const ShadingModel& model, const glm::dvec3& pointModel, const ShadingContext& context);
+
 }  // namespace reference

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(reference_tests
+  reference/analytic_sphere_test.cpp
   reference/lighting_test.cpp
   reference/mesh_test.cpp
   reference/raster_test.cpp
