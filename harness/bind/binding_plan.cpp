@@ -9,7 +9,7 @@ namespace {
 
 std::vector<std::string> placeableNames() {
   std::vector<std::string> names = conventionalNames();
-  for (const auto& q : allQuantities()) names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
+  for (auto& q : allQuantityNames()) names.push_back(std::move(q));
   return names;
 }
 

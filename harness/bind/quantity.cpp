@@ -116,6 +116,12 @@ std::string acceptedTypesText(Shape shape) {
   return "?";
 }
 
+std::vector<std::string> allQuantityNames() {
+  std::vector<std::string> names;
+  for (const auto& q : kQuantities) names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
+  return names;
+}
+
 std::vector<std::string> closestNames(std::string_view name, const std::vector<std::string>& candidates, std::size_t n) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& c : candidates) scored.emplace_back(editDistance(name, c), c);

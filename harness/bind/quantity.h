@@ -57,6 +57,9 @@ struct Quantity {
 [[nodiscard]] std::string quantityName(const Quantity& q);
 [[nodiscard]] bool accepts(Shape shape, GlslType declared);
 [[nodiscard]] std::string acceptedTypesText(Shape shape);
+// Every quantity's name, per-light ones as light[0]. …: the candidates for
+// "did you mean" suggestions.
+[[nodiscard]] std::vector<std::string> allQuantityNames();
 
 // Closest names (edit distance) among `candidates`, best first, at most `n`.
 [[nodiscard]] std::vector<std::string> closestNames(std::string_view name, const std::vector<std::string>& candidates,

@@ -16,12 +16,6 @@ bool splitAssignment(const std::string& text, std::string& name, std::string& va
   return true;
 }
 
-std::vector<std::string> quantityNames() {
-  std::vector<std::string> names;
-  for (const auto& q : allQuantities()) names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
-  return names;
-}
-
 }  // namespace
 
 ParsedAssignments parseAssignments(const std::vector<std::string>& binds, const std::vector<std::string>& sets) {
@@ -33,7 +27,7 @@ ParsedAssignments parseAssignments(const std::vector<std::string>& binds, const 
       continue;
     }
     if (!parseQuantity(quantity)) {
-      const auto guesses = closestNames(quantity, quantityNames(), 3);
+      const auto guesses = closestNames(quantity, allQuantityNames(), 3);
       std::string hint;
       for (const auto& g : guesses) hint += (hint.empty() ? "" : ", ") + g;
       out.errors.push_back("--bind " + text + ": unknown quantity '" + quantity + "'" +

@@ -61,12 +61,6 @@ std::map<std::string, std::vector<double>> readConstants(Reader& r, const toml::
   return out;
 }
 
-std::vector<std::string> quantityNames() {
-  std::vector<std::string> names;
-  for (const auto& q : allQuantities()) names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
-  return names;
-}
-
 }  // namespace
 
 const ManifestStep* Manifest::find(const std::string& id) const {
@@ -99,7 +93,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
       for (const auto& [name, node] : *t) {
         const std::string quantity = r.string(&node, "");
         if (!parseQuantity(quantity)) {
-          const auto guesses = closestNames(quantity, quantityNames(), 1);
+          const auto guesses = closestNames(quantity, allQuantityNames(), 1);
           r.error(&node, "[bind] " + std::string(name.str()) + ": unknown quantity '" + quantity + "'" +
                              (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)"));
         }
