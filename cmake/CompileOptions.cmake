@@ -3,7 +3,9 @@ option(PHONGCHECK_WERROR "Treat compiler warnings as errors (CI turns this on)" 
 
 function(phongcheck_compile_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+  # Every struct here gives its members defaults, so an aggregate that names
+  # only the first few is intended: -Wmissing-field-initializers is noise.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
     # The reference must give the same bits in every build: no FMA contraction
     # (measured: -O3 -march=native moved results by 1.6e-14 without this).
     -ffp-contract=off)

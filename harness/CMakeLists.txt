@@ -19,6 +19,7 @@ add_library(phongcheck_core STATIC
   report/junit_report.cpp
   report/terminal_report.cpp
   source/read_source.cpp
+  source/script_extract.cpp
   source/shader_source.cpp
   submission/manifest.cpp
   suite/suite.cpp

@@ -14,6 +14,7 @@ gtest_discover_tests(reference_tests TEST_PREFIX "reference.")
 add_executable(harness_tests
   validate/golden_test.cpp
   validate/info_log_test.cpp
+  source/script_extract_test.cpp
   bind/binding_test.cpp
   compare/compare_test.cpp
   pipeline/check_step_test.cpp

@@ -1,6 +1,7 @@
 #include "harness/bind/conventions.h"
 
 #include <array>
+#include <regex>
 #include <string_view>
 
 namespace phongcheck {
@@ -25,18 +26,51 @@ constexpr std::array kConventions{
     Convention{"u_eyePosWorld", "eye_position_world"},
 };
 
+// Per-light names of the course starter code, for any light index i:
+// struct arrays u_LampSet[i].pos/ambi/diff/spec (world space), and the older
+// flat u_Lamp<i>Pos/Amb/Diff/Spec; materials u_MatlSet[0].emit/ambi/diff/
+// spec/shiny and the flat u_Ke/u_Ka/u_Kd/u_Ks/u_Kshiny.
+std::optional<std::string> patternQuantity(const std::string& name) {
+  static const std::regex lampSet(R"(^u_LampSet\[([0-7])\]\.(pos|ambi|diff|spec)$)");
+  static const std::regex flatLamp(R"(^u_Lamp([0-7])(Pos|Amb|Diff|Spec)$)");
+  static const std::regex material(R"(^u_MatlSet\[0\]\.(emit|ambi|diff|spec|shiny)$)");
+  static const std::regex flatMaterial(R"(^u_(Ke|Ka|Kd|Ks|Kshiny)$)");
+  std::smatch m;
+  auto lightField = [](const std::string& f) {
+    if (f == "pos" || f == "Pos") return std::string("position_world");
+    if (f == "ambi" || f == "Amb") return std::string("ambient");
+    if (f == "diff" || f == "Diff") return std::string("diffuse");
+    return std::string("specular");
+  };
+  auto materialField = [](const std::string& f) {
+    if (f == "emit" || f == "Ke") return std::string("emissive");
+    if (f == "ambi" || f == "Ka") return std::string("ambient");
+    if (f == "diff" || f == "Kd") return std::string("diffuse");
+    if (f == "spec" || f == "Ks") return std::string("specular");
+    return std::string("shininess");
+  };
+  if (std::regex_match(name, m, lampSet) || std::regex_match(name, m, flatLamp)) return "light[" + m[1].str() + "]." + lightField(m[2]);
+  if (std::regex_match(name, m, material) || std::regex_match(name, m, flatMaterial)) return "material." + materialField(m[1]);
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Quantity> conventionalQuantity(const std::string& variableName) {
   for (const auto& c : kConventions) {
     if (c.variable == variableName) return parseQuantity(c.quantity);
   }
+  if (const auto q = patternQuantity(variableName)) return parseQuantity(*q);
   return std::nullopt;
 }
 
 std::vector<std::string> conventionalNames() {
   std::vector<std::string> names;
   for (const auto& c : kConventions) names.emplace_back(c.variable);
+  for (const char* n : {"u_LampSet[0].pos", "u_LampSet[0].ambi", "u_LampSet[0].diff", "u_LampSet[0].spec", "u_Lamp0Pos",
+                        "u_MatlSet[0].emit", "u_MatlSet[0].ambi", "u_MatlSet[0].diff", "u_MatlSet[0].spec",
+                        "u_MatlSet[0].shiny", "u_Ke", "u_Ka", "u_Kd", "u_Ks", "u_Kshiny"})
+    names.emplace_back(n);
   return names;
 }
 

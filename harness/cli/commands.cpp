@@ -95,20 +95,12 @@ std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex
   std::vector<Diagnostic> problems;
   ShaderSource* out[2] = {&pair.vertex, &pair.fragment};
   for (int i = 0; i < 2; ++i) {
-    if (refs[i] && !refs[i]->selector.empty()) {
-      problems.push_back({refs[i]->shown, 0, 0, Severity::Error,
-                          "reading shaders out of JavaScript or HTML ('" + refs[i]->selector +
-                              "') is not supported by this version; give a .vert/.frag file",
-                          "phongcheck"});
-      continue;
-    }
-    auto read = readShaderFile(paths[i]);
+    auto read = refs[i] ? readShaderRef(paths[i], refs[i]->selector, refs[i]->shownFile) : readShaderFile(paths[i]);
     if (!read.error.empty()) {
-      problems.push_back({paths[i].string(), 0, 0, Severity::Error, read.error, "phongcheck"});
+      problems.push_back(read.diagnostic());
       continue;
     }
     *out[i] = std::move(read.source);
-    if (refs[i]) out[i]->file = refs[i]->shown;  // diagnostics name the file as the manifest does
   }
   if (problems.empty()) return std::nullopt;
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
@@ -217,11 +209,19 @@ int runCheck(const CheckCommand& command) {
   if (!assignments.errors.empty()) return int(ExitCode::BadUsage);
   PlannedStep p;
   p.spec = step;
-  auto vertex = readShaderFile(command.vertexFile);
-  auto fragment = readShaderFile(command.fragmentFile);
-  for (const auto* read : {&vertex, &fragment})
-    if (!read->error.empty()) return usageError(read->error);
-  p.shaders = {std::move(vertex.source), std::move(fragment.source)};
+  // A file that is not there is bad usage; one that cannot be used as this
+  // step's shader (not text, no such variable in it) makes the step invalid.
+  std::vector<Diagnostic> problems;
+  ShaderSource* stages[2] = {&p.shaders.vertex, &p.shaders.fragment};
+  const std::string* args[2] = {&command.vertexFile, &command.fragmentFile};
+  for (int i = 0; i < 2; ++i) {
+    const auto ref = splitSourceRef(*args[i]);
+    if (!std::filesystem::is_regular_file(ref.path)) return usageError(ref.path + ": no such file (give the path of a vertex or fragment shader)");
+    auto read = readShaderRef(ref.path, ref.selector, ref.path);
+    if (!read.error.empty()) problems.push_back(read.diagnostic());
+    *stages[i] = std::move(read.source);
+  }
+  if (!problems.empty()) p.decided = decidedStep(step->id, Status::Invalid, "this step's shader sources cannot be used", problems);
   p.options = optionsFor(command.common, *step, assignments.bindings, {}, assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));

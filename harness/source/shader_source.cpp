@@ -53,7 +53,8 @@ std::string PreparedSource::userLine(int line) const {
 
 PreparedSource prepareForCompile(const ShaderSource& source) {
   PreparedSource prepared;
-  prepared.userLines = splitLines(source.text);
+  const bool extracted = !source.lineOrigins.empty();
+  prepared.userLines = extracted ? source.fileLines : splitLines(source.text);
   std::size_t directiveAt = 0;
   if (firstDirective(source.text, directiveAt) == "version") {
     const std::size_t eol = source.text.find('\n', directiveAt);
@@ -64,7 +65,12 @@ PreparedSource prepareForCompile(const ShaderSource& source) {
     // One inserted line; its diagnostics (if any) belong to the user's line 1.
     prepared.versionInserted = true;
     prepared.text = "#version 100\n" + source.text;
-    prepared.origin.push_back({source.file, 1});
+    prepared.origin.push_back(extracted ? source.lineOrigins.front() : SourceLine{source.file, 1});
+  }
+  if (extracted) {
+    prepared.origin.insert(prepared.origin.end(), source.lineOrigins.begin(), source.lineOrigins.end());
+    prepared.origin.push_back(source.lineOrigins.back());  // a diagnostic past the end
+    return prepared;
   }
   const std::size_t lines = std::max<std::size_t>(prepared.userLines.size(), 1);
   for (std::size_t i = 1; i <= lines + 1; ++i) prepared.origin.push_back({source.file, int(i)});

@@ -12,9 +12,20 @@ namespace phongcheck {
 enum class Stage { Vertex, Fragment };
 [[nodiscard]] const char* stageName(Stage stage);
 
+struct SourceLine {
+  std::string file;
+  int line = 0;          // in the user's file
+  int columnOffset = 0;  // where this line's text starts in that file's line, minus one
+};
+
 struct ShaderSource {
   std::string file;  // as shown in diagnostics
   std::string text;
+  // For text taken out of a .js or .html file: where each line of `text`
+  // starts in that file, and that file's lines (for columns). Empty for a
+  // plain shader file, whose line i is the user's line i.
+  std::vector<SourceLine> lineOrigins;
+  std::vector<std::string> fileLines;
 };
 
 struct ShaderPair {
@@ -23,15 +34,10 @@ struct ShaderPair {
   [[nodiscard]] const ShaderSource& of(Stage s) const { return s == Stage::Vertex ? vertex : fragment; }
 };
 
-struct SourceLine {
-  std::string file;
-  int line = 0;  // in the user's file
-};
-
 struct PreparedSource {
   std::string text;                 // what the compiler gets
   std::vector<SourceLine> origin;   // origin[compilerLine - 1]
-  std::vector<std::string> userLines;  // the user's text, line by line (for columns)
+  std::vector<std::string> userLines;  // the user's file, line by line (for columns)
   int esVersion = 100;              // 100 or 300
   bool versionInserted = false;
   [[nodiscard]] SourceLine map(int compilerLine) const;

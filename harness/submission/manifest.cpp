@@ -1,6 +1,7 @@
 #include "harness/submission/manifest.h"
 
 #include "harness/bind/quantity.h"
+#include "harness/source/read_source.h"
 #include "harness/suite/toml_reader.h"
 
 #include <algorithm>
@@ -26,11 +27,10 @@ SourceRef readSourceRef(Reader& r, const toml::node* node, const char* key, cons
     r.error(node, std::string(key) + " must name a shader file");
     return ref;
   }
-  std::string path = ref.shown;
-  if (const auto colon = path.rfind(':'); colon != std::string::npos) {
-    ref.selector = path.substr(colon + 1);
-    path = path.substr(0, colon);
-  }
+  const auto split = splitSourceRef(ref.shown);
+  const std::string path = split.path;
+  ref.selector = split.selector;
+  ref.shownFile = split.path;
   if (fs::path(path).is_absolute()) {
     r.error(node, std::string(key) + " '" + ref.shown + "': use a path relative to the manifest's folder");
     return ref;

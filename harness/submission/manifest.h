@@ -18,6 +18,7 @@ namespace phongcheck {
 struct SourceRef {
   std::filesystem::path file;  // absolute, inside the manifest's folder
   std::string shown;           // as written in the manifest, for messages
+  std::string shownFile;       // its file part, as diagnostics name it
   std::string selector;        // "VSHADER_SOURCE" in "ProjC.js:VSHADER_SOURCE"; empty for a plain file
 };
 

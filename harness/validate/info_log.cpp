@@ -102,7 +102,7 @@ std::vector<Diagnostic> parseMesaLog(const std::string& log, const PreparedSourc
     std::smatch m;
     if (std::regex_match(line, m, located_)) {
       Diagnostic d = located(source, std::stoi(m[1]), m[3] == "error" ? Severity::Error : Severity::Warning, tidy(m[4]), "mesa");
-      d.column = std::stoi(m[2]);
+      d.column = std::stoi(m[2]) + source.map(std::stoi(m[1])).columnOffset;
       out.push_back(std::move(d));
     } else if (line.find("error:") != std::string::npos) {
       out.push_back({source.origin.empty() ? std::string() : source.origin.front().file, 0, 0, Severity::Error,

@@ -1,0 +1,36 @@
+// Shader text held inside JavaScript or HTML, as course code keeps it:
+//
+//   var VSHADER_SOURCE =                      ProjC.js:VSHADER_SOURCE
+//     'attribute vec4 a_Position;\n' +
+//     // a comment between pieces
+//     'void main() {\n' + ...;
+//   this.VERT_SRC = `...`;   (in VBObox2)     lib.js:VBObox2.VERT_SRC
+//   const FS = glsl`...`;                     a tagged template
+//   <script id="fs" type="x-shader/x-fragment">  page.html#fs, page.html#fragment,
+//                                                page.html#vertex[2] (by type and order)
+//
+// The pieces are joined with their escapes resolved; every line of the
+// result remembers where it starts in the file, so diagnostics point at the
+// line the user edits. Anything that cannot be read as plain string
+// literals (a ${…} substitution, a variable in the sum) is an error naming
+// its line: nothing is guessed.
+#pragma once
+
+#include "harness/source/shader_source.h"
+
+#include <string>
+
+namespace phongcheck {
+
+struct ExtractResult {
+  ShaderSource source;
+  std::string error;  // what is wrong, when nothing was extracted
+  int errorLine = 0;  // where, in the file (0: the file as a whole)
+};
+
+// `selector`: NAME, OWNER.NAME, or either with #N for the N-th occurrence (1-based).
+[[nodiscard]] ExtractResult extractFromJavaScript(const std::string& file, const std::string& text, const std::string& selector);
+// `selector`: an id, or vertex/fragment (the script type), optionally [N].
+[[nodiscard]] ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selector);
+
+}  // namespace phongcheck

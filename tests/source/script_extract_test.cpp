@@ -1,0 +1,111 @@
+#include "harness/source/script_extract.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using phongcheck::extractFromHtml;
+using phongcheck::extractFromJavaScript;
+
+TEST(JavaScript, ConcatenationWithCommentsBetweenPieces) {
+  const std::string js =
+      "var VSHADER_SOURCE =\n"
+      "  'attribute vec4 a;\\n' +  // the position\n"
+      "  /* a block comment */\n"
+      "  \"void main() {\\n\" +\n"
+      "  '}\\n';\n";
+  const auto r = extractFromJavaScript("p.js", js, "VSHADER_SOURCE");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, "attribute vec4 a;\nvoid main() {\n}\n");
+  ASSERT_EQ(r.source.lineOrigins.size(), 3u);
+  EXPECT_EQ(r.source.lineOrigins[0].line, 2);  // each shader line starts on its own .js line
+  EXPECT_EQ(r.source.lineOrigins[1].line, 4);
+  EXPECT_EQ(r.source.lineOrigins[2].line, 5);
+  EXPECT_EQ(r.source.lineOrigins[0].columnOffset, 3);  // after "  '"
+}
+
+TEST(JavaScript, EscapesAndLineContinuation) {
+  const std::string js = "var S = 'a\\tb \\'q\\' \\\"d\\\" \\\\ c\\\ncontinued';\n";
+  const auto r = extractFromJavaScript("p.js", js, "S");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, "a\tb 'q' \"d\" \\ ccontinued");
+}
+
+TEST(JavaScript, PiecesWithoutNewlineShareALine) {
+  const auto r = extractFromJavaScript("p.js", "var S =\n 'float a;' +\n 'float b;\\n';\n", "S");
+  ASSERT_TRUE(r.error.empty());
+  EXPECT_EQ(r.source.text, "float a;float b;\n");
+  ASSERT_EQ(r.source.lineOrigins.size(), 1u);
+  EXPECT_EQ(r.source.lineOrigins[0].line, 2);
+}
+
+TEST(JavaScript, TemplateAndTaggedTemplate) {
+  const std::string js = "const A = `line1\nline2`;\nconst B = glsl`x\ny`;\n";
+  auto a = extractFromJavaScript("p.js", js, "A");
+  ASSERT_TRUE(a.error.empty());
+  EXPECT_EQ(a.source.text, "line1\nline2");
+  EXPECT_EQ(a.source.lineOrigins[1].line, 2);
+  auto b = extractFromJavaScript("p.js", js, "B");
+  ASSERT_TRUE(b.error.empty()) << b.error;
+  EXPECT_EQ(b.source.text, "x\ny");
+}
+
+TEST(JavaScript, OwnerPropertyAndOccurrence) {
+  const std::string js =
+      "function VBObox1() { this.VERT_SRC = 'one'; }\n"
+      "function VBObox2() { this.VERT_SRC = 'two'; }\n"
+      "var progs = { VERT_SRC: 'three' };\n";
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "VBObox2.VERT_SRC").source.text, "two");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "VERT_SRC").source.text, "one");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "VERT_SRC#3").source.text, "three");
+  EXPECT_NE(extractFromJavaScript("p.js", js, "VERT_SRC#4").error.find("no assignment"), std::string::npos);
+  EXPECT_NE(extractFromJavaScript("p.js", js, "VBObox9.VERT_SRC").error.find("no function or class named 'VBObox9'"), std::string::npos);
+}
+
+TEST(JavaScript, ComparisonIsNotAssignment) {
+  const auto r = extractFromJavaScript("p.js", "if (S == 'x') {}\nvar S = 'real';\n", "S");
+  EXPECT_EQ(r.source.text, "real");
+}
+
+TEST(JavaScript, WhatCannotBeEvaluatedIsAnErrorAtItsLine) {
+  const auto sub = extractFromJavaScript("p.js", "var S =\n`a ${b} c`;\n", "S");
+  EXPECT_EQ(sub.errorLine, 2);
+  EXPECT_NE(sub.error.find("${…}"), std::string::npos);
+  const auto variable = extractFromJavaScript("p.js", "var S = 'a' +\n  SHARED;\n", "S");
+  EXPECT_EQ(variable.errorLine, 2);
+  EXPECT_NE(variable.error.find("'SHARED'"), std::string::npos);
+  const auto open = extractFromJavaScript("p.js", "var S = 'never closed\n;", "S");
+  EXPECT_EQ(open.errorLine, 1);
+  EXPECT_TRUE(open.source.text.empty());
+}
+
+TEST(JavaScript, AStringElsewhereMayHoldAnything) {
+  // Skipping past other literals (with ${…} or comment-like text) must not
+  // lose track of where code is.
+  const std::string js = "var T = `x ${a + `n`} y`; var U = '// not a comment';\nvar S = 'found';\n";
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "S").source.text, "found");
+}
+
+TEST(Html, ByIdAndByTypeAndOrder) {
+  const std::string html =
+      "<html>\n"
+      "<script id=\"a\" type=\"x-shader/x-vertex\">\nV1\n</script>\n"
+      "<script type='x-shader/x-vertex'>\nV2\n</script>\n"
+      "<script type=\"x-shader/x-fragment\">\nF1\n</script>\n";
+  const auto byId = extractFromHtml("p.html", html, "a");
+  ASSERT_TRUE(byId.error.empty());
+  EXPECT_EQ(byId.source.text, "\nV1\n");
+  EXPECT_EQ(byId.source.lineOrigins[1].line, 3);
+  EXPECT_EQ(extractFromHtml("p.html", html, "vertex[2]").source.text, "\nV2\n");
+  EXPECT_EQ(extractFromHtml("p.html", html, "fragment").source.text, "\nF1\n");
+  EXPECT_FALSE(extractFromHtml("p.html", html, "fragment[2]").error.empty());
+}
+
+TEST(Html, EmptyOrOpenScriptIsAnError) {
+  const auto empty = extractFromHtml("p.html", "<script id=\"s\">\n  \n</script>", "s");
+  EXPECT_NE(empty.error.find("empty"), std::string::npos);
+  EXPECT_EQ(empty.errorLine, 1);
+  EXPECT_NE(extractFromHtml("p.html", "<script id=\"s\">void main(){}", "s").error.find("never closed"), std::string::npos);
+}
+
+}  // namespace
