@@ -24,6 +24,29 @@ constexpr std::array kConventions{
     Convention{"u_ModelViewMatrix", "eye_from_model"},
     Convention{"u_NormalMatrix", "normal_world_from_model"},
     Convention{"u_eyePosWorld", "eye_position_world"},
+    // The textbook style of WebGL Programming Guide: one light colour, an
+    // ambient light, the surface colour as a per-vertex attribute.
+    Convention{"u_LightPosition", "light[0].position_world"},
+    Convention{"u_LightColor", "light[0].color"},
+    Convention{"u_AmbientLight", "ambient_global"},
+    // The textbook style of Angel's Interactive Computer Graphics: products
+    // of light and material, eye space, a mat3 normal matrix.
+    Convention{"ambientProduct", "light[0].ambient_product"},
+    Convention{"diffuseProduct", "light[0].diffuse_product"},
+    Convention{"specularProduct", "light[0].specular_product"},
+    Convention{"shininess", "material.shininess"},
+    Convention{"lightPosition", "light[0].position_eye"},
+    Convention{"modelViewMatrix", "eye_from_model"},
+    Convention{"projectionMatrix", "clip_from_eye"},
+    Convention{"normalMatrix", "normal_eye_from_model"},
+    Convention{"vPosition", "position"},
+    Convention{"vNormal", "normal"},
+    // Flat light and material names.
+    Convention{"u_Ia", "light[0].ambient"},
+    Convention{"u_Id", "light[0].diffuse"},
+    Convention{"u_Is", "light[0].specular"},
+    Convention{"u_Se", "material.shininess"},
+    Convention{"u_shiny", "material.shininess"},
 };
 
 // Per-light names of the course starter code, for any light index i:

@@ -77,7 +77,8 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
       const bool nan = std::isnan(rgba[0]) || std::isnan(rgba[1]) || std::isnan(rgba[2]);
       if (std::isinf(rgba[0]) || std::isinf(rgba[1]) || std::isinf(rgba[2])) ++result.infPixels;
       if (!nan && std::any_of(rgba.begin(), rgba.begin() + 3, [](float v) { return v < 0.0f || v > 1.0f; })) ++result.outOfRangePixels;
-      if (!(rgba[3] == 1.0f)) ++result.alphaNotOnePixels;
+      // Interpolating a constant 1 can give 0.99999994: count what a canvas would show.
+      if (!(std::abs(rgba[3] - 1.0f) <= 0.5f / 255.0f)) ++result.alphaNotOnePixels;
       if (nan) {
         verdict = PixelVerdict::NotANumber;
         ++result.nanPixels;

@@ -75,10 +75,39 @@ bool compileInMesa(const ValidationResult& validated, Renderer& renderer, StepRe
   return compiled.ok;
 }
 
+// A naming convention can tie quantities together (one surface colour for
+// Ka and Kd, one light colour for Id and Is). Where a scene sets them apart,
+// the shader cannot express it: the scene is skipped, saying why.
+std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene) {
+  const auto& m = scene.material;
+  if (plan.boundTo(QuantityKind::Color)) {
+    for (const auto& l : scene.lights) {
+      if (l.ambient != glm::dvec3(0.0) && m.ambient != m.diffuse) {
+        return "the shader takes one surface colour (the color attribute) for Ka and Kd, which this scene sets apart";
+      }
+    }
+  }
+  if (const auto* colour = plan.boundTo(QuantityKind::LightColor)) {
+    const int i = colour->quantity->light;
+    if (i < int(scene.lights.size())) {
+      const auto& l = scene.lights[std::size_t(i)];
+      if (l.specular * m.specular != glm::dvec3(0.0) && l.specular != l.diffuse) {
+        return "the shader takes one light colour (" + colour->variable + ") for Id and Is, which this scene sets apart";
+      }
+    }
+  }
+  return {};
+}
+
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
                        Renderer& renderer, StepResult& stepResult) {
   SceneResult result;
   result.name = spec.name;
+  if (auto conflict = tieConflict(plan, spec.scene); !conflict.empty()) {
+    result.status = Status::Skipped;
+    result.reason = std::move(conflict);
+    return result;
+  }
   const reference::Mesh mesh = reference::makeUvSphere(spec.slices, spec.stacks);
   const Delivery inputs = deliver(plan, spec.scene, mesh);
 
