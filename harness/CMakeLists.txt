@@ -21,6 +21,7 @@ add_library(phongcheck_core STATIC
   source/read_source.cpp
   source/script_extract.cpp
   source/shader_source.cpp
+  submission/discover.cpp
   submission/manifest.cpp
   suite/suite.cpp
   suite/toml_reader.cpp

@@ -37,5 +37,6 @@ struct RunCommand {
 [[nodiscard]] int runCheck(const CheckCommand& command);
 [[nodiscard]] int runRun(const RunCommand& command);
 [[nodiscard]] int runSteps(const std::string& suiteFile, bool quantities);
+[[nodiscard]] int runInit(const std::string& target, const std::string& suiteFile, bool force);
 
 }  // namespace phongcheck

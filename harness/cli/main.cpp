@@ -60,6 +60,13 @@ int main(int argc, char** argv) {
   stepsApp->add_option("--suite", stepsSuite, "the ladder file");
   stepsApp->add_flag("--quantities", quantities, "list the semantic quantities a binding can name");
 
+  std::string initTarget, initSuite;
+  bool initForce = false;
+  auto* initApp = app.add_subcommand("init", "find the shader programs in a folder or file and write a starting phongcheck.toml");
+  initApp->add_option("DIR-OR-FILE", initTarget, "a submission folder, or one .js/.html/.vert file")->required();
+  initApp->add_option("--suite", initSuite, "the ladder to match against");
+  initApp->add_flag("--force", initForce, "write over an existing phongcheck.toml");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +77,7 @@ int main(int argc, char** argv) {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
+    if (*initApp) return phongcheck::runInit(initTarget, initSuite, initForce);
   } catch (const std::exception& e) {
     std::cerr << "phongcheck: internal error: " << e.what() << "\n";
     return int(phongcheck::ExitCode::InternalError);

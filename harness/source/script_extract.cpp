@@ -1,6 +1,8 @@
 #include "harness/source/script_extract.h"
 
 #include <cctype>
+#include <functional>
+#include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -26,13 +28,14 @@ struct Builder {
 
 // A cursor over the file that knows its line and column.
 struct Cursor {
-  const std::string& s;
+  std::reference_wrapper<const std::string> text;  // assignable, so a probe can be copied back
   std::size_t i = 0;
   int line = 1, column = 1;
-  [[nodiscard]] bool done() const { return i >= s.size(); }
-  [[nodiscard]] char peek(std::size_t ahead = 0) const { return i + ahead < s.size() ? s[i + ahead] : '\0'; }
+  [[nodiscard]] const std::string& s() const { return text.get(); }
+  [[nodiscard]] bool done() const { return i >= s().size(); }
+  [[nodiscard]] char peek(std::size_t ahead = 0) const { return i + ahead < s().size() ? s()[i + ahead] : '\0'; }
   char next() {
-    const char c = s[i++];
+    const char c = s()[i++];
     if (c == '\n') ++line, column = 1;
     else ++column;
     return c;
@@ -133,7 +136,7 @@ std::string readValue(Cursor& c, Builder& out) {
     }
     if (ch == '+') { c.next(); expectPiece = true; continue; }
     if (ch == ')') { c.next(); continue; }
-    if (ch == '.' && c.s.compare(c.i, 5, ".join") == 0) return at(out.file, c.line, "an array joined with .join() is not read yet; use + between strings");
+    if (ch == '.' && c.s().compare(c.i, 5, ".join") == 0) return at(out.file, c.line, "an array joined with .join() is not read yet; use + between strings");
     break;  // ; , } or a new statement
   }
   if (out.text.empty()) return at(out.file, c.line, "the shader text is empty");
@@ -173,7 +176,7 @@ bool findAssignment(Cursor& c, const Selector& sel, std::size_t from) {
       continue;
     }
     if (!identChar(ch)) { c.next(); continue; }
-    const bool wordStart = c.i == 0 || !identChar(c.s[c.i - 1]);
+    const bool wordStart = c.i == 0 || !identChar(c.s()[c.i - 1]);
     const std::size_t start = c.i;
     std::string word;
     while (identChar(c.peek())) word += c.next();
@@ -224,6 +227,58 @@ ExtractResult extractFromJavaScript(const std::string& file, const std::string& 
   Builder b{file};
   if (auto e = readValue(c, b); !e.empty()) return failed(e);
   return finish(b, file, text);
+}
+
+std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const std::string& text) {
+  std::vector<FoundShader> found;
+  std::map<std::string, int> seen;
+  std::string owner, previousWord;
+  Cursor c{text};
+  while (c.skipBlank() && !c.done()) {
+    const char ch = c.peek();
+    if (ch == '\'' || ch == '"' || ch == '`') {
+      Builder ignored;
+      (void)readLiteral(c, ignored, false);
+      continue;
+    }
+    if (!identChar(ch)) { c.next(); continue; }
+    std::string word;
+    while (identChar(c.peek())) word += c.next();
+    if (previousWord == "function" || previousWord == "class") owner = word;
+    previousWord = word;
+    Cursor probe = c;
+    if (!probe.skipBlank()) break;
+    const bool assigns = (probe.peek() == '=' && probe.peek(1) != '=') || probe.peek() == ':';
+    if (!assigns) continue;
+    probe.next();
+    const int line = probe.line;
+    Builder value{file};
+    if (!readValue(probe, value).empty() || value.text.find("void main") == std::string::npos) continue;
+    std::string selector = owner.empty() ? word : owner + "." + word;
+    const int n = ++seen[selector];
+    if (n > 1) selector += "#" + std::to_string(n);
+    found.push_back({selector, std::move(value.text), line});
+    c = probe;
+  }
+  return found;
+}
+
+std::vector<FoundShader> findShadersInHtml(const std::string& file, const std::string& text) {
+  std::vector<FoundShader> found;
+  static const std::regex tag(R"(<script\b([^>]*)>)", std::regex::icase);
+  static const std::regex idAttr(R"(\bid\s*=\s*["']([^"']*)["'])", std::regex::icase);
+  static const std::regex typeAttr(R"(\btype\s*=\s*["']x-shader/x-(vertex|fragment)["'])", std::regex::icase);
+  std::map<std::string, int> perType;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
+    const std::string attributes = (*it)[1];
+    std::smatch id, type;
+    if (!std::regex_search(attributes, type, typeAttr)) continue;
+    const int n = ++perType[type[1]];
+    const std::string selector = std::regex_search(attributes, id, idAttr) ? id[1].str() : type[1].str() + "[" + std::to_string(n) + "]";
+    const auto extracted = extractFromHtml(file, text, selector);
+    if (extracted.error.empty()) found.push_back({selector, extracted.source.text, extracted.source.lineOrigins.front().line});
+  }
+  return found;
 }
 
 ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selector) {

@@ -19,6 +19,7 @@
 #include "harness/source/shader_source.h"
 
 #include <string>
+#include <vector>
 
 namespace phongcheck {
 
@@ -32,5 +33,16 @@ struct ExtractResult {
 [[nodiscard]] ExtractResult extractFromJavaScript(const std::string& file, const std::string& text, const std::string& selector);
 // `selector`: an id, or vertex/fragment (the script type), optionally [N].
 [[nodiscard]] ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selector);
+
+// Every string value in a script that holds a shader (a `void main`), with
+// the selector that names it: OWNER.NAME inside a function or class, NAME
+// otherwise, with #N where the same selector recurs.
+struct FoundShader {
+  std::string selector;
+  std::string text;
+  int line = 0;
+};
+[[nodiscard]] std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const std::string& text);
+[[nodiscard]] std::vector<FoundShader> findShadersInHtml(const std::string& file, const std::string& text);
 
 }  // namespace phongcheck

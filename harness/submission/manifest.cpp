@@ -77,7 +77,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
   Reader r(m.file.string());
   if (!fs::is_regular_file(m.file)) {
     out.errors.push_back({m.file.string(), 0, 0, Severity::Error,
-                          fs::is_directory(path) ? "no phongcheck.toml in this folder (phongcheck init writes one later; see the README for the format)"
+                          fs::is_directory(path) ? "no phongcheck.toml in this folder; `phongcheck init FOLDER` writes a starting one (the README shows the format)"
                                                  : "no such manifest file",
                           "phongcheck"});
     return out;

@@ -237,3 +237,42 @@ TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
 }
 
 }  // namespace
+
+namespace {
+
+// `phongcheck init` on a course project writes a manifest that `run` passes,
+// and will not write over it a second time without --force.
+TEST(Init, WritesAManifestThatRunPasses) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "project");
+  fs::copy_file(kCases / "js-course-project-across-the-ladder" / "project" / "ProjC.js", scratch / "project" / "ProjC.js");
+  const Outcome init = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
+  ASSERT_EQ(init.exit, 0) << init.out << init.err;
+  EXPECT_NE(init.out.find("ProjC.js:VBObox2.VERT_SRC"), std::string::npos) << init.out;
+  EXPECT_NE(init.out.find("Phong / Blinn-Phong switch (u_isBlinn)"), std::string::npos) << init.out;
+  const std::string manifest = slurp(scratch / "project" / "phongcheck.toml");
+  for (const char* step : {"3-specular", "3-diffuse", "4-phong-specular", "4-blinn-phong", "5-emissive"}) {
+    EXPECT_NE(manifest.find(std::string("[step.\"") + step + "\"]"), std::string::npos) << step << "\n" << manifest;
+  }
+  EXPECT_NE(manifest.find("set = { u_isBlinn = 1 }"), std::string::npos) << manifest;
+  const Outcome run = runInFolder(scratch, {"run", "project"}, scratch, nullptr);
+  EXPECT_EQ(run.exit, 0) << run.out << run.err;
+  const Outcome again = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
+  EXPECT_EQ(again.exit, 2);
+  EXPECT_NE(again.err.find("exists already"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(scratch / "project" / "phongcheck.toml"), manifest);
+  fs::remove_all(scratch);
+}
+
+TEST(Init, FolderWithoutShadersIsUsageError) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-empty-" + std::to_string(::getpid()));
+  fs::create_directories(scratch / "empty");
+  const Outcome o = runInFolder(scratch, {"init", "empty"}, scratch, nullptr);
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("no shader program found"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(scratch / "empty" / "phongcheck.toml"));
+  fs::remove_all(scratch);
+}
+
+}  // namespace
