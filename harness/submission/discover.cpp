@@ -153,7 +153,8 @@ std::string manifestFor(const Discovery& found, const Suite& suite, Validator& v
          "# code computes. Check each one, delete what does not apply, then run\n"
          "# `phongcheck run` on this folder. `phongcheck steps` lists the ladder.\n";
   std::set<std::string> mapped;
-  std::map<std::string, std::string> unplaced;  // variable → comment
+  std::map<std::string, std::string> unplaced;    // variable → comment
+  std::map<std::string, std::string> recognised;  // variable → quantity
   for (const auto& p : found.programs) {
     out << "\n# " << p.vertex.ref << " + " << p.fragment.ref << ": looks like " << p.looksLike << "\n";
     for (const auto& guess : p.steps) {
@@ -167,7 +168,11 @@ std::string manifestFor(const Discovery& found, const Suite& suite, Validator& v
     const auto validated = validator.validate({p.vertex.source, p.fragment.source});
     for (const auto* list : {&validated.interface.attributes, &validated.interface.uniforms}) {
       for (const auto& v : *list) {
-        if (conventionalQuantity(v.name) || unplaced.count(v.name) || v.name == p.modeSwitch) continue;
+        if (const auto q = conventionalQuantity(v.name)) {
+          recognised[v.name] = quantityName(*q);
+          continue;
+        }
+        if (unplaced.count(v.name) || v.name == p.modeSwitch) continue;
         const auto guesses = closestNames(v.name, allQuantityNames(), 2);
         std::string hint;
         for (const auto& g : guesses) hint += (hint.empty() ? "" : " or ") + g;
@@ -176,7 +181,10 @@ std::string manifestFor(const Discovery& found, const Suite& suite, Validator& v
     }
   }
   out << "\n[bind]\n";
+  out << "# Recognised by convention (uncomment a line to bind a name differently):\n";
+  for (const auto& [name, quantity] : recognised) out << "# \"" << name << "\" = \"" << quantity << "\"\n";
   if (unplaced.empty()) out << "# every input is named by a convention phongcheck knows\n";
+  else out << "# Not recognised: give each the quantity it holds (`phongcheck steps --quantities`):\n";
   for (const auto& [name, comment] : unplaced) out << "# \"" << name << "\" = \"\"   # " << comment << " (a mode switch? set it per step instead)\n";
   for (const auto& u : found.unpaired) out << "\n# found without a partner stage: " << u << "\n";
   return out.str();
