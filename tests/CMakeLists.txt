@@ -35,3 +35,10 @@ target_compile_definitions(e2e_tests PRIVATE
 add_dependencies(e2e_tests phongcheck)
 phongcheck_compile_options(e2e_tests)
 gtest_discover_tests(e2e_tests TEST_PREFIX "e2e.")
+
+# The mutation test: named `mutation` in CTest, as the probes issue asks.
+add_executable(mutation_tests mutation/mutation_test.cpp)
+target_link_libraries(mutation_tests PRIVATE phongcheck_glslang phongcheck_render GTest::gtest)
+target_compile_definitions(mutation_tests PRIVATE PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+phongcheck_compile_options(mutation_tests)
+add_test(NAME mutation COMMAND mutation_tests)
