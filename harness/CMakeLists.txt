@@ -14,6 +14,8 @@ add_library(phongcheck_core STATIC
   pipeline/check_step.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
+  probe/instrument.cpp
+  probe/probe_run.cpp
   report/atomic_file.cpp
   report/json_report.cpp
   report/junit_report.cpp

@@ -3,7 +3,10 @@
 #include "harness/bind/quantity.h"
 #include "harness/cli/arguments.h"
 #include "harness/pipeline/check_step.h"
+#include "harness/probe/probe_run.h"
 #include "harness/report/atomic_file.h"
+#include "reference/intermediates.h"
+#include "reference/mesh.h"
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
 #include "harness/report/terminal_report.h"
@@ -15,6 +18,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -332,6 +337,121 @@ int runInit(const std::string& target, const std::string& suiteFile, bool force)
     return int(ExitCode::InternalError);
   }
   std::cout << "wrote " << manifest.string() << ": check its guesses, then `phongcheck run " << target << "`\n";
+  return 0;
+}
+
+}  // namespace phongcheck
+
+namespace phongcheck {
+namespace {
+
+nlohmann::ordered_json numbers(const std::vector<double>& v) {
+  auto a = nlohmann::ordered_json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
+  return a;
+}
+
+std::string formatValues(const std::vector<double>& v) {
+  std::string s = v.size() > 1 ? "(" : "";
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.5f}", i ? ", " : "", v[i]);
+  return s + (v.size() > 1 ? ")" : "");
+}
+
+// The renderer matches the reference to ~1e-5; 1e-3 leaves room for the
+// student's own (fp32) arithmetic order.
+bool agrees(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::abs(a[i] - b[i]) <= 1e-3)) return false;
+  return true;
+}
+
+}  // namespace
+
+int runProbe(const ProbeCommand& command) {
+  const CheckCommand& c = command.check;
+  const auto suite = loadSuiteOrReport(c.common.suiteFile);
+  if (!suite) return int(ExitCode::BadUsage);
+  const StepSpec* step = suite->find(c.step);
+  if (!step) return usageError(unknownStepMessage(c.step, *suite));
+  const auto assignments = parseAssignments(c.binds, c.sets);
+  for (const auto& e : assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
+  if (!assignments.errors.empty()) return int(ExitCode::BadUsage);
+  ProbeRequest request;
+  request.expression = command.expression;
+  if (command.afterLine > 0) request.afterLine = command.afterLine;
+  if (command.stage == "vertex") request.stage = Stage::Vertex;
+  else if (command.stage == "fragment") request.stage = Stage::Fragment;
+  else if (!command.stage.empty()) return usageError("--stage is vertex or fragment");
+  request.scene = command.scene;
+  if (!command.pixel.empty()) {
+    int x = 0, y = 0;
+    if (std::sscanf(command.pixel.c_str(), "%d,%d", &x, &y) != 2) return usageError("--pixel X,Y, like --pixel 96,80");
+    request.pixel = std::pair{x, y};
+  }
+  ShaderPair pair;
+  ShaderSource* stages[2] = {&pair.vertex, &pair.fragment};
+  const std::string* args[2] = {&c.vertexFile, &c.fragmentFile};
+  for (int i = 0; i < 2; ++i) {
+    const auto ref = splitSourceRef(*args[i]);
+    auto read = readShaderRef(ref.path, ref.selector, ref.path);
+    if (!read.error.empty()) return usageError(formatDiagnostic(read.diagnostic()));
+    *stages[i] = std::move(read.source);
+  }
+  const CheckOptions options = optionsFor(c.common, *step, assignments.bindings, {}, assignments.constants);
+
+  auto state = std::make_shared<WorkerState>();
+  const WorkerJob job = [&, state](std::size_t) -> JobResult {
+    if (!state->renderer) state->renderer = makeRenderer({});
+    if (!state->renderer->renderer) return {decidedStep(step->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
+    if (!state->validator) state->validator = makeGlslangValidator();
+    ProbeOutcome p = runProbe(*step, pair, options, request, *state->validator, *state->renderer->renderer);
+    return {p.step, state->renderer->renderer->describe(),
+            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", numbers(p.value)}}};
+  };
+  JobResult result = runJobs(1, job, [&](std::size_t) { return step->id; }, poolOptions(c.common, 1)).front();
+  if (result.step.status != Status::Pass) {
+    RunResult run;
+    run.steps.push_back(result.step);
+    run.status = result.step.status;
+    printTerminalReport(std::cout, run);
+    return int(exitCodeFor(run.status));
+  }
+  const auto& e = result.extra;
+  std::vector<double> value;
+  for (const auto& v : e["value"]) value.push_back(v.is_null() ? NAN : v.get<double>());
+  const int x = e["x"], y = e["y"];
+  const SceneSpec* scene = &step->scenes.front();
+  for (const auto& s : step->scenes)
+    if (s.name == e["scene"].get<std::string>()) scene = &s;
+  const auto mesh = reference::makeUvSphere(scene->slices, scene->stacks);
+  const auto ref = reference::intermediatesAt(scene->scene, mesh, step->model, x, y, scene->edgeBandPixels);
+
+  const std::string where = command.afterLine > 0 ? "after line " + std::to_string(command.afterLine) : "at the end of main()";
+  std::cout << "probe " << command.expression << " (" << e["type"].get<std::string>() << ", " << e["stage"].get<std::string>()
+            << " shader, " << where << "), scene " << scene->name << ", pixel (" << x << ", " << y << ")\n";
+  std::cout << "  yours:     " << formatValues(value) << "\n";
+  if (!ref.covered) std::cout << "  the reference has no surface at this pixel (background); try --pixel\n";
+  std::cout << "  reference at this pixel:\n";
+  std::vector<std::string> matches;
+  auto report = nlohmann::ordered_json::array();
+  for (const auto& v : ref.values) {
+    const bool match = agrees(value, v.value);
+    const std::string label = v.name + (v.space.empty() ? "" : " (" + v.space + ")");
+    if (match) matches.push_back(label);
+    std::cout << fmt::format("    {:<18} {}{}\n", label, formatValues(v.value), match ? "   = yours" : "");
+    report.push_back(nlohmann::ordered_json{{"name", v.name}, {"space", v.space}, {"value", numbers(v.value)}});
+  }
+  std::cout << (matches.empty() ? "  matches none of the reference's quantities here\n" : "");
+  if (!c.common.jsonFile.empty()) {
+    nlohmann::ordered_json j{{"tool", "phongcheck"}, {"probe", {{"expression", command.expression}, {"type", e["type"]},
+                             {"stage", e["stage"]}, {"scene", scene->name}, {"pixel", {{"x", x}, {"y", y}}}, {"value", numbers(value)}}},
+                             {"reference", report}, {"matches", matches}};
+    if (auto error = writeFileAtomically(c.common.jsonFile, j.dump(2) + "\n"); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      return int(ExitCode::InternalError);
+    }
+  }
   return 0;
 }
 

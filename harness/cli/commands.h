@@ -34,7 +34,17 @@ struct RunCommand {
   std::string require;     // comma-separated ids or "all"
 };
 
+struct ProbeCommand {
+  CheckCommand check;     // step, shaders, bindings, suite, --json, --timeout
+  std::string expression;
+  int afterLine = 0;      // 0: the end of main()
+  std::string stage;      // "", "vertex" or "fragment"
+  std::string scene;
+  std::string pixel;      // "X,Y"
+};
+
 [[nodiscard]] int runCheck(const CheckCommand& command);
+[[nodiscard]] int runProbe(const ProbeCommand& command);
 [[nodiscard]] int runRun(const RunCommand& command);
 [[nodiscard]] int runSteps(const std::string& suiteFile, bool quantities);
 [[nodiscard]] int runInit(const std::string& target, const std::string& suiteFile, bool force);

@@ -60,6 +60,22 @@ int main(int argc, char** argv) {
   stepsApp->add_option("--suite", stepsSuite, "the ladder file");
   stepsApp->add_flag("--quantities", quantities, "list the semantic quantities a binding can name");
 
+  phongcheck::ProbeCommand probe;
+  auto* probeApp = app.add_subcommand("probe", "the printf GLSL lacks: show an expression's value at a pixel beside the reference's");
+  probeApp->add_option("--step", probe.check.step, "step id (its scene and bindings)")->required();
+  probeApp->add_option("VERT", probe.check.vertexFile, "vertex shader (file or ProjC.js:NAME)")->required();
+  probeApp->add_option("FRAG", probe.check.fragmentFile, "fragment shader")->required();
+  probeApp->add_option("--expr", probe.expression, "a variable, varying, uniform or expression, e.g. 'dot(N, L)'")->required();
+  probeApp->add_option("--at", probe.afterLine, "probe just after this line of main() (default: at its end)");
+  probeApp->add_option("--stage", probe.stage, "vertex or fragment (default: fragment if valid there)");
+  probeApp->add_option("--pixel", probe.pixel, "X,Y in image coordinates (default: the centre)");
+  probeApp->add_option("--scene", probe.scene, "the step's scene (default: its first)");
+  probeApp->add_option("--bind", probe.check.binds, "NAME=QUANTITY")->take_all();
+  probeApp->add_option("--set", probe.check.sets, "NAME=VALUE[,VALUE…]")->take_all();
+  probeApp->add_option("--suite", probe.check.common.suiteFile, "the ladder");
+  probeApp->add_option("--json", probe.check.common.jsonFile, "write the values and the reference's as JSON");
+  probeApp->add_option("--timeout", probe.check.common.timeoutSeconds, "seconds the probe may take");
+
   std::string initTarget, initSuite;
   bool initForce = false;
   auto* initApp = app.add_subcommand("init", "find the shader programs in a folder or file and write a starting phongcheck.toml");
@@ -77,6 +93,7 @@ int main(int argc, char** argv) {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
+    if (*probeApp) return phongcheck::runProbe(probe);
     if (*initApp) return phongcheck::runInit(initTarget, initSuite, initForce);
   } catch (const std::exception& e) {
     std::cerr << "phongcheck: internal error: " << e.what() << "\n";

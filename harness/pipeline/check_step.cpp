@@ -60,8 +60,10 @@ StepResult invalid(StepResult result, std::string reason) {
   return result;
 }
 
+}  // namespace
+
 // Mesa's compile of what glslang accepted: report only what Mesa adds.
-bool compileInMesa(const ValidationResult& validated, Renderer& renderer, StepResult& result) {
+bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result) {
   const CompileResult compiled = renderer.compile(validated.vertex.text, validated.fragment.text);
   result.timings.compileMs = compiled.compileMs;
   std::vector<Diagnostic> mesa = parseMesaLog(compiled.vertexLog, validated.vertex);
@@ -74,6 +76,8 @@ bool compileInMesa(const ValidationResult& validated, Renderer& renderer, StepRe
   result.diagnostics.insert(result.diagnostics.end(), mesa.begin(), mesa.end());
   return compiled.ok;
 }
+
+namespace {
 
 // A naming convention can tie quantities together (one surface colour for
 // Ka and Kd, one light colour for Id and Is). Where a scene sets them apart,
@@ -217,7 +221,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     return invalid(std::move(result), "the shaders' inputs cannot be bound");
   }
 
-  if (!compileInMesa(validated, renderer, result)) {
+  if (!compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result));

@@ -24,6 +24,10 @@ struct CheckOptions {
   std::map<std::string, std::string> sharedBindings;     // a manifest's [bind], the ladder's names
 };
 
+// Compiles what the validator accepted in the renderer; Mesa's own
+// diagnostics land in result (at the user's lines). False if it refused.
+[[nodiscard]] bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result);
+
 [[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,
                                    Validator& validator, Renderer& renderer);
 

@@ -63,7 +63,7 @@ bool readAll(int fd, void* data, std::size_t size) {
     std::string message;
     try {
       const JobResult r = job(index);
-      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}}.dump();
+      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}, {"extra", r.extra}}.dump();
     } catch (const std::bad_alloc&) {
       _exit(kOutOfMemoryExit);
     } catch (const std::exception& e) {
@@ -242,7 +242,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
               bury(w, Status::Error, "the worker sent a malformed result");
               continue;
             }
-            JobResult r{stepFromJson(message.at("step")), message.value("renderer", std::string())};
+            JobResult r{stepFromJson(message.at("step")), message.value("renderer", std::string()), message.value("extra", nlohmann::json())};
             finish(w, std::move(r));
             continue;
           }

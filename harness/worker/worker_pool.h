@@ -19,6 +19,8 @@
 
 #include "harness/pipeline/step_result.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -35,6 +37,7 @@ struct PoolOptions {
 struct JobResult {
   StepResult step;
   std::string renderer;  // the worker's renderer, when it made one
+  nlohmann::json extra;  // what a job other than a check sends back (a probe's values)
 };
 
 // Runs in a worker: the job at `index`. Must not throw for a shader's fault.

@@ -1,0 +1,32 @@
+// Instrumenting a copy of the student's shaders so that an expression is
+// written out as floats instead of the colour: at the end of main(), or
+// just after a given line (the user's own line number). Nothing inserted
+// starts a new line, so any error still points at the student's line.
+// A vertex-shader value travels to the fragment shader in a varying.
+#pragma once
+
+#include "harness/source/shader_source.h"
+
+#include <optional>
+#include <string>
+
+namespace phongcheck {
+
+struct ProbeSite {
+  Stage stage = Stage::Fragment;
+  std::string expression;
+  std::optional<int> afterLine;  // the user's line; empty: the end of main()
+};
+
+// `glslType` is what the expression evaluates to (float, vec2, vec3, vec4,
+// int, bool). Empty result and `error` set when the shader's shape cannot
+// be found (no main, unbalanced braces, no such line).
+[[nodiscard]] std::optional<ShaderPair> instrumentForProbe(const ShaderPair& pair, const ProbeSite& site,
+                                                           const std::string& glslType, std::string& error);
+
+// The same place with only `TYPE pc_probe_type = (EXPR);`, to learn the
+// expression's type from the validator.
+[[nodiscard]] std::optional<ShaderPair> instrumentForTypeQuery(const ShaderPair& pair, const ProbeSite& site,
+                                                               const std::string& glslType, std::string& error);
+
+}  // namespace phongcheck

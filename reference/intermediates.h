@@ -1,0 +1,30 @@
+// The reference's quantities at one pixel — the values a probe of the
+// student's shader is compared with: N, P, L, V, R, H in eye and world
+// space, N·L, R·V, N·H, the distance and attenuation, each term of the sum
+// and the colour. Per-vertex models show them interpolated to the pixel.
+#pragma once
+
+#include "reference/mesh.h"
+#include "reference/models.h"
+
+#include <string>
+#include <vector>
+
+namespace reference {
+
+struct NamedValue {
+  std::string name;   // "N", "L", "N·L", "diffuse", …
+  std::string space;  // "eye", "world", "model" or "" for scalars and colours
+  std::vector<double> value;
+};
+
+struct PixelIntermediates {
+  bool covered = false;
+  std::vector<NamedValue> values;
+  std::string error;
+};
+
+[[nodiscard]] PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x,
+                                                 int y, double edgeBandPixels);
+
+}  // namespace reference
