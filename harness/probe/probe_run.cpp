@@ -41,7 +41,8 @@ ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const Che
         out.type = type;
         break;
       }
-      if (firstErrors.empty()) firstErrors = checked.diagnostics;
+      // The first error is about the expression; later ones are glslang's cascade from it.
+      if (firstErrors.empty() && !checked.diagnostics.empty()) firstErrors = {checked.diagnostics.front()};
     }
     if (site) break;
   }

@@ -25,6 +25,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace {
 
@@ -273,6 +274,78 @@ TEST(Init, FolderWithoutShadersIsUsageError) {
   EXPECT_NE(o.err.find("no shader program found"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(scratch / "empty" / "phongcheck.toml"));
   fs::remove_all(scratch);
+}
+
+}  // namespace
+
+namespace {
+
+// `phongcheck probe`: the student's values at a pixel beside the reference's.
+nlohmann::json probeJson(const std::vector<std::string>& extra, const fs::path& scratch, Outcome& o) {
+  std::vector<std::string> args{"probe", "--step", "4-phong-specular", std::string(PHONGCHECK_SHADERS_DIR) + "/phong.vert"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  args.insert(args.end(), {"--json", (scratch / "probe.json").string()});
+  o = runInFolder(scratch, args, scratch, nullptr);
+  return fs::exists(scratch / "probe.json") ? nlohmann::json::parse(slurp(scratch / "probe.json")) : nlohmann::json();
+}
+
+const nlohmann::json* referenceValue(const nlohmann::json& j, const std::string& name, const std::string& space) {
+  for (const auto& v : j["reference"])
+    if (v["name"] == name && v["space"] == space) return &v["value"];
+  return nullptr;
+}
+
+class Probe : public ::testing::Test {
+ protected:
+  fs::path scratch = fs::temp_directory_path() / ("phongcheck-probe-" + std::to_string(::getpid()));
+  std::string bundledFrag = std::string(PHONGCHECK_SHADERS_DIR) + "/4-phong-specular.frag";
+  void SetUp() override { fs::create_directories(scratch); }
+  void TearDown() override { fs::remove_all(scratch); }
+};
+
+TEST_F(Probe, BundledShadersNLAndNDotLAgreeWithTheReference) {
+  // The renderer matches the reference to ~1e-5; the probe reads floats back.
+  for (const auto& [expr, name, space] : {std::tuple{"normal", "N", "world"}, std::tuple{"lightDirection", "L", "world"},
+                                          std::tuple{"dot(normal, lightDirection)", "N·L", ""}}) {
+    Outcome o;
+    const auto j = probeJson({bundledFrag, "--expr", expr, "--pixel", "96,80"}, scratch, o);
+    ASSERT_EQ(o.exit, 0) << o.out << o.err;
+    const auto* want = referenceValue(j, name, space);
+    ASSERT_NE(want, nullptr) << name;
+    ASSERT_EQ(j["probe"]["value"].size(), want->size()) << expr;
+    for (std::size_t i = 0; i < want->size(); ++i) EXPECT_NEAR(j["probe"]["value"][i].get<double>(), (*want)[i].get<double>(), 1e-4) << expr;
+    EXPECT_NE(o.out.find("= yours"), std::string::npos) << o.out;
+  }
+}
+
+TEST_F(Probe, AVertexValueTravelsThroughAVarying) {
+  Outcome o;
+  const auto j = probeJson({bundledFrag, "--expr", "a_Normal.xyz", "--pixel", "96,80"}, scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_EQ(j["probe"]["stage"], "vertex");
+  const auto* want = referenceValue(j, "N", "model");
+  ASSERT_NE(want, nullptr);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(j["probe"]["value"][i].get<double>(), (*want)[i].get<double>(), 1e-4);
+}
+
+TEST_F(Probe, AForgottenRenormalisationShowsInLengthN) {
+  // Between vertices the interpolated unit normals are shorter than 1.
+  std::string frag = slurp(bundledFrag);
+  frag.replace(frag.find("vec3 normal = normalize(v_Normal);"), std::string("vec3 normal = normalize(v_Normal);").size(), "vec3 normal = v_Normal;");
+  std::ofstream(scratch / "norenorm.frag") << frag;
+  Outcome o;
+  const auto j = probeJson({(scratch / "norenorm.frag").string(), "--expr", "length(normal)", "--pixel", "70,70"}, scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_LT(j["probe"]["value"][0].get<double>(), 0.99);
+}
+
+TEST_F(Probe, AnExpressionNotInScopeIsInvalidAtTheUsersLine) {
+  // nDotL is declared on line 19; just after line 16 it does not exist yet.
+  Outcome o;
+  (void)probeJson({bundledFrag, "--expr", "nDotL", "--at", "16"}, scratch, o);
+  EXPECT_EQ(o.exit, 1);
+  EXPECT_NE(o.out.find("4-phong-specular.frag:16:"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("'nDotL' : undeclared identifier"), std::string::npos) << o.out;
 }
 
 }  // namespace
