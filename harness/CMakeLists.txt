@@ -11,6 +11,7 @@ add_library(phongcheck_core STATIC
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/status.cpp
+  pipeline/arrival.cpp
   pipeline/check_step.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp

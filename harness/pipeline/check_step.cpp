@@ -1,6 +1,7 @@
 #include "harness/pipeline/check_step.h"
 
 #include "harness/bind/delivery.h"
+#include "harness/pipeline/arrival.h"
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
 #include "reference/mesh.h"
@@ -173,6 +174,10 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   if (result.status == Status::Fail) {
     result.variant.clear();
     result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
+    // An input that never arrives explains more than any wrong model: say it first.
+    std::string silent;
+    for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
+    if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
         << settings.tolerance;
@@ -228,7 +233,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   result.status = worstOf(result.scenes);
   for (const auto& s : result.scenes) {
     if (!s.diagnosis.empty()) {
-      result.diagnosis = "scene " + s.name + ": " + s.diagnosis;
+      result.diagnosis = "scene " + s.name + ": " + s.diagnosis;  // the first failing scene speaks for the step
       break;
     }
   }

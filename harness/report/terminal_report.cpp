@@ -60,9 +60,10 @@ void printTerminalReport(std::ostream& out, const RunResult& run) {
                          ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
       if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
       if (!scene.variant.empty()) out << "    matched the accepted variant " << scene.variant << "\n";
-      if (!scene.diagnosis.empty()) out << "    " << scene.diagnosis << "\n";
+
     }
     if (!step.reason.empty()) out << "  " << step.reason << "\n";
+    if (!step.diagnosis.empty()) out << "  diagnosis: " << step.diagnosis << "\n";
     for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
     for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
   }

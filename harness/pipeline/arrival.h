@@ -1,0 +1,22 @@
+// The lecture's "do your values actually arrive?", automated for a failing
+// scene: each bound light or material input the scene uses is nudged; if
+// the reference changes but the student's image does not, the input never
+// reaches the colour, and is named before anything else.
+#pragma once
+
+#include "harness/bind/binding_plan.h"
+#include "harness/core/float_image.h"
+#include "harness/render/renderer.h"
+#include "harness/suite/suite.h"
+#include "reference/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+[[nodiscard]] std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const SceneSpec& scene,
+                                                             const BindingPlan& plan, const reference::Mesh& mesh,
+                                                             const FloatImage& drawn, Renderer& renderer);
+
+}  // namespace phongcheck
