@@ -203,32 +203,64 @@ std::string termsUsed(const StepSpec& step) {
   return out;
 }
 
-}  // namespace
-
-int runCheck(const CheckCommand& command) {
-  const auto suite = loadSuiteOrReport(command.common.suiteFile);
-  if (!suite) return int(ExitCode::BadUsage);
-  const StepSpec* step = suite->find(command.step);
-  if (!step) return usageError(unknownStepMessage(command.step, *suite));
-  const auto assignments = parseAssignments(command.binds, command.sets);
-  for (const auto& e : assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
-  if (!assignments.errors.empty()) return int(ExitCode::BadUsage);
-  PlannedStep p;
-  p.spec = step;
-  // A file that is not there is bad usage; one that cannot be used as this
-  // step's shader (not text, no such variable in it) makes the step invalid.
+// What `check` and `probe` share: the suite, the step, --bind/--set and the
+// two sources. A file that is not there is bad usage (exitCode set); one
+// that cannot be used as the step's shader (not text, no such variable in
+// it) is left in `problems`.
+struct PairCommand {
+  std::optional<Suite> suite;
+  const StepSpec* step = nullptr;
+  ParsedAssignments assignments;
+  ShaderPair shaders;
   std::vector<Diagnostic> problems;
-  ShaderSource* stages[2] = {&p.shaders.vertex, &p.shaders.fragment};
+  std::optional<int> exitCode;
+};
+
+PairCommand preparePairCommand(const CheckCommand& command) {
+  PairCommand out;
+  out.suite = loadSuiteOrReport(command.common.suiteFile);
+  if (!out.suite) {
+    out.exitCode = int(ExitCode::BadUsage);
+    return out;
+  }
+  out.step = out.suite->find(command.step);
+  if (!out.step) {
+    out.exitCode = usageError(unknownStepMessage(command.step, *out.suite));
+    return out;
+  }
+  out.assignments = parseAssignments(command.binds, command.sets);
+  for (const auto& e : out.assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
+  if (!out.assignments.errors.empty()) {
+    out.exitCode = int(ExitCode::BadUsage);
+    return out;
+  }
+  ShaderSource* stages[2] = {&out.shaders.vertex, &out.shaders.fragment};
   const std::string* args[2] = {&command.vertexFile, &command.fragmentFile};
   for (int i = 0; i < 2; ++i) {
     const auto ref = splitSourceRef(*args[i]);
-    if (!std::filesystem::is_regular_file(ref.path)) return usageError(ref.path + ": no such file (give the path of a vertex or fragment shader)");
+    if (!std::filesystem::is_regular_file(ref.path)) {
+      out.exitCode = usageError(ref.path + ": no such file (give the path of a vertex or fragment shader)");
+      return out;
+    }
     auto read = readShaderRef(ref.path, ref.selector, ref.path);
-    if (!read.error.empty()) problems.push_back(read.diagnostic());
+    if (!read.error.empty()) out.problems.push_back(read.diagnostic());
     *stages[i] = std::move(read.source);
   }
-  if (!problems.empty()) p.decided = decidedStep(step->id, Status::Invalid, "this step's shader sources cannot be used", problems);
-  p.options = optionsFor(command.common, *step, assignments.bindings, {}, assignments.constants);
+  return out;
+}
+
+}  // namespace
+
+int runCheck(const CheckCommand& command) {
+  PairCommand prepared = preparePairCommand(command);
+  if (prepared.exitCode) return *prepared.exitCode;
+  PlannedStep p;
+  p.spec = prepared.step;
+  p.shaders = std::move(prepared.shaders);
+  if (!prepared.problems.empty()) {
+    p.decided = decidedStep(p.spec->id, Status::Invalid, "this step's shader sources cannot be used", prepared.problems);
+  }
+  p.options = optionsFor(command.common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
   return checkPlanned(std::move(planned), command.common);
@@ -370,13 +402,13 @@ bool agrees(const std::vector<double>& a, const std::vector<double>& b) {
 
 int runProbe(const ProbeCommand& command) {
   const CheckCommand& c = command.check;
-  const auto suite = loadSuiteOrReport(c.common.suiteFile);
-  if (!suite) return int(ExitCode::BadUsage);
-  const StepSpec* step = suite->find(c.step);
-  if (!step) return usageError(unknownStepMessage(c.step, *suite));
-  const auto assignments = parseAssignments(c.binds, c.sets);
-  for (const auto& e : assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
-  if (!assignments.errors.empty()) return int(ExitCode::BadUsage);
+  PairCommand prepared = preparePairCommand(c);
+  if (prepared.exitCode) return *prepared.exitCode;
+  for (const auto& d : prepared.problems) std::cerr << formatDiagnostic(d) << "\n";
+  if (!prepared.problems.empty()) return int(ExitCode::BadUsage);
+  const StepSpec* step = prepared.step;
+  const auto& assignments = prepared.assignments;
+  const ShaderPair& pair = prepared.shaders;
   ProbeRequest request;
   request.expression = command.expression;
   if (command.afterLine > 0) request.afterLine = command.afterLine;
@@ -388,15 +420,6 @@ int runProbe(const ProbeCommand& command) {
     int x = 0, y = 0;
     if (std::sscanf(command.pixel.c_str(), "%d,%d", &x, &y) != 2) return usageError("--pixel X,Y, like --pixel 96,80");
     request.pixel = std::pair{x, y};
-  }
-  ShaderPair pair;
-  ShaderSource* stages[2] = {&pair.vertex, &pair.fragment};
-  const std::string* args[2] = {&c.vertexFile, &c.fragmentFile};
-  for (int i = 0; i < 2; ++i) {
-    const auto ref = splitSourceRef(*args[i]);
-    auto read = readShaderRef(ref.path, ref.selector, ref.path);
-    if (!read.error.empty()) return usageError(formatDiagnostic(read.diagnostic()));
-    *stages[i] = std::move(read.source);
   }
   const CheckOptions options = optionsFor(c.common, *step, assignments.bindings, {}, assignments.constants);
 

@@ -59,6 +59,13 @@ bool plausibleAtEdge(const std::array<double, 3>& actual, const reference::Refer
 
 }  // namespace
 
+FloatImage imageOf(const reference::ReferenceImage& ref) {
+  FloatImage img{ref.raster.width, ref.raster.height, {}};
+  img.rgba.reserve(ref.colour.size() * 4);
+  for (const auto& c : ref.colour) img.rgba.insert(img.rgba.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
+  return img;
+}
+
 Comparison compareImages(const FloatImage& actual, const reference::ReferenceImage& expected, const CompareSettings& settings) {
   Comparison result;
   const int width = expected.raster.width, height = expected.raster.height;

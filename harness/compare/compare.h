@@ -45,6 +45,10 @@ struct Comparison {
   [[nodiscard]] bool passed(const CompareSettings& s) const { return failingPixels <= s.allowedFailingPixels; }
 };
 
+// A reference as the image a perfect renderer would read back (alpha 1):
+// for comparing two models with each other.
+[[nodiscard]] FloatImage imageOf(const reference::ReferenceImage& image);
+
 [[nodiscard]] Comparison compareImages(const FloatImage& actual, const reference::ReferenceImage& expected,
                                        const CompareSettings& settings);
 

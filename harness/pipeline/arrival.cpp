@@ -37,12 +37,6 @@ std::optional<reference::Scene> nudge(reference::Scene scene, const Quantity& q)
   return scene;
 }
 
-FloatImage asImage(const reference::ReferenceImage& ref) {
-  FloatImage img{ref.raster.width, ref.raster.height, {}};
-  for (const auto& c : ref.colour) img.rgba.insert(img.rgba.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
-  return img;
-}
-
 bool sameImage(const FloatImage& a, const FloatImage& b) {
   if (a.rgba.size() != b.rgba.size()) return false;
   for (std::size_t i = 0; i < a.rgba.size(); ++i)
@@ -110,7 +104,7 @@ bool mattersHere(const reference::Scene& scene, const Quantity& q, const StepSpe
   const auto changed = nudge(scene, q);
   if (!changed) return false;
   const auto image = reference::renderReference(*changed, mesh, step.model, spec.edgeBandPixels);
-  return image.ok() && compareImages(asImage(image), expected, spec.compare).failingPixels > 0;
+  return image.ok() && compareImages(imageOf(image), expected, spec.compare).failingPixels > 0;
 }
 
 }  // namespace

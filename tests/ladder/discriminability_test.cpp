@@ -18,13 +18,6 @@ using namespace phongcheck;
 
 constexpr int kMinimumPixels = 50;
 
-FloatImage asImage(const reference::ReferenceImage& ref) {
-  FloatImage img{ref.raster.width, ref.raster.height, {}};
-  img.rgba.reserve(ref.colour.size() * 4);
-  for (const auto& c : ref.colour) img.rgba.insert(img.rgba.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
-  return img;
-}
-
 const Suite& ladder() {
   static const Suite suite = [] {
     auto loaded = loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml");
@@ -45,7 +38,7 @@ Separation separation(const StepSpec& step, const reference::ShadingModel& wrong
   Separation best;
   for (const auto& scene : step.scenes) {
     const auto mesh = reference::makeUvSphere(scene.slices, scene.stacks);
-    const auto wrongImage = asImage(reference::renderReference(scene.scene, mesh, wrong, scene.edgeBandPixels));
+    const auto wrongImage = imageOf(reference::renderReference(scene.scene, mesh, wrong, scene.edgeBandPixels));
     int fewest = INT32_MAX;
     for (const auto& accepted : reference::acceptedModels(step.model, step.variants)) {
       const auto ref = reference::renderReference(scene.scene, mesh, accepted.model, scene.edgeBandPixels);
