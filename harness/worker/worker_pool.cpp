@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <optional>
 #include <vector>
@@ -162,8 +163,10 @@ void injectFaultFor(const std::string& stepId) {
   if (kind == "abort") std::abort();
   if (kind == "hang") for (;;) pause();
   if (kind == "oom") {
-    std::vector<std::vector<char>> hog;
-    for (;;) hog.emplace_back(std::size_t(64) << 20, 'x');
+    // Address space runs out without touching the pages (touching 1 GiB
+    // takes seconds here: page faults are slow on this kind of VM).
+    std::vector<std::unique_ptr<char[]>> hog;
+    for (;;) hog.emplace_back(new char[std::size_t(64) << 20]);
   }
 }
 
