@@ -16,6 +16,7 @@ add_library(phongcheck_core STATIC
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
   probe/instrument.cpp
+  probe/nan_source.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp
   report/json_report.cpp

@@ -2,6 +2,7 @@
 
 #include "harness/bind/delivery.h"
 #include "harness/pipeline/arrival.h"
+#include "harness/probe/nan_source.h"
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
 #include "reference/mesh.h"
@@ -104,8 +105,25 @@ std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene) 
   return {};
 }
 
+// Where a NaN came from, as a sentence; the original program is current again after.
+std::string nanSourceSentence(const SceneSpec& spec, const ShaderPair& shaders, const ValidationResult& validated,
+                              const BindingPlan& plan, const reference::Mesh& mesh, Validator& validator, Renderer& renderer) {
+  const auto source = findNanSource(spec, shaders, plan, mesh, validator, renderer);
+  (void)renderer.compile(validated.vertex.text, validated.fragment.text);
+  if (!source) return {};
+  return "NaN or Inf first made at " + source->file + ":" + std::to_string(source->line) + " by " + source->operation + ": " +
+         source->why + " at " + std::to_string(source->pixels) + " pixels, first (" + std::to_string(source->x) + ", " +
+         std::to_string(source->y) + ")";
+}
+
+struct SceneContext {
+  const ShaderPair& shaders;
+  const ValidationResult& validated;
+  Validator& validator;
+};
+
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
-                       Renderer& renderer, StepResult& stepResult) {
+                       Renderer& renderer, StepResult& stepResult, const SceneContext& context) {
   SceneResult result;
   result.name = spec.name;
   if (auto conflict = tieConflict(plan, spec.scene); !conflict.empty()) {
@@ -177,6 +195,10 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     // An input that never arrives explains more than any wrong model: say it first.
     std::string silent;
     for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
+    if (comparison.nanPixels > 0 || comparison.infPixels > 0) {
+      const std::string nan = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
+      if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
+    }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
@@ -229,7 +251,8 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   if (!compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
-  for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result));
+  const SceneContext context{shaders, validated, validator};
+  for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
   for (const auto& s : result.scenes) {
     if (!s.diagnosis.empty()) {
