@@ -54,8 +54,11 @@ phongcheck_compile_options(phongcheck_render)
 
 add_executable(phongcheck
   cli/main.cpp
+  cli/arguments.cpp
+  cli/command_support.cpp
   cli/commands.cpp
-  cli/arguments.cpp)
+  cli/init_command.cpp
+  cli/probe_command.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render CLI11::CLI11)
 phongcheck_compile_options(phongcheck)
 

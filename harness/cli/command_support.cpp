@@ -1,0 +1,96 @@
+#include "harness/cli/command_support.h"
+
+#include "harness/bind/quantity.h"
+#include "harness/source/read_source.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+namespace phongcheck {
+
+int usageError(const std::string& message) {
+  std::cerr << "phongcheck: error: " << message << "\n";
+  return int(ExitCode::BadUsage);
+}
+
+std::optional<Suite> loadSuiteOrReport(const std::string& file) {
+  const std::filesystem::path path = file.empty() ? defaultSuitePath() : std::filesystem::path(file);
+  if (!std::filesystem::is_regular_file(path)) {
+    std::cerr << "phongcheck: error: " << path.string() << ": no such suite file (set --suite or PHONGCHECK_SUITE)\n";
+    return std::nullopt;
+  }
+  auto loaded = loadSuite(path);
+  if (!loaded.errors.empty()) {
+    for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+    std::cerr << "phongcheck: error: the suite " << path.string() << " cannot be used\n";
+    return std::nullopt;
+  }
+  return std::move(loaded.suite);
+}
+
+std::string unknownStepMessage(const std::string& id, const Suite& suite) {
+  const auto guesses = closestNames(id, suite.ids(), 1);
+  return "unknown step '" + id + "'" + (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)") +
+         "; `phongcheck steps` lists them";
+}
+
+StepResult decidedStep(const std::string& id, Status status, std::string reason, std::vector<Diagnostic> diagnostics) {
+  StepResult r;
+  r.id = id;
+  r.status = status;
+  r.reason = std::move(reason);
+  r.diagnostics = std::move(diagnostics);
+  return r;
+}
+
+PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {
+  PoolOptions o;
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  o.workers = std::max(1, std::min<int>(common.jobs > 0 ? common.jobs : cores, int(std::max<std::size_t>(jobs, 1))));
+  o.timeoutSeconds = common.timeoutSeconds;
+  o.memoryLimitMiB = common.memoryLimitMiB;
+  return o;
+}
+
+CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step, std::map<std::string, std::string> explicitBindings,
+                        std::map<std::string, std::string> shared, std::map<std::string, std::vector<double>> constants) {
+  for (const auto& [name, quantity] : step.bundledBindings) shared.try_emplace(name, quantity);
+  return {std::move(explicitBindings), std::move(constants), common.strict, common.artifactsDirectory, std::move(shared)};
+}
+
+PairCommand preparePairCommand(const CheckCommand& command) {
+  PairCommand out;
+  out.suite = loadSuiteOrReport(command.common.suiteFile);
+  if (!out.suite) {
+    out.exitCode = int(ExitCode::BadUsage);
+    return out;
+  }
+  out.step = out.suite->find(command.step);
+  if (!out.step) {
+    out.exitCode = usageError(unknownStepMessage(command.step, *out.suite));
+    return out;
+  }
+  out.assignments = parseAssignments(command.binds, command.sets);
+  for (const auto& e : out.assignments.errors) std::cerr << "phongcheck: error: " << e << "\n";
+  if (!out.assignments.errors.empty()) {
+    out.exitCode = int(ExitCode::BadUsage);
+    return out;
+  }
+  ShaderSource* stages[2] = {&out.shaders.vertex, &out.shaders.fragment};
+  const std::string* args[2] = {&command.vertexFile, &command.fragmentFile};
+  for (int i = 0; i < 2; ++i) {
+    const auto ref = splitSourceRef(*args[i]);
+    if (!std::filesystem::is_regular_file(ref.path)) {
+      out.exitCode = usageError(ref.path + ": no such file (give the path of a vertex or fragment shader)");
+      return out;
+    }
+    auto read = readShaderRef(ref.path, ref.selector, ref.path);
+    if (!read.error.empty()) out.problems.push_back(read.diagnostic());
+    *stages[i] = std::move(read.source);
+  }
+  return out;
+}
+
+}  // namespace phongcheck

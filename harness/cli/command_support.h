@@ -1,0 +1,58 @@
+// What the subcommands share: suite loading, usage errors, results decided
+// without a worker, worker options, bindings, and the set-up of the
+// commands that take one shader pair (check, probe).
+#pragma once
+
+#include "harness/cli/arguments.h"
+#include "harness/cli/commands.h"
+#include "harness/pipeline/check_step.h"
+#include "harness/render/renderer.h"
+#include "harness/suite/suite.h"
+#include "harness/validate/validator.h"
+#include "harness/worker/worker_pool.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+// Prints "phongcheck: error: …" and returns the usage exit code (2).
+int usageError(const std::string& message);
+// The suite at `file` (empty: the bundled ladder), or nothing after printing why.
+[[nodiscard]] std::optional<Suite> loadSuiteOrReport(const std::string& file);
+[[nodiscard]] std::string unknownStepMessage(const std::string& id, const Suite& suite);
+[[nodiscard]] StepResult decidedStep(const std::string& id, Status status, std::string reason,
+                                     std::vector<Diagnostic> diagnostics = {});
+[[nodiscard]] PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs);
+
+// Each worker process makes its own validator and GL context on first use.
+struct WorkerState {
+  std::unique_ptr<Validator> validator;
+  std::optional<RendererOrError> renderer;
+};
+
+// Explicit bindings (--bind) first, then `shared` (a manifest's [bind]),
+// then the names the ladder's own shaders use.
+[[nodiscard]] CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step,
+                                      std::map<std::string, std::string> explicitBindings,
+                                      std::map<std::string, std::string> shared,
+                                      std::map<std::string, std::vector<double>> constants);
+
+// What `check` and `probe` share: the suite, the step, --bind/--set and the
+// two sources. A file that is not there is bad usage (exitCode set); one
+// that cannot be used as the step's shader (not text, no such variable in
+// it) is left in `problems`.
+struct PairCommand {
+  std::optional<Suite> suite;
+  const StepSpec* step = nullptr;
+  ParsedAssignments assignments;
+  ShaderPair shaders;
+  std::vector<Diagnostic> problems;
+  std::optional<int> exitCode;
+};
+[[nodiscard]] PairCommand preparePairCommand(const CheckCommand& command);
+
+}  // namespace phongcheck
