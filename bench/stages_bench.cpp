@@ -50,7 +50,7 @@ struct Fixture {
     plan = planBindings(validated.interface, {{}, {}, step.required, pair.vertex.file, step.bundledBindings});
     mesh = reference::makeUvSphere(scene.slices, scene.stacks);
     inputs = deliver(plan, scene.scene, mesh);
-    request = {scene.scene.width, scene.scene.height, {0.0f, 0.2f, 0.1f}, &inputs, &mesh.indices, mesh.positionsModel.size()};
+    request = {scene.scene.width, scene.scene.height, {0.0f, 0.2f, 0.1f}, &inputs, &mesh.indices};
   }
 };
 

@@ -23,15 +23,6 @@ std::optional<ModelKind> modelKindFromName(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view modelKindName(ModelKind kind) {
-  switch (kind) {
-    case ModelKind::NormalsAsColour: return "normals";
-    case ModelKind::NDotL: return "n-dot-l";
-    case ModelKind::Lighting: return "lighting";
-  }
-  return "?";
-}
-
 ShadingContext makeShadingContext(const Scene& scene) {
   ShadingContext c;
   c.scene = &scene;

@@ -35,7 +35,6 @@ struct ShadingModel {
 };
 
 [[nodiscard]] std::optional<ModelKind> modelKindFromName(std::string_view name);
-[[nodiscard]] std::string_view modelKindName(ModelKind kind);
 
 // What the vertex shader hands on, in eye space.
 struct VertexOutput {

@@ -65,6 +65,13 @@ std::vector<double> valueOf(const Quantity& q, const Scene& scene, const referen
   return {};
 }
 
+// The declared type decides the upload: floats, or ints as uniform1i gets
+// them (JavaScript truncates toward zero; a bool is 0 or 1).
+void appendAs(GlslType type, double v, UniformValue& u) {
+  if (isFloatBased(type)) u.floats.push_back(float(v));
+  else u.ints.push_back(isBoolBased(type) ? int(v != 0.0) : int(std::trunc(v)));
+}
+
 // Lay a natural value out for the declared type.
 UniformValue shapedUniform(const InputBinding& b, std::vector<double> value, Shape shape, const reference::SceneTransforms& t) {
   UniformValue u{b.variable, b.type, {}, {}};
@@ -74,23 +81,14 @@ UniformValue shapedUniform(const InputBinding& b, std::vector<double> value, Sha
     value.assign(p, p + 9);
   }
   if (b.type == GlslType::Vec4 && value.size() == 3) value.push_back(shape == Shape::Direction ? 0.0 : 1.0);
-  if (isFloatBased(b.type)) {
-    for (double v : value) u.floats.push_back(float(v));
-  } else {
-    // uniform1i takes a GLint: JavaScript truncates the number toward zero.
-    for (double v : value) u.ints.push_back(isBoolBased(b.type) ? int(v != 0.0) : int(std::trunc(v)));
-  }
+  for (double v : value) appendAs(b.type, v, u);
   return u;
 }
 
 UniformValue constantUniform(const InputBinding& b) {
   UniformValue u{b.variable, b.type, {}, {}};
   const std::size_t n = std::size_t(std::max(1, componentCount(b.type)));
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = i < b.constant.size() ? b.constant[i] : 0.0;
-    if (isFloatBased(b.type)) u.floats.push_back(float(v));
-    else u.ints.push_back(isBoolBased(b.type) ? int(v != 0.0) : int(std::trunc(v)));
-  }
+  for (std::size_t i = 0; i < n; ++i) appendAs(b.type, i < b.constant.size() ? b.constant[i] : 0.0, u);
   return u;
 }
 

@@ -65,10 +65,6 @@ bool isFloatBased(GlslType t) {
   return t == GlslType::Float || t == GlslType::Vec2 || t == GlslType::Vec3 || t == GlslType::Vec4 ||
          t == GlslType::Mat2 || t == GlslType::Mat3 || t == GlslType::Mat4;
 }
-bool isIntBased(GlslType t) {
-  return t == GlslType::Int || t == GlslType::IVec2 || t == GlslType::IVec3 || t == GlslType::IVec4 ||
-         t == GlslType::Sampler2D || t == GlslType::SamplerCube;
-}
 bool isBoolBased(GlslType t) {
   return t == GlslType::Bool || t == GlslType::BVec2 || t == GlslType::BVec3 || t == GlslType::BVec4;
 }

@@ -20,7 +20,6 @@ enum class GlslType {
 [[nodiscard]] std::string_view glslTypeName(GlslType type);
 [[nodiscard]] int componentCount(GlslType type);  // 16 for mat4, 0 for samplers
 [[nodiscard]] bool isFloatBased(GlslType type);   // float, vecN, matN
-[[nodiscard]] bool isIntBased(GlslType type);     // int, ivecN, samplers
 [[nodiscard]] bool isBoolBased(GlslType type);
 
 }  // namespace phongcheck

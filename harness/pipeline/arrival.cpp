@@ -110,11 +110,10 @@ bool mattersHere(const reference::Scene& scene, const Quantity& q, const StepSpe
 }  // namespace
 
 std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const SceneSpec& spec, const BindingPlan& plan,
-                                               const reference::Mesh& mesh, const FloatImage& drawn, Renderer& renderer) {
+                                               const reference::Mesh& mesh, const reference::ReferenceImage& expected,
+                                               const FloatImage& drawn, Renderer& renderer) {
   std::vector<std::string> silent;
   const reference::Scene scene = sceneAsDelivered(plan, spec.scene);
-  const auto expected = reference::renderReference(scene, mesh, step.model, spec.edgeBandPixels);
-  if (!expected.ok()) return silent;
   // What the scene uses but no input of the shaders carries at all.
   for (int light = 0; light < int(scene.lights.size()); ++light) {
     for (const auto& c : carriersFor(light)) {
@@ -133,7 +132,7 @@ std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const Scene
     const Delivery inputs = deliver(plan, *changed, mesh);
     DrawRequest request{scene.width, scene.height,
                         {float(scene.background.r), float(scene.background.g), float(scene.background.b)},
-                        &inputs, &mesh.indices, mesh.positionsModel.size()};
+                        &inputs, &mesh.indices};
     const DrawResult redrawn = renderer.draw(request);
     if (redrawn.error.empty() && sameImage(redrawn.image, drawn)) {
       silent.push_back(input.variable + " (" + quantityName(*input.quantity) + ") never reaches the colour: changing it changed no pixel");

@@ -9,14 +9,17 @@
 #include "harness/render/renderer.h"
 #include "harness/suite/suite.h"
 #include "reference/mesh.h"
+#include "reference/reference_image.h"
 
 #include <string>
 #include <vector>
 
 namespace phongcheck {
 
+// `expected` is the scene's reference as checkScene computed it (as delivered).
 [[nodiscard]] std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const SceneSpec& scene,
                                                              const BindingPlan& plan, const reference::Mesh& mesh,
+                                                             const reference::ReferenceImage& expected,
                                                              const FloatImage& drawn, Renderer& renderer);
 
 }  // namespace phongcheck

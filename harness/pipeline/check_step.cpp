@@ -120,10 +120,13 @@ struct SceneContext {
   const ShaderPair& shaders;
   const ValidationResult& validated;
   Validator& validator;
+  // The NaN search compiles a program per candidate operation; the first
+  // scene with NaN names the step's source, later ones do not search again.
+  bool nanSearched = false;
 };
 
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
-                       Renderer& renderer, StepResult& stepResult, const SceneContext& context) {
+                       Renderer& renderer, StepResult& stepResult, SceneContext& context) {
   SceneResult result;
   result.name = spec.name;
   if (auto conflict = tieConflict(plan, spec.scene); !conflict.empty()) {
@@ -140,7 +143,6 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   request.background = {float(spec.scene.background.r), float(spec.scene.background.g), float(spec.scene.background.b)};
   request.inputs = &inputs;
   request.indices = &mesh.indices;
-  request.vertexCount = mesh.positionsModel.size();
   DrawResult drawn = renderer.draw(request);
   result.drawMs = drawn.drawMs;
   result.readbackMs = drawn.readbackMs;
@@ -194,8 +196,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
     // An input that never arrives explains more than any wrong model: say it first.
     std::string silent;
-    for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
-    if (comparison.nanPixels > 0 || comparison.infPixels > 0) {
+    for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, expected, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
+    if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && !context.nanSearched) {
+      context.nanSearched = true;
       const std::string nan = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
     }
@@ -251,7 +254,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   if (!compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
-  const SceneContext context{shaders, validated, validator};
+  SceneContext context{shaders, validated, validator};
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
   for (const auto& s : result.scenes) {

@@ -46,12 +46,16 @@ std::string asVec4(const std::string& type, const std::string& e) {
   return "vec4(float(" + e + "), 0.0, 0.0, 0.0)";
 }
 
-bool es300(const std::string& text) { return std::regex_search(text, std::regex(R"(#\s*version\s+300)")); }
+bool es300(const std::string& text) {
+  static const std::regex version300(R"(#\s*version\s+300)");
+  return std::regex_search(text, version300);
+}
 
 // The fragment shader's colour output: gl_FragColor, or its `out vec4`.
 std::string colourOutput(const std::string& fragment) {
   std::smatch m;
-  if (es300(fragment) && std::regex_search(fragment, m, std::regex(R"(\bout\s+(?:\w+\s+)?vec4\s+(\w+)\s*;)"))) return m[1];
+  static const std::regex output(R"(\bout\s+(?:\w+\s+)?vec4\s+(\w+)\s*;)");
+  if (es300(fragment) && std::regex_search(fragment, m, output)) return m[1];
   return "gl_FragColor";
 }
 

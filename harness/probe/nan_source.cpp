@@ -50,7 +50,8 @@ std::vector<Candidate> candidatesIn(const ShaderSource& source, Stage stage) {
   bool inMain = false;
   for (int i = 1; std::getline(in, text); ++i) {
     const int userLine = source.lineOrigins.empty() ? i : i <= int(source.lineOrigins.size()) ? source.lineOrigins[std::size_t(i) - 1].line : 0;
-    if (std::regex_search(text, std::regex(R"(\bvoid\s+main\s*\()"))) { inMain = true; continue; }
+    static const std::regex mainSignature(R"(\bvoid\s+main\s*\()");
+    if (std::regex_search(text, mainSignature)) { inMain = true; continue; }
     if (!inMain) continue;
     const std::string code = text.substr(0, text.find("//"));
     for (auto it = std::sregex_iterator(code.begin(), code.end(), call); it != std::sregex_iterator(); ++it) {
@@ -78,7 +79,7 @@ std::optional<NanSource> findNanSource(const SceneSpec& spec, const ShaderPair& 
   std::vector<Candidate> candidates = candidatesIn(shaders.vertex, Stage::Vertex);
   for (auto& c : candidatesIn(shaders.fragment, Stage::Fragment)) candidates.push_back(std::move(c));
   const Delivery inputs = deliver(plan, spec.scene, mesh);
-  const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices, mesh.positionsModel.size()};
+  const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   for (const auto& c : candidates) {
     std::string error;
     // The flag written as the colour's red channel; 1 where the condition holds.

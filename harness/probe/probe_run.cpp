@@ -72,7 +72,7 @@ ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const Che
   out.scene = scene->name;
   const reference::Mesh mesh = reference::makeUvSphere(scene->slices, scene->stacks);
   const Delivery inputs = deliver(plan, scene->scene, mesh);
-  DrawRequest draw{scene->scene.width, scene->scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices, mesh.positionsModel.size()};
+  DrawRequest draw{scene->scene.width, scene->scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   const DrawResult drawn = renderer.draw(draw);
   if (!drawn.error.empty()) {
     out.step.status = Status::Error;

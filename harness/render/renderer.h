@@ -33,7 +33,6 @@ struct DrawRequest {
   std::array<float, 3> background{0.0f, 0.2f, 0.1f};
   const ProgramInputs* inputs = nullptr;
   const std::vector<std::uint32_t>* indices = nullptr;
-  std::size_t vertexCount = 0;
 };
 
 struct DrawResult {

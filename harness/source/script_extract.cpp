@@ -257,7 +257,7 @@ std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const 
     std::string selector = owner.empty() ? word : owner + "." + word;
     const int n = ++seen[selector];
     if (n > 1) selector += "#" + std::to_string(n);
-    found.push_back({selector, std::move(value.text), line});
+    found.push_back({selector, finish(value, file, text).source, line});
     c = probe;
   }
   return found;
@@ -276,7 +276,10 @@ std::vector<FoundShader> findShadersInHtml(const std::string& file, const std::s
     const int n = ++perType[type[1]];
     const std::string selector = std::regex_search(attributes, id, idAttr) ? id[1].str() : type[1].str() + "[" + std::to_string(n) + "]";
     const auto extracted = extractFromHtml(file, text, selector);
-    if (extracted.error.empty()) found.push_back({selector, extracted.source.text, extracted.source.lineOrigins.front().line});
+    if (extracted.error.empty()) {
+      const int line = extracted.source.lineOrigins.front().line;
+      found.push_back({selector, std::move(extracted.source), line});
+    }
   }
   return found;
 }

@@ -39,7 +39,7 @@ struct ExtractResult {
 // otherwise, with #N where the same selector recurs.
 struct FoundShader {
   std::string selector;
-  std::string text;
+  ShaderSource source;  // extracted, with its line origins
   int line = 0;
 };
 [[nodiscard]] std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const std::string& text);

@@ -124,9 +124,7 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder) {
     const auto found = script ? findShadersInJavaScript(rel, read.source.text) : findShadersInHtml(rel, read.source.text);
     for (const auto& f : found) {
       const std::string ref = rel + (script ? ":" : "#") + f.selector;
-      auto extracted = readShaderRef(path, f.selector, rel);
-      if (!extracted.error.empty()) continue;
-      addStage(stages, script ? pairingKey(rel, f.selector) : rel, {ref, f.line, extracted.source});
+      addStage(stages, script ? pairingKey(rel, f.selector) : rel, {ref, f.line, f.source});
     }
   }
   Discovery out;

@@ -15,7 +15,7 @@ namespace {
 using toml_reader::Reader;
 
 reference::Attenuation attenuationFrom(Reader& r, const toml::node* node) {
-  const std::string name = r.string(node, "attenuation", "none");
+  const std::string name = r.string(node, "none");
   if (name == "none") return reference::Attenuation::None;
   if (name == "inverse-distance") return reference::Attenuation::InverseDistance;
   if (name == "inverse-square") return reference::Attenuation::InverseSquare;

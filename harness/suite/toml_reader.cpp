@@ -41,7 +41,6 @@ std::string Reader::string(const toml::node* node, const std::string& fallback) 
   return fallback;
 }
 
-std::string Reader::string(const toml::node* node, const char*, const std::string& fallback) { return string(node, fallback); }
 
 double Reader::number(const toml::node* node, double fallback) {
   if (!node) return fallback;

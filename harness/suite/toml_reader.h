@@ -30,7 +30,6 @@ class Reader {
   }
 
   [[nodiscard]] std::string string(const toml::node* node, const std::string& fallback);
-  [[nodiscard]] std::string string(const toml::node* node, const char* key, const std::string& fallback);
   [[nodiscard]] double number(const toml::node* node, double fallback);
   [[nodiscard]] glm::dvec3 vec3(const toml::node* node, const glm::dvec3& fallback);
   [[nodiscard]] std::pair<int, int> intPair(const toml::node* node, std::pair<int, int> fallback);

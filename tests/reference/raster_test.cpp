@@ -134,7 +134,6 @@ TEST(Raster, SphereSilhouetteRadiusMatchesPerspectiveGeometry) {
   const double innerRadius = radius * std::cos(std::numbers::pi / slices) * std::cos(std::numbers::pi / stacks);
   const auto image = reference::renderReference(scene, mesh, {}, 0.01);
   ASSERT_TRUE(image.ok()) << image.error;
-  int checked = 0;
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
       const double r = std::hypot(x + 0.5 - size / 2.0, y + 0.5 - size / 2.0);
@@ -144,10 +143,8 @@ TEST(Raster, SphereSilhouetteRadiusMatchesPerspectiveGeometry) {
       if (r < innerRadius - 0.02) {
         EXPECT_EQ(image.raster.coverageAt(x, y), Coverage::Covered) << x << "," << y;
       }
-      ++checked;
     }
   }
-  EXPECT_EQ(checked, size * size);
 }
 
 TEST(Raster, CentrePixelSeesTheNormalFacingTheCamera) {
