@@ -27,6 +27,8 @@ add_library(phongcheck_core STATIC
   source/shader_source.cpp
   submission/discover.cpp
   submission/manifest.cpp
+  suite/scene_reader.cpp
+  suite/stress.cpp
   suite/suite.cpp
   suite/toml_reader.cpp
   validate/info_log.cpp
@@ -57,6 +59,8 @@ add_executable(phongcheck
   cli/arguments.cpp
   cli/command_support.cpp
   cli/commands.cpp
+  cli/step_plan.cpp
+  cli/stress_command.cpp
   cli/init_command.cpp
   cli/probe_command.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render CLI11::CLI11)

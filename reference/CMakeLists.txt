@@ -2,6 +2,7 @@
 add_library(phongcheck_reference STATIC
   analytic_sphere.cpp
   catalogue.cpp
+  conditioning.cpp
   intermediates.cpp
   lighting.cpp
   mesh.cpp

@@ -4,59 +4,119 @@
 #include <cmath>
 
 namespace reference {
+namespace {
 
-double attenuation(const Light& light, double d) {
+template <typename T>
+T attenuationIn(const Light& light, T d) {
   switch (light.attenuation) {
-    case Attenuation::None: return 1.0;
-    case Attenuation::InverseDistance: return 1.0 / d;
-    case Attenuation::InverseSquare: return 1.0 / (d * d);
+    case Attenuation::None: return T(1);
+    case Attenuation::InverseDistance: return T(1) / d;
+    case Attenuation::InverseSquare: return T(1) / (d * d);
     case Attenuation::OpenGL: {
       const glm::dvec3& c = light.attenuationCoefficients;
-      return std::min(1.0, 1.0 / (c.x + c.y * d + c.z * d * d));
+      return std::min(T(1), T(1) / (T(c.x) + T(c.y) * d + T(c.z) * d * d));
     }
   }
-  return 1.0;
+  return T(1);
+}
+
+template <typename T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+
+template <typename T>
+Vec3<T> widen(const glm::dvec3& v) {
+  return Vec3<T>(T(v.x), T(v.y), T(v.z));
+}
+
+// L = light − P as the options read it (which light position, which P).
+template <typename T>
+Vec3<T> towardsLightIn(const glm::dvec3& positionEye, const EyeLight& light, const LightingOptions& o) {
+  const Vec3<T> P = o.pointNormalised ? glm::normalize(widen<T>(positionEye)) : widen<T>(positionEye);
+  return widen<T>(o.lightPositionsInWorld ? light.light.positionWorld : light.positionEye) - P;
+}
+
+// The lecture's sum in precision T; one line per term.
+template <typename T>
+Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
+              const Material& m, const LightingOptions& o, LightingTerms* terms, std::vector<LightGeometry>* geometry) {
+  const Vec3<T> N = widen<T>(normalEye);
+  const Vec3<T> P = o.pointNormalised ? glm::normalize(widen<T>(positionEye)) : widen<T>(positionEye);
+  const T shininess = T(o.fixedShininess > 0.0 ? o.fixedShininess : m.shininess);
+  Vec3<T> emissive(T(0)), ambient(T(0)), diffuse(T(0)), specular(T(0));
+  if (!o.emissivePerLight) emissive = widen<T>(m.emissive);
+  for (const auto& eyeLight : lights) {
+    const Light& light = eyeLight.light;
+    const Vec3<T> lightPos = widen<T>(o.lightPositionsInWorld ? light.positionWorld : eyeLight.positionEye);
+    const Vec3<T> toLight = lightPos - P;
+    const Vec3<T> L = glm::normalize(toLight);                   // unit vector towards the light
+    const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(-P);   // unit vector towards the eye
+    const T d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)
+              : o.attenuationDistance == AttenuationDistance::ToEye   ? glm::length(P)
+                                                                      : T(1);
+    const T att = attenuationIn(light, d);
+    const T nDotL = glm::dot(N, L);
+    LightGeometry g{double(glm::length(toLight)), double(att), double(nDotL), 0.0, double(glm::length(L + V)), false};
+    if (o.emissivePerLight) emissive += widen<T>(m.emissive);   // the lecture's literal reading
+    ambient += widen<T>(light.ambient * m.ambient) * (o.ambientAttenuated ? att : T(1));  // ambient: not attenuated
+    diffuse += widen<T>(light.diffuse * m.diffuse) * att * (o.clampNDotL ? std::max(T(0), nDotL) : nDotL);
+    if (o.specular != Specular::None && !(o.gateSpecularByNDotL && nDotL <= T(0))) {
+      T cosine = T(0);
+      if (o.specular == Specular::Phong) {
+        const Vec3<T> R = o.reflectLAboutN ? glm::reflect(L, N) : glm::reflect(-L, N);  // 2(N·L)N − L
+        cosine = glm::dot(R, V);
+      } else {
+        const Vec3<T> H = o.halfVectorUnit ? glm::normalize(L + V) : L + V;            // halfway vector
+        cosine = glm::dot(N, H);
+      }
+      const T base = o.clampSpecular ? std::max(T(0), cosine) : cosine;
+      // pow(0, Se) = 0 for Se > 0; a negative base (unclamped) gives NaN, as GLSL's pow does.
+      specular += widen<T>(light.specular * m.specular) * att * std::pow(base, shininess);
+      g.cosine = double(cosine);
+      g.specularUsed = true;
+    }
+    if (geometry) geometry->push_back(g);
+  }
+  if (terms) {
+    terms->emissive = glm::dvec3(emissive);
+    terms->ambient = glm::dvec3(ambient);
+    terms->diffuse = glm::dvec3(diffuse);
+    terms->specular = glm::dvec3(specular);
+  }
+  return emissive + ambient + diffuse + specular;
+}
+
+}  // namespace
+
+double attenuation(const Light& light, double d) { return attenuationIn(light, d); }
+
+double attenuationSlope(const Light& light, double d) {
+  switch (light.attenuation) {
+    case Attenuation::None: return 0.0;
+    case Attenuation::InverseDistance: return -1.0 / (d * d);
+    case Attenuation::InverseSquare: return -2.0 / (d * d * d);
+    case Attenuation::OpenGL: {
+      const glm::dvec3& c = light.attenuationCoefficients;
+      const double q = c.x + c.y * d + c.z * d * d;
+      return 1.0 / q >= 1.0 ? 0.0 : -(c.y + 2.0 * c.z * d) / (q * q);  // min(1, …) holds: flat
+    }
+  }
+  return 0.0;
 }
 
 glm::dvec3 towardsLight(const glm::dvec3& positionEye, const EyeLight& light, const LightingOptions& o) {
-  const glm::dvec3 P = o.pointNormalised ? glm::normalize(positionEye) : positionEye;
-  return (o.lightPositionsInWorld ? light.light.positionWorld : light.positionEye) - P;
+  return towardsLightIn<double>(positionEye, light, o);
 }
 
 LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
-                         const Material& m, const LightingOptions& o) {
+                         const Material& m, const LightingOptions& o, std::vector<LightGeometry>* geometry) {
   LightingTerms t;
-  const glm::dvec3 N = normalEye;
-  const glm::dvec3 P = o.pointNormalised ? glm::normalize(positionEye) : positionEye;
-  const double shininess = o.fixedShininess > 0.0 ? o.fixedShininess : m.shininess;
-  if (!o.emissivePerLight) t.emissive = m.emissive;
-  for (const auto& eyeLight : lights) {
-    const Light& light = eyeLight.light;
-    const glm::dvec3 toLight = towardsLight(positionEye, eyeLight, o);
-    const glm::dvec3 L = glm::normalize(toLight);                     // unit vector towards the light
-    const glm::dvec3 V = o.lightAsViewer ? L : glm::normalize(-P);     // unit vector towards the eye
-    const double d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)
-                   : o.attenuationDistance == AttenuationDistance::ToEye   ? glm::length(P)
-                                                                           : 1.0;
-    const double att = attenuation(light, d);
-    const double nDotL = glm::dot(N, L);
-    if (o.emissivePerLight) t.emissive += m.emissive;                 // the lecture's literal reading
-    t.ambient += light.ambient * m.ambient * (o.ambientAttenuated ? att : 1.0);  // ambient: not attenuated
-    t.diffuse += light.diffuse * m.diffuse * att * (o.clampNDotL ? std::max(0.0, nDotL) : nDotL);
-    if (o.specular == Specular::None || (o.gateSpecularByNDotL && nDotL <= 0.0)) continue;
-    double cosine = 0.0;
-    if (o.specular == Specular::Phong) {
-      const glm::dvec3 R = o.reflectLAboutN ? glm::reflect(L, N) : glm::reflect(-L, N);  // 2(N·L)N − L
-      cosine = glm::dot(R, V);
-    } else {
-      const glm::dvec3 H = o.halfVectorUnit ? glm::normalize(L + V) : L + V;             // halfway vector
-      cosine = glm::dot(N, H);
-    }
-    const double base = o.clampSpecular ? std::max(0.0, cosine) : cosine;
-    // pow(0, Se) = 0 for Se > 0; a negative base (unclamped) gives NaN, as GLSL's pow does.
-    t.specular += light.specular * m.specular * att * std::pow(base, shininess);
-  }
+  (void)sumIn<double>(positionEye, normalEye, lights, m, o, &t, geometry);
   return t;
+}
+
+glm::dvec3 lightPointLongDouble(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
+                                const Material& m, const LightingOptions& o) {
+  return glm::dvec3(sumIn<long double>(positionEye, normalEye, lights, m, o, nullptr, nullptr));
 }
 
 }  // namespace reference

@@ -49,13 +49,33 @@ struct LightingTerms {
   [[nodiscard]] glm::dvec3 sum() const { return emissive + ambient + diffuse + specular; }
 };
 
+// What each light saw at the point, for the conditioning estimate
+// (conditioning.h): the values the sum was built from.
+struct LightGeometry {
+  double distance = 0.0;     // |light − P|
+  double attenuation = 1.0;  // Att
+  double nDotL = 0.0;        // N·L, unclamped
+  double cosine = 0.0;       // R·V or N·H, unclamped; 0 without specular
+  double halfLength = 2.0;   // |L + V| (Blinn-Phong's singularity where it is 0)
+  bool specularUsed = false; // the specular term was evaluated (not gated off, not None)
+};
+
 // P and N in eye space; N need not be unit (a caller that forgets to
-// renormalise passes it as it is).
+// renormalise passes it as it is). `geometry`, when given, receives one
+// entry per light.
 [[nodiscard]] LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye,
                                        const std::vector<EyeLight>& lights, const Material& material,
-                                       const LightingOptions& options);
+                                       const LightingOptions& options, std::vector<LightGeometry>* geometry = nullptr);
+
+// The same sum evaluated in long double, for testing the double reference
+// against a higher-precision evaluation of the same formula.
+[[nodiscard]] glm::dvec3 lightPointLongDouble(const glm::dvec3& positionEye, const glm::dvec3& normalEye,
+                                              const std::vector<EyeLight>& lights, const Material& material,
+                                              const LightingOptions& options);
 
 [[nodiscard]] double attenuation(const Light& light, double distance);
+// d Att / d d, for the conditioning estimate.
+[[nodiscard]] double attenuationSlope(const Light& light, double distance);
 
 // L = light − P as the options read it (which light position, which P):
 // the one place both the N·L and the full model take it from.

@@ -12,11 +12,14 @@ Mesh makeUvSphere(int slices, int stacks) {
   const int columns = slices + 1;  // the seam column repeats the first
   for (int stack = 0; stack <= stacks; ++stack) {
     const double polar = std::numbers::pi * stack / stacks;  // 0 at +y
-    // sin(π) is 1.2e-16, not 0: make each pole one exact point.
+    // sin(π) is 1.2e-16, not 0: make each pole one exact point; and cos(π/2)
+    // is 6e-17: make the equator exact, so a vertex can sit exactly where a
+    // stress scene puts a singularity.
     const double ringRadius = (stack == 0 || stack == stacks) ? 0.0 : std::sin(polar);
+    const double height = 2 * stack == stacks ? 0.0 : std::cos(polar);
     for (int slice = 0; slice <= slices; ++slice) {
       const double azimuth = 2.0 * std::numbers::pi * (slice % slices) / slices;
-      const glm::dvec3 p{ringRadius * std::sin(azimuth), std::cos(polar), ringRadius * std::cos(azimuth)};
+      const glm::dvec3 p{ringRadius * std::sin(azimuth), height, ringRadius * std::cos(azimuth)};
       mesh.positionsModel.emplace_back(p);
       mesh.normalsModel.emplace_back(p);  // unit sphere: normal = position
     }

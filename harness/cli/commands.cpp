@@ -2,6 +2,7 @@
 
 #include "harness/bind/quantity.h"
 #include "harness/cli/arguments.h"
+#include "harness/cli/step_plan.h"
 #include "harness/pipeline/check_step.h"
 #include "harness/report/atomic_file.h"
 #include "harness/report/json_report.h"
@@ -26,15 +27,6 @@
 namespace phongcheck {
 namespace {
 
-// One row of the report: a step to check in a worker, or one already decided
-// (its sources could not be read, or --require asked for a step not mapped).
-struct PlannedStep {
-  const StepSpec* spec = nullptr;
-  std::optional<StepResult> decided;
-  ShaderPair shaders;
-  CheckOptions options;
-};
-
 // "a,b,c" → ids, each known to the suite; else a usage message.
 std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error) {
   std::set<std::string> ids;
@@ -53,65 +45,6 @@ std::optional<std::set<std::string>> stepIds(const std::string& list, const Suit
     ids.insert(id);
   }
   return ids;
-}
-
-// A per-step source problem: that step is invalid, the run goes on.
-std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment, ShaderPair& pair) {
-  const std::filesystem::path paths[2] = {vertex ? vertex->file : spec.vertexShader, fragment ? fragment->file : spec.fragmentShader};
-  const SourceRef* refs[2] = {vertex, fragment};
-  std::vector<Diagnostic> problems;
-  ShaderSource* out[2] = {&pair.vertex, &pair.fragment};
-  for (int i = 0; i < 2; ++i) {
-    auto read = refs[i] ? readShaderRef(paths[i], refs[i]->selector, refs[i]->shownFile) : readShaderFile(paths[i]);
-    if (!read.error.empty()) {
-      problems.push_back(read.diagnostic());
-      continue;
-    }
-    *out[i] = std::move(read.source);
-  }
-  if (problems.empty()) return std::nullopt;
-  return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
-}
-
-int checkPlanned(std::vector<PlannedStep> planned, const CommonOptions& common) {
-  std::vector<std::size_t> jobRows;
-  for (std::size_t i = 0; i < planned.size(); ++i)
-    if (!planned[i].decided) jobRows.push_back(i);
-
-  auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
-  const WorkerJob job = [&planned, &jobRows, state](std::size_t index) -> JobResult {
-    const PlannedStep& p = planned[jobRows[index]];
-    injectFaultFor(p.spec->id);
-    if (!state->renderer) state->renderer = makeRenderer({});
-    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
-    if (!state->validator) state->validator = makeGlslangValidator();
-    return {checkStep(*p.spec, p.shaders, p.options, *state->validator, *state->renderer->renderer),
-            state->renderer->renderer->describe()};
-  };
-  auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
-                         poolOptions(common, jobRows.size()));
-
-  RunResult run;
-  for (std::size_t i = 0; i < jobRows.size(); ++i) {
-    planned[jobRows[i]].decided = std::move(results[i].step);
-    if (run.renderer.empty()) run.renderer = results[i].renderer;
-  }
-  for (auto& p : planned) run.steps.push_back(std::move(*p.decided));
-  run.status = worstOf(run.steps);
-
-  printTerminalReport(std::cout, run);
-  int code = int(exitCodeFor(run.status));
-  const std::pair<std::string, std::string> reports[] = {
-      {common.jsonFile, common.jsonFile.empty() ? "" : toJson(run).dump(2) + "\n"},
-      {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")}};
-  for (const auto& [file, contents] : reports) {
-    if (file.empty()) continue;
-    if (auto error = writeFileAtomically(file, contents); !error.empty()) {
-      std::cerr << "phongcheck: error: " << error << "\n";
-      code = int(ExitCode::InternalError);
-    }
-  }
-  return code;
 }
 
 // The lecture's quantities a step's scenes give a value; the rest are sent
@@ -155,7 +88,7 @@ int runCheck(const CheckCommand& command) {
   p.options = optionsFor(command.common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
-  return checkPlanned(std::move(planned), command.common);
+  return reportRun(checkInWorkers(std::move(planned), command.common), command.common);
 }
 
 int runRun(const RunCommand& command) {
@@ -177,26 +110,12 @@ int runRun(const RunCommand& command) {
     manifest = std::move(loaded.manifest);
   }
 
-  std::vector<PlannedStep> planned;
-  for (const auto& spec : suite->steps) {  // suite order: the report's order
-    if (only && !only->count(spec.id)) continue;
-    PlannedStep p;
-    p.spec = &spec;
-    const ManifestStep* mapped = manifest ? manifest->find(spec.id) : nullptr;
-    if (manifest && !mapped) {
-      if (!required->count(spec.id)) continue;
-      p.decided = decidedStep(spec.id, Status::Invalid,
-                              "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec.id +
-                                  "\"] to " + manifest->file.string());
-    } else {
-      p.decided = readPair(spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
-      p.options = manifest ? optionsFor(command.common, spec, {}, manifest->bindings, mapped->constants)
-                           : optionsFor(command.common, spec, {}, {}, {});
-    }
-    planned.push_back(std::move(p));
-  }
+  std::vector<const StepSpec*> steps;
+  for (const auto& spec : suite->steps)  // suite order: the report's order
+    if (!only || only->count(spec.id)) steps.push_back(&spec);
+  std::vector<PlannedStep> planned = planSteps(steps, manifest ? &*manifest : nullptr, *required, command.common);
   if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
-  return checkPlanned(std::move(planned), command.common);
+  return reportRun(checkInWorkers(std::move(planned), command.common), command.common);
 }
 
 int runSteps(const std::string& suiteFile, bool quantities) {

@@ -43,6 +43,13 @@ struct ProbeCommand {
   std::string pixel;      // "X,Y"
 };
 
+struct StressCommand {
+  CommonOptions common;
+  std::string submission;  // folder or manifest; empty: the bundled shaders
+  std::string catalogue;   // empty: stress.toml beside the suite
+};
+
+[[nodiscard]] int runStress(const StressCommand& command);
 [[nodiscard]] int runCheck(const CheckCommand& command);
 [[nodiscard]] int runProbe(const ProbeCommand& command);
 [[nodiscard]] int runRun(const RunCommand& command);

@@ -54,6 +54,12 @@ int main(int argc, char** argv) {
                      "STEPS|all: a listed step the manifest does not map is `invalid` instead of left out (a course's CI gate)");
   addCommon(*runApp, run.common);
 
+  phongcheck::StressCommand stress;
+  auto* stressApp = app.add_subcommand("stress", "run the stress catalogue of extreme scenes (bundled shaders, or a submission's)");
+  stressApp->add_option("SUBMISSION", stress.submission, "a folder holding phongcheck.toml, or the manifest itself");
+  stressApp->add_option("--catalogue", stress.catalogue, "the stress catalogue (default: stress.toml beside the suite)");
+  addCommon(*stressApp, stress.common);
+
   std::string stepsSuite;
   bool quantities = false;
   auto* stepsApp = app.add_subcommand("steps", "list the ladder: what each step asks for, its inputs and scenes");
@@ -92,6 +98,7 @@ int main(int argc, char** argv) {
   try {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);
+    if (*stressApp) return phongcheck::runStress(stress);
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
     if (*probeApp) return phongcheck::runProbe(probe);
     if (*initApp) return phongcheck::runInit(initTarget, initSuite, initForce);

@@ -86,7 +86,7 @@ int runProbe(const ProbeCommand& command) {
   const SceneSpec* scene = &step->scenes.front();
   for (const auto& s : step->scenes)
     if (s.name == e["scene"].get<std::string>()) scene = &s;
-  const auto mesh = reference::makeUvSphere(scene->slices, scene->stacks);
+  const auto mesh = meshFor(*scene);
   const auto ref = reference::intermediatesAt(scene->scene, mesh, step->model, x, y, scene->edgeBandPixels);
 
   const std::string where = command.afterLine > 0 ? "after line " + std::to_string(command.afterLine) : "at the end of main()";

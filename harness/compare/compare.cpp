@@ -19,6 +19,13 @@ std::array<double, 3> canvas(const std::array<float, 4>& rgba) {
   return out;
 }
 
+// How far each channel lies outside [low, high] (0 inside).
+double largestExcess(const std::array<double, 3>& a, const std::array<double, 3>& low, const std::array<double, 3>& high) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) worst = std::max({worst, low[k] - a[k], a[k] - high[k]});
+  return worst;
+}
+
 double largestDifference(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   double worst = 0.0;
   for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[std::size_t(c)] - b[std::size_t(c)]));
@@ -86,6 +93,13 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
       if (!nan && std::any_of(rgba.begin(), rgba.begin() + 3, [](float v) { return v < 0.0f || v > 1.0f; })) ++result.outOfRangePixels;
       // Interpolating a constant 1 can give 0.99999994: count what a canvas would show.
       if (!(std::abs(rgba[3] - 1.0f) <= 0.5f / 255.0f)) ++result.alphaNotOnePixels;
+      if (const auto cause = expected.undefinedAt(x, y); cause != reference::Undefined::None) {
+        verdict = PixelVerdict::Undefined;  // no answer to compare with; a NaN here is the shader's right
+        ++result.undefinedPixels;
+        ++result.undefinedByCause[std::size_t(cause)];
+        if (nan) ++result.nanPixels;
+        continue;
+      }
       if (nan) {
         verdict = PixelVerdict::NotANumber;
         ++result.nanPixels;
@@ -103,14 +117,25 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
         continue;
       }
       const double error = largestDifference(shown, want);
+      const glm::dvec3 spread = expected.spreadAt(x, y);
+      const auto low = canvas(expected.colourAt(x, y) - spread), high = canvas(expected.colourAt(x, y) + spread);
+      const double excess = largestExcess(shown, low, high) - settings.tolerance;
+      const double allowed = settings.tolerance + std::max(largestDifference(high, want), largestDifference(want, low));
+      result.minAllowed = result.comparedPixels == 0 ? allowed : std::min(result.minAllowed, allowed);
+      result.maxAllowed = std::max(result.maxAllowed, allowed);
       ++result.comparedPixels;
       for (int c = 0; c < 3; ++c) sumSquares += (shown[std::size_t(c)] - want[std::size_t(c)]) * (shown[std::size_t(c)] - want[std::size_t(c)]);
-      verdict = error > settings.tolerance ? PixelVerdict::Fails : PixelVerdict::Ok;
+      verdict = excess > 0.0 ? PixelVerdict::Fails : PixelVerdict::Ok;
       if (verdict == PixelVerdict::Fails) ++result.failingPixels;
-      if (!result.worst || error > result.worst->error) result.worst = PixelDifference{x, y, want, shown, error};
+      result.maxError = std::max(result.maxError, error);
+      if (const double widest = std::max({spread.r, spread.g, spread.b}); widest > settings.tolerance) {
+        ++result.stiffPixels;
+        result.largestShareOfSpread = std::max(result.largestShareOfSpread, error / widest);
+      }
+      const double worstExcess = result.worst ? result.worst->error - result.worst->allowed : -1e300;
+      if (!result.worst || error - allowed > worstExcess) result.worst = PixelDifference{x, y, want, shown, error, allowed};
     }
   }
-  result.maxError = result.worst ? result.worst->error : 0.0;
   result.rmse = result.comparedPixels > 0 ? std::sqrt(sumSquares / (3.0 * result.comparedPixels)) : 0.0;
   return result;
 }

@@ -1,7 +1,10 @@
 // The comparison rules (ours, DESIGN.md): the canvas values a user would see
 // (RGB clamped to [0, 1]) against the reference on the surely-covered and
-// surely-background pixels, within a per-channel tolerance. Edge pixels are
-// not compared but must hold no NaN and a plausible colour.
+// surely-background pixels. A pixel passes when each channel lies within the
+// canvas tolerance of the range the reference allows there: its colour ± the
+// conditioning spread (reference/conditioning.h), clamped as the canvas
+// clamps. Edge pixels are not compared but must hold no NaN and a plausible
+// colour; pixels with no defined answer are not compared and are counted.
 #pragma once
 
 #include "harness/core/float_image.h"
@@ -24,9 +27,10 @@ struct PixelDifference {
   std::array<double, 3> expected{};  // canvas RGB
   std::array<double, 3> actual{};    // canvas RGB; NaN stays NaN
   double error = 0.0;                // largest channel difference
+  double allowed = 0.0;              // the tolerance this pixel had (canvas tolerance + spread)
 };
 
-enum class PixelVerdict : std::uint8_t { NotCompared, Ok, Fails, NotANumber, ImplausibleEdge };
+enum class PixelVerdict : std::uint8_t { NotCompared, Ok, Fails, NotANumber, ImplausibleEdge, Undefined };
 
 struct Comparison {
   int comparedPixels = 0;
@@ -37,9 +41,16 @@ struct Comparison {
   int edgePixels = 0;             // uncertain, not compared
   int implausibleEdgePixels = 0;  // edge pixels neither background nor nearby surface
   int alphaNotOnePixels = 0;
+  int undefinedPixels = 0;        // no defined answer there: not compared
+  std::array<int, reference::kUndefinedKinds> undefinedByCause{};
   double maxError = 0.0;
+  double minAllowed = 0.0, maxAllowed = 0.0;  // the per-pixel tolerance's range over compared pixels
+  // Where the conditioning spread exceeds the canvas tolerance (stiff
+  // pixels): the largest error as a share of the spread; how tight it is.
+  double largestShareOfSpread = 0.0;
+  int stiffPixels = 0;
   double rmse = 0.0;
-  std::optional<PixelDifference> worst;  // largest error among compared pixels
+  std::optional<PixelDifference> worst;  // the pixel furthest beyond its tolerance, else the largest error
   std::optional<PixelDifference> firstNan;
   std::vector<PixelVerdict> verdicts;    // image order: the error mask
   [[nodiscard]] bool passed(const CompareSettings& s) const { return failingPixels <= s.allowedFailingPixels; }

@@ -134,7 +134,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     result.reason = std::move(conflict);
     return result;
   }
-  const reference::Mesh mesh = reference::makeUvSphere(spec.slices, spec.stacks);
+  const reference::Mesh mesh = meshFor(spec);
   const Delivery inputs = deliver(plan, spec.scene, mesh);
 
   DrawRequest request;
@@ -191,22 +191,27 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.infPixels) + " pixels hold ±Inf");
   }
   result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
+  if (options.explainHiddenNan) {
+    result.nanSource = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
+  }
   if (result.status == Status::Fail) {
     result.variant.clear();
     result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
     // An input that never arrives explains more than any wrong model: say it first.
     std::string silent;
     for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, expected, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
-    if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && !context.nanSearched) {
+    if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
       context.nanSearched = true;
-      const std::string nan = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
+      const std::string nan = !result.nanSource.empty() ? result.nanSource
+                              : nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
         << settings.tolerance;
-    if (comparison.worst && comparison.worst->error > settings.tolerance) {
+    if (comparison.maxAllowed > settings.tolerance * 1.5) why << " (up to " << comparison.maxAllowed << " where the lighting is stiff)";
+    if (comparison.worst && comparison.worst->error > comparison.worst->allowed) {
       why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected "
           << formatRgb(comparison.worst->expected) << ", got " << formatRgb(comparison.worst->actual);
     }

@@ -26,6 +26,7 @@ struct SceneResult {
   std::vector<std::string> artifacts;  // image files written for this scene
   std::string variant;    // the accepted variant that matched ("" for the model itself)
   std::string diagnosis;  // a hypothesis, when it failed: which wrong model the image looks like
+  std::string nanSource;  // where NaN or Inf was first made, when searched (explainHiddenNan) and found
 };
 
 struct StepTimings {

@@ -29,10 +29,32 @@ Severity severityFrom(const std::string& name) {
 }
 
 ojson pixelJson(const PixelDifference& p) {
-  return {{"x", p.x}, {"y", p.y}, {"expected", rgb(p.expected)}, {"actual", rgb(p.actual)}};
+  return {{"x", p.x}, {"y", p.y}, {"expected", rgb(p.expected)}, {"actual", rgb(p.actual)}, {"error", number(p.error)},
+          {"allowed", number(p.allowed)}};
 }
 PixelDifference pixelFrom(const json& j) {
-  return {j.at("x").get<int>(), j.at("y").get<int>(), rgbFrom(j.at("expected")), rgbFrom(j.at("actual")), 0.0};
+  return {j.at("x").get<int>(), j.at("y").get<int>(), rgbFrom(j.at("expected")), rgbFrom(j.at("actual")),
+          j.contains("error") ? numberFrom(j.at("error")) : 0.0, j.contains("allowed") ? numberFrom(j.at("allowed")) : 0.0};
+}
+
+// Pixels with no defined answer, by cause, with the reason in words.
+ojson undefinedJson(const Comparison& c) {
+  auto a = ojson::array();
+  for (int k = 1; k < reference::kUndefinedKinds; ++k) {
+    const auto cause = reference::Undefined(k);
+    if (const int n = c.undefinedByCause[std::size_t(k)]; n > 0)
+      a.push_back({{"cause", reference::undefinedId(cause)}, {"reason", reference::undefinedReason(cause)}, {"pixels", n}});
+  }
+  return a;
+}
+void undefinedFrom(const json& a, Comparison& c) {
+  for (const auto& u : a) {
+    for (int k = 1; k < reference::kUndefinedKinds; ++k) {
+      if (u.at("cause").get<std::string>() != reference::undefinedId(reference::Undefined(k))) continue;
+      c.undefinedByCause[std::size_t(k)] = u.at("pixels").get<int>();
+      c.undefinedPixels += c.undefinedByCause[std::size_t(k)];
+    }
+  }
 }
 
 ojson sceneJson(const SceneResult& s) {
@@ -42,6 +64,9 @@ ojson sceneJson(const SceneResult& s) {
     j["max_error"] = number(c->maxError);
     j["rmse"] = number(c->rmse);
     j["tolerance"] = s.tolerance;
+    j["tolerance_range"] = {number(c->minAllowed), number(c->maxAllowed)};
+    j["stiff_pixels"] = c->stiffPixels;
+    j["largest_share_of_spread"] = number(c->largestShareOfSpread);
     j["failing_pixels"] = c->failingPixels;
     j["compared_pixels"] = c->comparedPixels;
     j["edge_pixels"] = c->edgePixels;
@@ -50,12 +75,14 @@ ojson sceneJson(const SceneResult& s) {
     j["out_of_range_pixels"] = c->outOfRangePixels;
     j["implausible_edge_pixels"] = c->implausibleEdgePixels;
     j["alpha_not_one_pixels"] = c->alphaNotOnePixels;
+    if (c->undefinedPixels > 0) j["undefined"] = undefinedJson(*c);
     if (c->worst) j["worst"] = pixelJson(*c->worst);
     if (c->firstNan) j["first_nan"] = pixelJson(*c->firstNan);
   }
   if (!s.artifacts.empty()) j["artifacts"] = s.artifacts;
   if (!s.variant.empty()) j["variant"] = s.variant;
   if (!s.diagnosis.empty()) j["diagnosis"] = s.diagnosis;
+  if (!s.nanSource.empty()) j["nan_source"] = s.nanSource;
   j["timings_ms"] = {{"draw", s.drawMs}, {"readback", s.readbackMs}, {"reference", s.referenceMs}, {"compare", s.compareMs}};
   return j;
 }
@@ -77,10 +104,14 @@ SceneResult sceneFrom(const json& j) {
     c.outOfRangePixels = j.value("out_of_range_pixels", 0);
     c.implausibleEdgePixels = j.value("implausible_edge_pixels", 0);
     c.alphaNotOnePixels = j.value("alpha_not_one_pixels", 0);
-    if (j.contains("worst")) {
-      c.worst = pixelFrom(j.at("worst"));
-      c.worst->error = c.maxError;
+    if (j.contains("tolerance_range")) {
+      c.minAllowed = numberFrom(j.at("tolerance_range").at(0));
+      c.maxAllowed = numberFrom(j.at("tolerance_range").at(1));
     }
+    c.stiffPixels = j.value("stiff_pixels", 0);
+    if (j.contains("largest_share_of_spread")) c.largestShareOfSpread = numberFrom(j.at("largest_share_of_spread"));
+    if (j.contains("undefined")) undefinedFrom(j.at("undefined"), c);
+    if (j.contains("worst")) c.worst = pixelFrom(j.at("worst"));
     if (j.contains("first_nan")) c.firstNan = pixelFrom(j.at("first_nan"));
     s.tolerance = j.value("tolerance", 0.0);
     s.comparison = std::move(c);
@@ -88,6 +119,7 @@ SceneResult sceneFrom(const json& j) {
   if (j.contains("artifacts")) s.artifacts = j.at("artifacts").get<std::vector<std::string>>();
   s.variant = j.value("variant", std::string());
   s.diagnosis = j.value("diagnosis", std::string());
+  s.nanSource = j.value("nan_source", std::string());
   const auto& t = j.at("timings_ms");
   s.drawMs = t.value("draw", 0.0);
   s.readbackMs = t.value("readback", 0.0);

@@ -70,7 +70,7 @@ ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const Che
     if (s.name == request.scene) scene = &s;
   if (!request.scene.empty() && scene->name != request.scene) return invalidProbe(std::move(out), "the step has no scene '" + request.scene + "'");
   out.scene = scene->name;
-  const reference::Mesh mesh = reference::makeUvSphere(scene->slices, scene->stacks);
+  const reference::Mesh mesh = meshFor(*scene);
   const Delivery inputs = deliver(plan, scene->scene, mesh);
   DrawRequest draw{scene->scene.width, scene->scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   const DrawResult drawn = renderer.draw(draw);

@@ -1,5 +1,6 @@
 #include "harness/suite/suite.h"
 
+#include "harness/suite/scene_reader.h"
 #include "harness/suite/toml_reader.h"
 
 #include <algorithm>
@@ -13,104 +14,6 @@ namespace phongcheck {
 namespace {
 
 using toml_reader::Reader;
-
-reference::Attenuation attenuationFrom(Reader& r, const toml::node* node) {
-  const std::string name = r.string(node, "none");
-  if (name == "none") return reference::Attenuation::None;
-  if (name == "inverse-distance") return reference::Attenuation::InverseDistance;
-  if (name == "inverse-square") return reference::Attenuation::InverseSquare;
-  if (name == "opengl") return reference::Attenuation::OpenGL;
-  r.error(node, "attenuation must be none, inverse-distance, inverse-square or opengl, not '" + name + "'");
-  return reference::Attenuation::None;
-}
-
-void readCamera(Reader& r, const toml::table& t, reference::Camera& camera) {
-  r.allowOnly(t, {"eye", "target", "up", "fovy", "near", "far"});
-  camera.eyeWorld = r.vec3(t.get("eye"), camera.eyeWorld);
-  camera.targetWorld = r.vec3(t.get("target"), camera.targetWorld);
-  camera.upWorld = r.vec3(t.get("up"), camera.upWorld);
-  camera.fovyDegrees = r.number(t.get("fovy"), camera.fovyDegrees);
-  camera.nearPlane = r.number(t.get("near"), camera.nearPlane);
-  camera.farPlane = r.number(t.get("far"), camera.farPlane);
-  if (!(camera.nearPlane > 0.0 && camera.farPlane > camera.nearPlane)) r.error(&t, "camera needs 0 < near < far");
-}
-
-void readPlacement(Reader& r, const toml::table& t, reference::ModelPlacement& model) {
-  r.allowOnly(t, {"translate", "axis", "rotate_deg", "scale"});
-  model.translateWorld = r.vec3(t.get("translate"), model.translateWorld);
-  model.rotationAxis = r.vec3(t.get("axis"), model.rotationAxis);
-  model.rotationDegrees = r.number(t.get("rotate_deg"), model.rotationDegrees);
-  model.scale = r.vec3(t.get("scale"), model.scale);
-}
-
-reference::Light readLight(Reader& r, const toml::table& t) {
-  r.allowOnly(t, {"position_world", "ambient", "diffuse", "specular", "attenuation", "coefficients"});
-  reference::Light light;
-  light.positionWorld = r.vec3(t.get("position_world"), light.positionWorld);
-  light.ambient = r.vec3(t.get("ambient"), light.ambient);
-  light.diffuse = r.vec3(t.get("diffuse"), light.diffuse);
-  light.specular = r.vec3(t.get("specular"), light.specular);
-  light.attenuation = attenuationFrom(r, t.get("attenuation"));
-  light.attenuationCoefficients = r.vec3(t.get("coefficients"), light.attenuationCoefficients);
-  return light;
-}
-
-reference::Material readMaterial(Reader& r, const toml::table& t) {
-  r.allowOnly(t, {"emissive", "ambient", "diffuse", "specular", "shininess"});
-  reference::Material m;
-  m.emissive = r.vec3(t.get("emissive"), m.emissive);
-  m.ambient = r.vec3(t.get("ambient"), m.ambient);
-  m.diffuse = r.vec3(t.get("diffuse"), m.diffuse);
-  m.specular = r.vec3(t.get("specular"), m.specular);
-  m.shininess = r.number(t.get("shininess"), m.shininess);
-  return m;
-}
-
-// Keys a scene and [defaults] share; a scene starts from the defaults.
-void readSceneSettings(Reader& r, const toml::table& t, const toml::table* materials, SceneSpec& spec) {
-  if (const auto* image = t.get("image")) {
-    const auto size = r.intPair(image, {spec.scene.width, spec.scene.height});
-    spec.scene.width = size.first;
-    spec.scene.height = size.second;
-    if (spec.scene.width < 1 || spec.scene.height < 1 || spec.scene.width > 4096 || spec.scene.height > 4096)
-      r.error(image, "image size must be between 1 and 4096");
-  }
-  spec.scene.background = r.vec3(t.get("background"), spec.scene.background);
-  if (const auto* sphere = t.get_as<toml::table>("sphere")) {
-    r.allowOnly(*sphere, {"slices", "stacks"});
-    spec.slices = int(r.number(sphere->get("slices"), spec.slices));
-    spec.stacks = int(r.number(sphere->get("stacks"), spec.stacks));
-    if (spec.slices < 3 || spec.stacks < 2) r.error(sphere, "a sphere needs at least 3 slices and 2 stacks");
-  }
-  if (const auto* camera = t.get_as<toml::table>("camera")) readCamera(r, *camera, spec.scene.camera);
-  if (const auto* model = t.get_as<toml::table>("model")) readPlacement(r, *model, spec.scene.model);
-  if (const auto* lights = t.get_as<toml::array>("lights")) {
-    spec.scene.lights.clear();
-    for (const auto& light : *lights) {
-      if (const auto* lt = light.as_table()) spec.scene.lights.push_back(readLight(r, *lt));
-      else r.error(&light, "each light is a table");
-    }
-  }
-  if (const auto* material = t.get("material")) {
-    if (const auto* name = material->as_string()) {
-      const auto* named = materials ? materials->get_as<toml::table>(name->get()) : nullptr;
-      if (named) spec.scene.material = readMaterial(r, *named);
-      else r.error(material, "no material named '" + name->get() + "' in [materials]");
-    } else if (const auto* mt = material->as_table()) {
-      spec.scene.material = readMaterial(r, *mt);
-    } else {
-      r.error(material, "material is a name from [materials] or a table");
-    }
-  }
-  spec.compare.tolerance = r.number(t.get("tolerance"), spec.compare.tolerance);
-  spec.strictTolerance = r.number(t.get("strict_tolerance"), spec.strictTolerance);
-  spec.edgeBandPixels = r.number(t.get("edge_band_px"), spec.edgeBandPixels);
-  spec.compare.allowedFailingPixels = int(r.number(t.get("allowed_failing_pixels"), spec.compare.allowedFailingPixels));
-}
-
-const std::initializer_list<std::string_view> kSceneKeys{
-    "image", "background", "sphere", "camera", "model", "lights", "material",
-    "tolerance", "strict_tolerance", "edge_band_px", "allowed_failing_pixels"};
 
 StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, const toml::table* materials,
                   const std::filesystem::path& directory) {
@@ -162,7 +65,7 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
     for (const auto& node : *scenes) {
       const auto* st = node.as_table();
       if (!st) { r.error(&node, "each [[step.scene]] is a table"); continue; }
-      std::vector<std::string_view> keys(kSceneKeys);
+      std::vector<std::string_view> keys(kSceneKeys.begin(), kSceneKeys.end());
       keys.insert(keys.end(), {"name", "purpose"});
       r.allowOnly(*st, keys);
       SceneSpec scene = defaults;
@@ -178,6 +81,13 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
 }
 
 }  // namespace
+
+reference::Mesh meshFor(const SceneSpec& scene) {
+  reference::Mesh mesh = reference::makeUvSphere(scene.slices, scene.stacks);
+  if (scene.zeroNormalEvery > 0)
+    for (std::size_t v = 0; v < mesh.normalsModel.size(); v += std::size_t(scene.zeroNormalEvery)) mesh.normalsModel[v] = glm::vec3(0.0f);
+  return mesh;
+}
 
 reference::StepTraits StepSpec::traits() const {
   reference::StepTraits t;
@@ -217,9 +127,10 @@ SuiteOrError loadSuite(const std::filesystem::path& file) {
   SceneSpec defaults;
   const toml::table* materials = root->get_as<toml::table>("materials");
   if (const auto* d = root->get_as<toml::table>("defaults")) {
-    r.allowOnly(*d, kSceneKeys);
+    r.allowOnly(*d, std::vector<std::string_view>(kSceneKeys.begin(), kSceneKeys.end()));
     readSceneSettings(r, *d, materials, defaults);
   }
+  out.suite.defaults = defaults;
   if (const auto* steps = root->get_as<toml::array>("step")) {
     for (const auto& node : *steps) {
       if (const auto* t = node.as_table()) out.suite.steps.push_back(readStep(r, *t, defaults, materials, file.parent_path()));

@@ -8,6 +8,7 @@
 #include "harness/compare/compare.h"
 #include "harness/core/diagnostic.h"
 #include "reference/catalogue.h"
+#include "reference/mesh.h"
 #include "reference/models.h"
 #include "reference/scene.h"
 
@@ -27,7 +28,11 @@ struct SceneSpec {
   CompareSettings compare;
   double strictTolerance = 1e-4;
   double edgeBandPixels = 0.01;
+  int zeroNormalEvery = 0;  // > 0: every n-th vertex gets a zero-length normal (a stress case)
 };
+
+// The sphere a scene draws, as both the renderer and the reference see it.
+[[nodiscard]] reference::Mesh meshFor(const SceneSpec& scene);
 
 struct StepSpec {
   std::string id;
@@ -46,6 +51,7 @@ struct StepSpec {
 
 struct Suite {
   std::filesystem::path file;
+  SceneSpec defaults;  // [defaults]: where every scene starts
   std::vector<StepSpec> steps;
   [[nodiscard]] const StepSpec* find(const std::string& id) const;
   [[nodiscard]] std::vector<std::string> ids() const;

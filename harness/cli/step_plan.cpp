@@ -1,0 +1,104 @@
+#include "harness/cli/step_plan.h"
+
+#include "harness/cli/command_support.h"
+#include "harness/report/atomic_file.h"
+#include "harness/report/json_report.h"
+#include "harness/report/junit_report.h"
+#include "harness/report/terminal_report.h"
+#include "harness/source/read_source.h"
+
+#include <iostream>
+#include <memory>
+
+namespace phongcheck {
+
+std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, const Manifest* manifest,
+                                   const std::set<std::string>& required, const CommonOptions& common) {
+  std::vector<PlannedStep> planned;
+  for (const StepSpec* spec : steps) {
+    PlannedStep p;
+    p.spec = spec;
+    const ManifestStep* mapped = manifest ? manifest->find(spec->id) : nullptr;
+    if (manifest && !mapped) {
+      if (!required.count(spec->id)) continue;
+      p.decided = decidedStep(spec->id, Status::Invalid,
+                              "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec->id +
+                                  "\"] to " + manifest->file.string());
+    } else {
+      p.decided = readPair(*spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
+      p.options = manifest ? optionsFor(common, *spec, {}, manifest->bindings, mapped->constants) : optionsFor(common, *spec, {}, {}, {});
+    }
+    planned.push_back(std::move(p));
+  }
+  return planned;
+}
+
+// A per-step source problem: that step is invalid, the run goes on.
+std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment, ShaderPair& pair) {
+  const std::filesystem::path paths[2] = {vertex ? vertex->file : spec.vertexShader, fragment ? fragment->file : spec.fragmentShader};
+  const SourceRef* refs[2] = {vertex, fragment};
+  std::vector<Diagnostic> problems;
+  ShaderSource* out[2] = {&pair.vertex, &pair.fragment};
+  for (int i = 0; i < 2; ++i) {
+    auto read = refs[i] ? readShaderRef(paths[i], refs[i]->selector, refs[i]->shownFile) : readShaderFile(paths[i]);
+    if (!read.error.empty()) {
+      problems.push_back(read.diagnostic());
+      continue;
+    }
+    *out[i] = std::move(read.source);
+  }
+  if (problems.empty()) return std::nullopt;
+  return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
+}
+
+RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common) {
+  std::vector<std::size_t> jobRows;
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    if (!planned[i].decided) jobRows.push_back(i);
+
+  auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
+  const WorkerJob job = [&planned, &jobRows, state](std::size_t index) -> JobResult {
+    const PlannedStep& p = planned[jobRows[index]];
+    injectFaultFor(p.spec->id);
+    if (!state->renderer) state->renderer = makeRenderer({});
+    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
+    if (!state->validator) state->validator = makeGlslangValidator();
+    return {checkStep(*p.spec, p.shaders, p.options, *state->validator, *state->renderer->renderer),
+            state->renderer->renderer->describe()};
+  };
+  auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
+                         poolOptions(common, jobRows.size()));
+
+  RunResult run;
+  for (std::size_t i = 0; i < jobRows.size(); ++i) {
+    planned[jobRows[i]].decided = std::move(results[i].step);
+    if (run.renderer.empty()) run.renderer = results[i].renderer;
+  }
+  for (auto& p : planned) run.steps.push_back(std::move(*p.decided));
+  run.status = worstOf(run.steps);
+
+  return run;
+}
+
+bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json) {
+  bool ok = true;
+  const std::pair<std::string, std::string> reports[] = {
+      {common.jsonFile, json},
+      {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")}};
+  for (const auto& [file, contents] : reports) {
+    if (file.empty()) continue;
+    if (auto error = writeFileAtomically(file, contents); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+int reportRun(const RunResult& run, const CommonOptions& common) {
+  printTerminalReport(std::cout, run);
+  const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : toJson(run).dump(2) + "\n");
+  return written ? int(exitCodeFor(run.status)) : int(ExitCode::InternalError);
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,44 @@
+// Steps to check and how: which shader pair and options each step gets (from
+// a manifest or the bundled shaders), checking them in worker processes, and
+// writing the run's reports. Shared by `check`, `run` and `stress`.
+#pragma once
+
+#include "harness/cli/commands.h"
+#include "harness/pipeline/check_step.h"
+#include "harness/submission/manifest.h"
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+// One row of the report: a step to check in a worker, or one already decided
+// (its sources could not be read, or --require asked for a step not mapped).
+struct PlannedStep {
+  const StepSpec* spec = nullptr;
+  std::optional<StepResult> decided;
+  ShaderPair shaders;
+  CheckOptions options;
+};
+
+// Each step with the manifest's pair for it (or, with no manifest, its
+// bundled pair). A step the manifest does not map is left out, unless
+// `required` names it: then it is `invalid`, saying what to add.
+[[nodiscard]] std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, const Manifest* manifest,
+                                                 const std::set<std::string>& required, const CommonOptions& common);
+
+// A per-step source problem: that step is invalid, the run goes on.
+[[nodiscard]] std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment,
+                                                 ShaderPair& pair);
+
+// Checks every undecided step in worker processes; the report's order is `planned`'s.
+[[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common);
+
+// The terminal report, then --json and --junit; the exit code.
+[[nodiscard]] int reportRun(const RunResult& run, const CommonOptions& common);
+// --json and --junit only (whole or not at all); false after printing why.
+[[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json);
+
+}  // namespace phongcheck

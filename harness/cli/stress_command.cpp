@@ -1,0 +1,176 @@
+// `phongcheck stress`: the stress catalogue's extreme scenes, each with its
+// step's shaders, as a table of outcome, max error, tolerance range, NaN
+// pixels and pixels with no defined answer. It passes when every scene does
+// what the catalogue expects of a correct shader.
+#include "harness/cli/command_support.h"
+#include "harness/cli/step_plan.h"
+#include "harness/report/json_report.h"
+#include "harness/suite/stress.h"
+#include "reference/reference_image.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+namespace phongcheck {
+namespace {
+
+struct StressRow {
+  const StressStep* stress = nullptr;
+  std::size_t scene = 0;
+  const StepResult* step = nullptr;    // null: the submission does not map this step
+  const SceneResult* result = nullptr; // null: the step never reached its scenes
+  Status outcome = Status::Skipped;
+  [[nodiscard]] bool asExpected() const { return outcome == stress->expected[scene]; }
+};
+
+std::string toleranceRange(const Comparison& c) {
+  return c.maxAllowed > c.minAllowed * 1.001 ? fmt::format("{:.4f}–{:.4f}", c.minAllowed, c.maxAllowed)
+                                             : fmt::format("{:.4f}", c.minAllowed);
+}
+
+std::string undefinedText(const Comparison& c) {
+  std::string out;
+  for (int k = 1; k < reference::kUndefinedKinds; ++k) {
+    if (const int n = c.undefinedByCause[std::size_t(k)]; n > 0)
+      out += fmt::format("{}{} px: {}", out.empty() ? "" : "; ", n, reference::undefinedReason(reference::Undefined(k)));
+  }
+  return out;
+}
+
+// The double reference against long double over every defined point of the catalogue.
+struct LongDoubleCheck {
+  double largestRelativeError = 0.0;
+  std::string where;
+  long points = 0;
+};
+
+LongDoubleCheck checkAgainstLongDouble(const StressCatalogue& catalogue) {
+  LongDoubleCheck out;
+  for (const auto& s : catalogue.steps) {
+    for (const auto& scene : s.step.scenes) {
+      reference::PrecisionAudit audit;
+      (void)reference::renderReference(scene.scene, meshFor(scene), s.step.model, scene.edgeBandPixels, &audit);
+      out.points += audit.points;
+      if (audit.largestRelativeError >= out.largestRelativeError) {
+        out.largestRelativeError = audit.largestRelativeError;
+        out.where = s.step.id + "/" + scene.name;
+      }
+    }
+  }
+  return out;
+}
+
+void printTable(const std::vector<StressRow>& rows) {
+  std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>7} {:>9}\n", "STEP", "SCENE", "OUTCOME", "EXPECTED", "MAX ERR",
+                           "TOLERANCE", "NAN PX", "UNDEF PX");
+  for (const auto& row : rows) {
+    const SceneSpec& spec = row.stress->step.scenes[row.scene];
+    const Comparison* c = row.result && row.result->comparison ? &*row.result->comparison : nullptr;
+    std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>7} {:>9}{}\n", row.stress->step.id, spec.name,
+                             statusName(row.outcome), statusName(row.stress->expected[row.scene]),
+                             c ? fmt::format("{:.5f}", c->maxError) : "-", c ? toleranceRange(*c) : "-",
+                             c ? std::to_string(c->nanPixels) : "-", c ? std::to_string(c->undefinedPixels) : "-",
+                             row.asExpected() ? "" : "   <- not as expected");
+  }
+}
+
+void printDetails(const std::vector<StressRow>& rows) {
+  for (const auto& row : rows) {
+    const SceneSpec& spec = row.stress->step.scenes[row.scene];
+    const Comparison* c = row.result && row.result->comparison ? &*row.result->comparison : nullptr;
+    const std::string undefined = c ? undefinedText(*c) : "";
+    const std::string nanSource = row.result ? row.result->nanSource : "";
+    if (row.asExpected() && undefined.empty() && nanSource.empty()) continue;
+    std::cout << "\n" << row.stress->step.id << " / " << spec.name << ": " << spec.purpose << "\n";
+    if (!undefined.empty()) std::cout << "  not compared: " << undefined << "\n";
+    if (!nanSource.empty() && row.result->status == Status::Pass) {
+      std::cout << "  unstable: " << nanSource << (c && c->nanPixels == 0 ? " (hidden: the output shows no NaN)" : "") << "\n";
+    }
+    if (!row.step) {
+      std::cout << "  the submission maps no shaders to this step\n";
+      continue;
+    }
+    const std::string& reason = row.result ? row.result->reason : row.step->reason;
+    if (!reason.empty()) std::cout << "  " << reason << "\n";
+    if (row.result && !row.result->diagnosis.empty()) std::cout << "  diagnosis: " << row.result->diagnosis << "\n";
+    if (!row.result)
+      for (const auto& d : row.step->diagnostics) std::cout << "  " << formatDiagnostic(d) << "\n";
+  }
+}
+
+}  // namespace
+
+int runStress(const StressCommand& command) {
+  const auto suite = loadSuiteOrReport(command.common.suiteFile);
+  if (!suite) return int(ExitCode::BadUsage);
+  const std::filesystem::path file = command.catalogue.empty() ? defaultStressPath(*suite) : std::filesystem::path(command.catalogue);
+  const auto loaded = loadStressCatalogue(file, *suite);
+  if (!loaded.errors.empty()) {
+    for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+    std::cerr << "phongcheck: error: the stress catalogue cannot be used; nothing was checked\n";
+    return int(ExitCode::BadUsage);
+  }
+  const StressCatalogue& catalogue = loaded.catalogue;
+
+  std::optional<Manifest> manifest;
+  if (!command.submission.empty()) {
+    auto m = loadManifest(command.submission, *suite);
+    if (!m.errors.empty()) {
+      for (const auto& d : m.errors) std::cerr << formatDiagnostic(d) << "\n";
+      std::cerr << "phongcheck: error: the manifest cannot be used; nothing was checked\n";
+      return int(ExitCode::BadUsage);
+    }
+    manifest = std::move(m.manifest);
+  }
+  std::vector<const StepSpec*> steps;
+  for (const auto& s : catalogue.steps) steps.push_back(&s.step);
+  auto planned = planSteps(steps, manifest ? &*manifest : nullptr, {}, command.common);
+  for (auto& p : planned) p.options.explainHiddenNan = true;
+  const RunResult run = checkInWorkers(std::move(planned), command.common);
+
+  std::vector<StressRow> rows;
+  for (const auto& s : catalogue.steps) {
+    const StepResult* step = nullptr;
+    for (const auto& r : run.steps)
+      if (r.id == s.step.id) step = &r;
+    for (std::size_t i = 0; i < s.step.scenes.size(); ++i) {
+      StressRow row{&s, i, step, nullptr, step ? step->status : Status::Skipped};
+      if (step && i < step->scenes.size()) {
+        row.result = &step->scenes[i];
+        row.outcome = row.result->status;
+      }
+      rows.push_back(row);
+    }
+  }
+  if (!run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
+  std::cout << "stress catalogue: " << file.string() << "\n";
+  printTable(rows);
+  printDetails(rows);
+
+  const LongDoubleCheck exact = checkAgainstLongDouble(catalogue);
+  std::cout << fmt::format("\nreference against long double: largest relative error {:.2e} over {} points (at {})\n",
+                           exact.largestRelativeError, exact.points, exact.where);
+  const long unexpected = std::count_if(rows.begin(), rows.end(), [](const StressRow& r) { return !r.asExpected(); });
+  std::cout << fmt::format("{}: {} scenes, {} as expected\n", unexpected ? "fail" : "pass", rows.size(), rows.size() - unexpected);
+
+  std::string json;
+  if (!command.common.jsonFile.empty()) {
+    auto j = toJson(run);
+    auto table = nlohmann::ordered_json::array();
+    for (const auto& row : rows) {
+      const SceneSpec& spec = row.stress->step.scenes[row.scene];
+      table.push_back({{"step", row.stress->step.id}, {"scene", spec.name}, {"purpose", spec.purpose},
+                       {"outcome", statusName(row.outcome)}, {"expected", statusName(row.stress->expected[row.scene])},
+                       {"as_expected", row.asExpected()}});
+    }
+    j["stress"] = {{"catalogue", file.string()}, {"scenes", table},
+                   {"reference_long_double", {{"largest_relative_error", exact.largestRelativeError}, {"points", exact.points},
+                                              {"at", exact.where}}}};
+    json = j.dump(2) + "\n";
+  }
+  if (!writeReportFiles(run, command.common, json)) return int(ExitCode::InternalError);
+  return unexpected ? int(ExitCode::SomeDidNotPass) : int(ExitCode::AllPassed);
+}
+
+}  // namespace phongcheck
