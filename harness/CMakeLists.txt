@@ -13,6 +13,7 @@ add_library(phongcheck_core STATIC
   core/status.cpp
   pipeline/arrival.cpp
   pipeline/check_step.cpp
+  pipeline/precision_check.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
   probe/instrument.cpp

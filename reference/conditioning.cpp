@@ -96,7 +96,8 @@ Conditioning conditionAt(const ShadingModel& model, const glm::dvec3& P, const g
     const double distanceError = o.attenuationDistance == AttenuationDistance::ToLight ? positionError
                                : o.attenuationDistance == AttenuationDistance::ToEye   ? e * p
                                                                                       : 0.0;
-    const double dAtt = std::abs(attenuationSlope(light, g.distance)) * distanceError + e * g.attenuation;
+    const double dAtt = light.attenuation == Attenuation::None ? 0.0  // Att = 1 exactly
+                      : std::abs(attenuationSlope(light, g.distance)) * distanceError + e * g.attenuation;
     const double dNDotL = dN + dL + e;
     const auto nDotLTerm = clampedIf(o.clampNDotL);
     const glm::dvec3 kd = light.diffuse * m.diffuse;

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(reference_tests
   reference/analytic_sphere_test.cpp
+  reference/conditioning_test.cpp
   reference/lighting_test.cpp
   reference/mesh_test.cpp
   reference/raster_test.cpp

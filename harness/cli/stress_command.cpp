@@ -4,6 +4,7 @@
 // what the catalogue expects of a correct shader.
 #include "harness/cli/command_support.h"
 #include "harness/cli/step_plan.h"
+#include "harness/pipeline/precision_check.h"
 #include "harness/report/json_report.h"
 #include "harness/suite/stress.h"
 #include "reference/reference_image.h"
@@ -18,7 +19,7 @@ namespace {
 struct StressRow {
   const StressStep* stress = nullptr;
   std::size_t scene = 0;
-  const StepResult* step = nullptr;    // null: the submission does not map this step
+  const StepResult* step = nullptr;
   const SceneResult* result = nullptr; // null: the step never reached its scenes
   Status outcome = Status::Skipped;
   [[nodiscard]] bool asExpected() const { return outcome == stress->expected[scene]; }
@@ -87,15 +88,58 @@ void printDetails(const std::vector<StressRow>& rows) {
     if (!nanSource.empty() && row.result->status == Status::Pass) {
       std::cout << "  unstable: " << nanSource << (c && c->nanPixels == 0 ? " (hidden: the output shows no NaN)" : "") << "\n";
     }
-    if (!row.step) {
-      std::cout << "  the submission maps no shaders to this step\n";
-      continue;
-    }
     const std::string& reason = row.result ? row.result->reason : row.step->reason;
     if (!reason.empty()) std::cout << "  " << reason << "\n";
     if (row.result && !row.result->diagnosis.empty()) std::cout << "  diagnosis: " << row.result->diagnosis << "\n";
     if (!row.result)
       for (const auto& d : row.step->diagnostics) std::cout << "  " << formatDiagnostic(d) << "\n";
+  }
+}
+
+// Each checked step's first ladder scene, as written and with mediump as
+// highp, in workers of their own: the fp32 override is per process.
+std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned, const Suite& suite, const CommonOptions& common) {
+  std::vector<const PlannedStep*> rows;
+  for (const auto& p : planned)
+    if (!p.decided) rows.push_back(&p);
+  auto state = std::make_shared<WorkerState>();
+  const WorkerJob job = [&rows, &suite, state](std::size_t i) -> JobResult {
+    const PlannedStep& p = *rows[i];
+    if (!state->renderer) state->renderer = makeRenderer({.forceFp32 = false});
+    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
+    if (!state->validator) state->validator = makeGlslangValidator();
+    const SceneSpec& scene = suite.find(p.spec->id)->scenes.front();
+    const PrecisionDrift d = checkPrecision(*p.spec, scene, p.shaders, p.options, *state->validator, *state->renderer->renderer);
+    return {decidedStep(p.spec->id, Status::Pass, ""), state->renderer->renderer->describe(),
+            {{"step", p.spec->id}, {"scene", d.scene}, {"drifting_pixels", d.driftingPixels}, {"max_drift", d.maxDrift},
+             {"x", d.x}, {"y", d.y}, {"error", d.error}}};
+  };
+  auto results = runJobs(rows.size(), job, [&](std::size_t i) { return rows[i]->spec->id; }, poolOptions(common, rows.size()));
+  std::vector<nlohmann::json> out;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    auto extra = results[i].extra;
+    if (extra.is_null()) extra = {{"step", rows[i]->spec->id}, {"error", results[i].step.reason}};
+    out.push_back(std::move(extra));
+  }
+  return out;
+}
+
+void printPrecision(const std::vector<nlohmann::json>& drifts) {
+  std::cout << "\nprecision: mediump as phones run it (fp16) against the same shaders with mediump = highp\n";
+  std::cout << fmt::format("{:<24} {:<26} {:>10} {:>12}\n", "STEP", "SCENE", "MAX DRIFT", "DRIFTING PX");
+  for (const auto& d : drifts) {
+    const std::string step = d.value("step", ""), error = d.value("error", "");
+    if (!error.empty()) {
+      std::cout << fmt::format("{:<24} {}\n", step, "not checked: " + error);
+      continue;
+    }
+    const int drifting = d.value("drifting_pixels", 0);
+    std::cout << fmt::format("{:<24} {:<26} {:>10.5f} {:>12}\n", step, d.value("scene", ""), d.value("max_drift", 0.0), drifting);
+    if (drifting > 0) {
+      std::cout << fmt::format("  warning: {} pixels change by more than the canvas tolerance when mediump runs as fp16, up to {:.4f} at "
+                               "({}, {}); phones do this: declare `precision highp float;` where it matters\n",
+                               drifting, d.value("max_drift", 0.0), d.value("x", -1), d.value("y", -1));
+    }
   }
 }
 
@@ -127,15 +171,21 @@ int runStress(const StressCommand& command) {
   for (const auto& s : catalogue.steps) steps.push_back(&s.step);
   auto planned = planSteps(steps, manifest ? &*manifest : nullptr, {}, command.common);
   for (auto& p : planned) p.options.explainHiddenNan = true;
+  const std::vector<nlohmann::json> drifts = precisionOf(planned, *suite, command.common);
   const RunResult run = checkInWorkers(std::move(planned), command.common);
 
   std::vector<StressRow> rows;
+  std::string leftOut;
   for (const auto& s : catalogue.steps) {
     const StepResult* step = nullptr;
     for (const auto& r : run.steps)
       if (r.id == s.step.id) step = &r;
+    if (!step) {
+      leftOut += (leftOut.empty() ? "" : ", ") + s.step.id;
+      continue;
+    }
     for (std::size_t i = 0; i < s.step.scenes.size(); ++i) {
-      StressRow row{&s, i, step, nullptr, step ? step->status : Status::Skipped};
+      StressRow row{&s, i, step, nullptr, step->status};
       if (step && i < step->scenes.size()) {
         row.result = &step->scenes[i];
         row.outcome = row.result->status;
@@ -146,8 +196,10 @@ int runStress(const StressCommand& command) {
   if (!run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
   std::cout << "stress catalogue: " << file.string() << "\n";
   printTable(rows);
+  if (!leftOut.empty()) std::cout << "left out (the submission maps no shaders to them): " << leftOut << "\n";
   printDetails(rows);
 
+  printPrecision(drifts);
   const LongDoubleCheck exact = checkAgainstLongDouble(catalogue);
   std::cout << fmt::format("\nreference against long double: largest relative error {:.2e} over {} points (at {})\n",
                            exact.largestRelativeError, exact.points, exact.where);
@@ -164,7 +216,7 @@ int runStress(const StressCommand& command) {
                        {"outcome", statusName(row.outcome)}, {"expected", statusName(row.stress->expected[row.scene])},
                        {"as_expected", row.asExpected()}});
     }
-    j["stress"] = {{"catalogue", file.string()}, {"scenes", table},
+    j["stress"] = {{"catalogue", file.string()}, {"scenes", table}, {"precision", drifts},
                    {"reference_long_double", {{"largest_relative_error", exact.largestRelativeError}, {"points", exact.points},
                                               {"at", exact.where}}}};
     json = j.dump(2) + "\n";

@@ -144,6 +144,9 @@ ojson stepToJson(const StepResult& step) {
   j["scenes"] = ojson::array();
   for (const auto& s : step.scenes) j["scenes"].push_back(sceneJson(s));
   if (!step.diagnosis.empty()) j["diagnosis"] = step.diagnosis;
+  int nanPixels = 0;  // over every scene, for a CI that wants one number
+  for (const auto& s : step.scenes) nanPixels += s.comparison ? s.comparison->nanPixels : 0;
+  j["nan_pixels"] = nanPixels;
   return j;
 }
 

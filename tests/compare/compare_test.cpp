@@ -117,3 +117,52 @@ TEST(Compare, AlphaOtherThanOneIsCounted) {
 }
 
 }  // namespace
+
+namespace {
+
+// The conditioning spread widens a pixel's allowed range; nothing else does.
+TEST(Compare, ASpreadWidensOnlyItsPixel) {
+  auto ref = makeReference();
+  ref.spread.assign(12, glm::dvec3(0.0));
+  ref.spread[0] = glm::dvec3(0.05);  // (0, 0): stiff
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 0.24f, 0.44f, 0.64f);  // 0.04 off: inside 0.05 + 1/255
+  set(img, 1, 0, 0.24f, 0.44f, 0.64f);  // the same, where the spread is 0
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.failingPixels, 1);
+  ASSERT_TRUE(c.worst);
+  EXPECT_EQ(c.worst->x, 1);  // the one beyond its own tolerance
+  EXPECT_NEAR(c.maxAllowed, 0.05 + 1.0 / 255.0, 1e-9);
+  EXPECT_NEAR(c.minAllowed, 1.0 / 255.0, 1e-9);
+}
+
+TEST(Compare, AClampedReferenceStaysCheckedDespiteItsSpread) {
+  // Expected 1.5 ± 0.2 is 1 on the canvas whatever the rounding: 0.9 fails.
+  auto ref = makeReference();
+  ref.colour[0] = glm::dvec3(1.5, 0.4, 0.6);
+  ref.spread.assign(12, glm::dvec3(0.0));
+  ref.spread[0] = glm::dvec3(0.2, 0.0, 0.0);
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 0.9f, 0.4f, 0.6f);
+  EXPECT_EQ(phongcheck::compareImages(img, ref, {}).failingPixels, 1);
+  set(img, 0, 0, 1.7f, 0.4f, 0.6f);  // shown as 1: passes
+  EXPECT_EQ(phongcheck::compareImages(img, ref, {}).failingPixels, 0);
+}
+
+TEST(Compare, AnUndefinedPixelIsNotComparedAndItsNanIsNotAFailure) {
+  auto ref = makeReference();
+  ref.undefined.assign(12, reference::Undefined::None);
+  ref.undefined[4] = reference::Undefined::HalfVectorZero;  // (0, 1)
+  auto img = imageFrom(ref);
+  set(img, 0, 1, NAN, NAN, NAN);
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.failingPixels, 0);
+  EXPECT_EQ(c.undefinedPixels, 1);
+  EXPECT_EQ(c.undefinedByCause[std::size_t(reference::Undefined::HalfVectorZero)], 1);
+  EXPECT_EQ(c.nanPixels, 1);  // still counted
+  EXPECT_EQ(c.comparedPixels, 8);
+  set(img, 1, 1, NAN, NAN, NAN);  // a defined pixel's NaN fails
+  EXPECT_EQ(phongcheck::compareImages(img, ref, {}).failingPixels, 1);
+}
+
+}  // namespace

@@ -6,7 +6,7 @@
 // relative to the case's folder, where it runs. Optional keys: env (extra
 // environment), step_status and scene_status (per id, from the JSON report),
 // junit (the JUnit report at @out/r.xml must agree with the JSON one),
-// diagnosis_contains (the first step's diagnosis), junit_contains, out_files (files the run must write under @out/),
+// diagnosis_contains (the first step's diagnosis), nan_pixels_at_least (the first step's), junit_contains, out_files (files the run must write under @out/),
 // max_seconds (wall-clock bound on the whole run).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -168,6 +168,9 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
         ASSERT_NE(step, json["steps"].end()) << "no step " << id.str() << context;
         EXPECT_EQ((*step)["status"], status.value_or(std::string())) << id.str() << context;
       }
+    }
+    if (auto least = spec["nan_pixels_at_least"].value<int>()) {
+      EXPECT_GE(json["steps"][0].value("nan_pixels", 0), *least) << context;
     }
     if (auto wanted = spec["diagnosis_contains"].value<std::string>()) {
       const std::string diagnosis = json["steps"][0].value("diagnosis", std::string());
@@ -346,6 +349,108 @@ TEST_F(Probe, AnExpressionNotInScopeIsInvalidAtTheUsersLine) {
   EXPECT_EQ(o.exit, 1);
   EXPECT_NE(o.out.find("4-phong-specular.frag:16:"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("'nDotL' : undeclared identifier"), std::string::npos) << o.out;
+}
+
+}  // namespace
+
+namespace {
+
+// `phongcheck stress`: the catalogue of extreme scenes.
+class Stress : public ::testing::Test {
+ protected:
+  fs::path scratch = fs::temp_directory_path() / ("phongcheck-stress-" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(scratch); }
+  void TearDown() override { fs::remove_all(scratch); }
+  nlohmann::json stress(std::vector<std::string> args, Outcome& o) {
+    args.insert(args.begin(), "stress");
+    args.insert(args.end(), {"--json", (scratch / "stress.json").string()});
+    o = runInFolder(PHONGCHECK_TESTS_DIR "/e2e/stress", args, scratch, nullptr);
+    return fs::exists(scratch / "stress.json") ? nlohmann::json::parse(slurp(scratch / "stress.json")) : nlohmann::json();
+  }
+};
+
+const nlohmann::json* sceneOf(const nlohmann::json& j, const std::string& step, const std::string& scene) {
+  for (const auto& s : j["steps"])
+    if (s["id"] == step)
+      for (const auto& c : s["scenes"])
+        if (c["name"] == scene) return &c;
+  return nullptr;
+}
+
+TEST_F(Stress, BundledShadersDoWhatTheCatalogueExpects) {
+  Outcome o;
+  const auto j = stress({}, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("OUTCOME  EXPECTED   MAX ERR       TOLERANCE  NAN PX  UNDEF PX"), std::string::npos) << o.out;
+  ASSERT_GE(j["stress"]["scenes"].size(), 20u);
+  for (const auto& s : j["stress"]["scenes"]) {
+    EXPECT_TRUE(s["as_expected"].get<bool>()) << s.dump();
+    EXPECT_FALSE(s["purpose"].get<std::string>().empty()) << s.dump();
+  }
+  // The double reference agrees with long double to ~1e-12 over every defined point.
+  EXPECT_LT(j["stress"]["reference_long_double"]["largest_relative_error"].get<double>(), 1e-11);
+  EXPECT_GT(j["stress"]["reference_long_double"]["points"].get<long>(), 100000);
+  // Where the highlight is stiff the tolerance grows well past the canvas's;
+  // where nothing is stiff it stays the canvas tolerance.
+  const auto* stiff = sceneOf(j, "4-blinn-phong", "stiff-se-10000");
+  ASSERT_NE(stiff, nullptr);
+  EXPECT_GT(stiff->at("tolerance_range")[1].get<double>(), 4.0 / 255.0);
+  const auto* broad = sceneOf(j, "4-phong-specular", "se-1");
+  ASSERT_NE(broad, nullptr);
+  EXPECT_LT(broad->at("tolerance_range")[1].get<double>(), 1.1 / 255.0);
+  // Undefined answers are named and not compared.
+  const auto* seZero = sceneOf(j, "4-phong-specular", "se-zero");
+  ASSERT_NE(seZero, nullptr);
+  EXPECT_EQ(seZero->at("undefined")[0]["cause"], "pow-zero-to-zero");
+  const auto* opposite = sceneOf(j, "4-blinn-phong", "light-opposite-eye");
+  ASSERT_NE(opposite, nullptr);
+  EXPECT_EQ(opposite->at("undefined")[0]["cause"], "half-vector-zero");
+  EXPECT_EQ(opposite->at("undefined")[0]["pixels"], 1);
+  // The bundled Blinn-Phong shader normalises L + V unguarded: its NaN is
+  // hidden by max(·, 0), and found at its line, at the singular pixel.
+  EXPECT_NE(opposite->value("nan_source", "").find("4-blinn-phong.frag:21 by normalize(lightDirection + eyeDirection)"), std::string::npos)
+      << opposite->dump();
+  EXPECT_NE(opposite->value("nan_source", "").find("first (95, 95)"), std::string::npos) << opposite->dump();
+  // The bundled shaders declare highp: no drift under fp16.
+  for (const auto& p : j["stress"]["precision"]) EXPECT_EQ(p["drifting_pixels"], 0) << p.dump();
+}
+
+TEST_F(Stress, StiffScenesPassAtFloatPrecisionOnlyThroughConditioning) {
+  Outcome o;
+  const auto j = stress({"--strict"}, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  const auto* stiff = sceneOf(j, "4-blinn-phong", "stiff-se-10000");
+  ASSERT_NE(stiff, nullptr);
+  // A single strict tolerance would fail this correct shader at its peak.
+  EXPECT_GT(stiff->at("max_error").get<double>(), stiff->at("tolerance").get<double>());
+  EXPECT_EQ(stiff->at("status"), "pass");
+}
+
+TEST_F(Stress, UnstableAndWrongShadersAreNamedWithTheirCause) {
+  Outcome o;
+  const auto j = stress({"unstable"}, o);
+  ASSERT_EQ(o.exit, 1) << o.out << o.err;
+  EXPECT_NE(o.out.find("left out (the submission maps no shaders to them):"), std::string::npos) << o.out;
+  // The halved exponent hides in the canvas tolerance nowhere: the stiff highlight shows it.
+  const auto* stiff = sceneOf(j, "4-blinn-phong", "stiff-se-10000");
+  ASSERT_NE(stiff, nullptr);
+  EXPECT_EQ(stiff->at("status"), "fail");
+  // L = toLight / distance with the light on the surface: a division by zero, at the singular pixel.
+  const auto* onSurface = sceneOf(j, "5-att-inverse-square", "light-on-surface");
+  ASSERT_NE(onSurface, nullptr);
+  EXPECT_NE(onSurface->value("nan_source", "").find("divide-by-distance.frag:21 by … / distance: it divides by zero at 1 pixels, first (95, 95)"),
+            std::string::npos) << onSurface->dump();
+  EXPECT_EQ(onSurface->at("nan_pixels"), 1);
+  // mediump really is fp16 on the precision check's renderer: the highlight drifts.
+  bool sawMediump = false;
+  for (const auto& p : j["stress"]["precision"]) {
+    if (p["step"] != "4-phong-specular") continue;
+    sawMediump = true;
+    EXPECT_GT(p["drifting_pixels"].get<int>(), 0) << p.dump();
+    EXPECT_GT(p["max_drift"].get<double>(), 0.01) << p.dump();
+  }
+  EXPECT_TRUE(sawMediump);
+  EXPECT_NE(o.out.find("warning: "), std::string::npos) << o.out;
 }
 
 }  // namespace
