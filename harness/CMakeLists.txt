@@ -14,12 +14,14 @@ add_library(phongcheck_core STATIC
   pipeline/arrival.cpp
   pipeline/check_step.cpp
   pipeline/precision_check.cpp
+  study/study.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
   probe/instrument.cpp
   probe/nan_source.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp
+  report/svg_chart.cpp
   report/json_report.cpp
   report/junit_report.cpp
   report/terminal_report.cpp
@@ -62,6 +64,7 @@ add_executable(phongcheck
   cli/commands.cpp
   cli/step_plan.cpp
   cli/stress_command.cpp
+  cli/study_command.cpp
   cli/init_command.cpp
   cli/probe_command.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render CLI11::CLI11)

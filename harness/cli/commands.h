@@ -49,7 +49,14 @@ struct StressCommand {
   std::string catalogue;   // empty: stress.toml beside the suite
 };
 
+struct StudyCommand {
+  CommonOptions common;
+  std::string outDirectory = "study";
+  bool quick = false;  // a small sweep (tests): 8×4 to 64×32, 96², 3 warm draws
+};
+
 [[nodiscard]] int runStress(const StressCommand& command);
+[[nodiscard]] int runStudy(const StudyCommand& command);
 [[nodiscard]] int runCheck(const CheckCommand& command);
 [[nodiscard]] int runProbe(const ProbeCommand& command);
 [[nodiscard]] int runRun(const RunCommand& command);

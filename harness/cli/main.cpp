@@ -60,6 +60,12 @@ int main(int argc, char** argv) {
   stressApp->add_option("--catalogue", stress.catalogue, "the stress catalogue (default: stress.toml beside the suite)");
   addCommon(*stressApp, stress.common);
 
+  phongcheck::StudyCommand study;
+  auto* studyApp = app.add_subcommand("study", "error against run time: Gouraud, Phong, Blinn-Phong over tessellation and image size");
+  studyApp->add_option("--out", study.outDirectory, "where study.csv, study.json and study.svg go (default: ./study)");
+  studyApp->add_flag("--quick", study.quick, "a small sweep: 8×4 to 64×32, 96×96 px, 3 warm draws");
+  studyApp->add_option("--suite", study.common.suiteFile, "the ladder whose bundled shaders are drawn");
+
   std::string stepsSuite;
   bool quantities = false;
   auto* stepsApp = app.add_subcommand("steps", "list the ladder: what each step asks for, its inputs and scenes");
@@ -99,6 +105,7 @@ int main(int argc, char** argv) {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);
     if (*stressApp) return phongcheck::runStress(stress);
+    if (*studyApp) return phongcheck::runStudy(study);
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
     if (*probeApp) return phongcheck::runProbe(probe);
     if (*initApp) return phongcheck::runInit(initTarget, initSuite, initForce);

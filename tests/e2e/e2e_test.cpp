@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -451,6 +452,56 @@ TEST_F(Stress, UnstableAndWrongShadersAreNamedWithTheirCause) {
   }
   EXPECT_TRUE(sawMediump);
   EXPECT_NE(o.out.find("warning: "), std::string::npos) << o.out;
+}
+
+}  // namespace
+
+namespace {
+
+// `phongcheck study --quick`: the table and the plot, and what they must show.
+TEST(Study, QuickSweepWritesTableJsonAndPlotAndPhongErrorFallsWithTessellation) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-study-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const Outcome o = runInFolder(scratch, {"study", "--quick", "--out", (scratch / "s").string()}, scratch, nullptr);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  for (const char* f : {"study.csv", "study.json", "study.svg"}) EXPECT_TRUE(fs::exists(scratch / "s" / f)) << f;
+
+  std::istringstream csv(slurp(scratch / "s" / "study.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "model,slices,stacks,triangles,image_px,compile_ms,first_draw_ms,draw_ms_median,rmse,max_error,pixels");
+  std::map<std::string, std::vector<std::pair<int, double>>> rmseBySlices;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cell;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
+    ASSERT_EQ(cell.size(), 11u) << line;
+    EXPECT_GT(std::stod(cell[7]), 0.0) << line;  // a warm draw takes time
+    EXPECT_GT(std::stoi(cell[10]), 1000) << line;  // pixels compared
+    rmseBySlices[cell[0]].emplace_back(std::stoi(cell[1]), std::stod(cell[8]));
+  }
+  ASSERT_EQ(rmseBySlices.size(), 3u);
+  for (const auto& [model, rows] : rmseBySlices) {
+    ASSERT_EQ(rows.size(), 4u) << model;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      EXPECT_EQ(rows[i].first, 2 * rows[i - 1].first) << model;
+      EXPECT_LT(rows[i].second, rows[i - 1].second) << model << " at " << rows[i].first << " slices";
+    }
+  }
+  // Per-pixel Phong converges faster than Gouraud: at the finest mesh its error is lower.
+  EXPECT_LT(rmseBySlices["Phong"].back().second, rmseBySlices["Gouraud"].back().second);
+
+  const auto json = nlohmann::json::parse(slurp(scratch / "s" / "study.json"));
+  EXPECT_EQ(json["conditions"]["LP_NUM_THREADS"], "1");
+  EXPECT_EQ(json["conditions"]["MESA_SHADER_CACHE_DISABLE"], "true");
+  EXPECT_EQ(json["points"].size(), 12u);
+  const std::string svg = slurp(scratch / "s" / "study.svg");
+  EXPECT_NE(svg.find("median warm draw time (ms)"), std::string::npos);
+  EXPECT_NE(svg.find("RMSE against the exact sphere"), std::string::npos);
+  std::size_t polylines = 0;
+  for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
+  EXPECT_EQ(polylines, 3u);  // one curve per model
+  fs::remove_all(scratch);
 }
 
 }  // namespace
