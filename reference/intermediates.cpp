@@ -2,31 +2,23 @@
 
 #include "reference/reference_image.h"
 
+#include <algorithm>
+
 namespace reference {
 namespace {
 
 std::vector<double> v3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-}  // namespace
-
-PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x, int y, double band) {
+// One pixel of an image already rendered.
+PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& context, const Scene& scene, const Mesh& mesh,
+                           const ShadingModel& model, int x, int y) {
   PixelIntermediates out;
-  const ReferenceImage image = renderReference(scene, mesh, model, band);
-  if (!image.ok()) {
-    out.error = image.error;
-    return out;
-  }
-  if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) {
-    out.error = "pixel outside the image";
-    return out;
-  }
   const Fragment& frag = image.raster.at(x, y);
   out.covered = frag.triangle >= 0;
   if (!out.covered) {
     out.values.push_back({"colour", "", v3(scene.background)});
     return out;
   }
-  const ShadingContext context = makeShadingContext(scene);
   const std::uint32_t* tri = &mesh.indices[3 * std::size_t(frag.triangle)];
   glm::dvec3 positionEye(0.0), normalEye(0.0), normalModel(0.0);
   for (int k = 0; k < 3; ++k) {
@@ -55,8 +47,11 @@ PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const S
     both("R", R, false);
     both("H", H, false);
     out.values.push_back({"N·L", "", {glm::dot(N, L)}});
+    out.values.push_back({"max(0, N·L)", "", {std::max(0.0, glm::dot(N, L))}});
     out.values.push_back({"R·V", "", {glm::dot(R, V)}});
+    out.values.push_back({"max(0, R·V)", "", {std::max(0.0, glm::dot(R, V))}});
     out.values.push_back({"N·H", "", {glm::dot(N, H)}});
+    out.values.push_back({"max(0, N·H)", "", {std::max(0.0, glm::dot(N, H))}});
     out.values.push_back({"d", "", {glm::length(toLight)}});
     out.values.push_back({"Att", "", {attenuation(context.lights.front().light, glm::length(toLight))}});
     const LightingTerms t = lightPoint(positionEye, N, context.lights, scene.material, model.lighting);
@@ -67,6 +62,28 @@ PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const S
   }
   out.values.push_back({"colour", "", v3(image.colourAt(x, y))});
   return out;
+}
+
+}  // namespace
+
+std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x0, int y0,
+                                                int width, int height, double band) {
+  std::vector<PixelIntermediates> out;
+  const ReferenceImage image = renderReference(scene, mesh, model, band);
+  if (!image.ok() || x0 < 0 || y0 < 0 || width < 1 || height < 1 || x0 + width > scene.width || y0 + height > scene.height) {
+    out.push_back({false, {}, image.ok() ? "region outside the image" : image.error});
+    return out;
+  }
+  const ShadingContext context = makeShadingContext(scene);
+  out.reserve(std::size_t(width) * height);
+  for (int y = y0; y < y0 + height; ++y)
+    for (int x = x0; x < x0 + width; ++x) out.push_back(atPixel(image, context, scene, mesh, model, x, y));
+  return out;
+}
+
+PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x, int y, double band) {
+  if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return {false, {}, "pixel outside the image"};
+  return intermediatesIn(scene, mesh, model, x, y, 1, 1, band).front();
 }
 
 }  // namespace reference

@@ -24,6 +24,11 @@ struct PixelIntermediates {
   std::string error;
 };
 
+// Every pixel of a region, row by row (one render); a single entry with
+// `error` set when the region leaves the image.
+[[nodiscard]] std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& mesh, const ShadingModel& model,
+                                                              int x0, int y0, int width, int height, double edgeBandPixels);
+
 [[nodiscard]] PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x,
                                                  int y, double edgeBandPixels);
 

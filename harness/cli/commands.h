@@ -41,6 +41,8 @@ struct ProbeCommand {
   std::string stage;      // "", "vertex" or "fragment"
   std::string scene;
   std::string pixel;      // "X,Y"
+  std::string region;     // "X,Y,W,H": every pixel of it, with an EXR value image and a heat map
+  bool all = false;       // the whole image, likewise
 };
 
 struct StressCommand {

@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   probeApp->add_option("--at", probe.afterLine, "probe just after this line of main() (default: at its end)");
   probeApp->add_option("--stage", probe.stage, "vertex or fragment (default: fragment if valid there)");
   probeApp->add_option("--pixel", probe.pixel, "X,Y in image coordinates (default: the centre)");
+  probeApp->add_option("--region", probe.region, "X,Y,W,H: every pixel of a region; writes an EXR value image and a heat map");
+  probeApp->add_flag("--all", probe.all, "every pixel of the image; writes an EXR value image and a heat map");
+  probeApp->add_option("--artifacts", probe.check.common.artifactsDirectory, "where --region/--all write their images (default: .)");
   probeApp->add_option("--scene", probe.scene, "the step's scene (default: its first)");
   probeApp->add_option("--bind", probe.check.binds, "NAME=QUANTITY")->take_all();
   probeApp->add_option("--set", probe.check.sets, "NAME=VALUE[,VALUE…]")->take_all();

@@ -1,5 +1,6 @@
 // `phongcheck probe`: an expression's value at a pixel beside the reference's.
 #include "harness/cli/command_support.h"
+#include "harness/images/artifacts.h"
 #include "harness/probe/probe_run.h"
 #include "harness/report/atomic_file.h"
 #include "harness/report/terminal_report.h"
@@ -9,7 +10,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <cstdio>
 #include <iostream>
 
@@ -19,6 +23,12 @@ namespace {
 nlohmann::ordered_json numbers(const std::vector<double>& v) {
   auto a = nlohmann::ordered_json::array();
   for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
+  return a;
+}
+
+nlohmann::ordered_json floats(const std::vector<float>& v) {
+  auto a = nlohmann::ordered_json::array();
+  for (float x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
   return a;
 }
 
@@ -35,6 +45,106 @@ bool agrees(const std::vector<double>& a, const std::vector<double>& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     if (!(std::abs(a[i] - b[i]) <= 1e-3)) return false;
   return true;
+}
+
+struct RegionSummary {
+  std::string name, space;  // the reference quantity yours agrees with at the most covered pixels
+  int agreeing = 0, covered = 0, nan = 0;
+  std::vector<float> reference;  // that quantity at every pixel of the region
+  double largestDifference = 0.0;
+  int worstX = -1, worstY = -1;
+};
+
+// Which reference quantity the expression is, over a region: the one it
+// agrees with (within 1e-3) at the most covered pixels.
+RegionSummary summariseRegion(const std::vector<float>& values, int components, const std::array<int, 4>& region,
+                              const std::vector<reference::PixelIntermediates>& ref) {
+  RegionSummary best;
+  const auto [x0, y0, w, h] = region;
+  std::map<std::pair<std::string, std::string>, int> agreeing;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    bool nan = false;
+    std::vector<double> yours;
+    for (int c = 0; c < components; ++c) {
+      yours.push_back(values[i * std::size_t(components) + std::size_t(c)]);
+      nan = nan || !std::isfinite(yours.back());
+    }
+    best.nan += nan;
+    if (!ref[i].covered) continue;
+    ++best.covered;
+    for (const auto& v : ref[i].values)
+      if (agrees(yours, v.value)) ++agreeing[{v.name, v.space}];
+  }
+  for (const auto& [key, n] : agreeing)
+    if (n > best.agreeing) best.agreeing = n, best.name = key.first, best.space = key.second;
+  if (best.name.empty()) return best;
+  best.reference.assign(values.size(), 0.0f);
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    for (const auto& v : ref[i].values) {
+      if (v.name != best.name || v.space != best.space) continue;
+      for (int c = 0; c < components; ++c) {
+        const std::size_t k = i * std::size_t(components) + std::size_t(c);
+        best.reference[k] = float(v.value[std::size_t(c)]);
+        const double d = std::abs(double(values[k]) - v.value[std::size_t(c)]);
+        if (d > best.largestDifference) best.largestDifference = d, best.worstX = x0 + int(i) % w, best.worstY = y0 + int(i) / w;
+      }
+    }
+  }
+  (void)h;
+  return best;
+}
+
+// --region / --all: the summary on screen, the EXR value image and the heat map, and the JSON.
+int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneSpec& scene, const nlohmann::json& e) {
+  const int components = e["components"];
+  std::array<int, 4> region{};
+  for (int i = 0; i < 4; ++i) region[std::size_t(i)] = e["region"][std::size_t(i)];
+  std::vector<float> values;
+  for (const auto& v : e["region_values"]) values.push_back(v.is_null() ? NAN : v.get<float>());
+  const auto mesh = meshFor(scene);
+  const auto ref = reference::intermediatesIn(scene.scene, mesh, step.model, region[0], region[1], region[2], region[3], scene.edgeBandPixels);
+  if (!ref.empty() && !ref.front().error.empty()) return usageError("reference: " + ref.front().error);
+  const RegionSummary summary = summariseRegion(values, components, region, ref);
+  std::cout << fmt::format("probe {} ({}, {} shader), scene {}, region {}x{} at ({}, {}): {} covered pixels, {} NaN or Inf\n",
+                           command.expression, e["type"].get<std::string>(), e["stage"].get<std::string>(), scene.name, region[2],
+                           region[3], region[0], region[1], summary.covered, summary.nan);
+  if (summary.name.empty()) {
+    std::cout << "  matches none of the reference's quantities at any covered pixel\n";
+  } else {
+    const std::string label = summary.name + (summary.space.empty() ? "" : " (" + summary.space + ")");
+    std::cout << fmt::format("  agrees with the reference's {} at {} of {} covered pixels; largest difference {:.5f} at ({}, {})\n", label,
+                             summary.agreeing, summary.covered, summary.largestDifference, summary.worstX, summary.worstY);
+  }
+  const std::string directory = command.check.common.artifactsDirectory.empty() ? "." : command.check.common.artifactsDirectory;
+  const std::string stem = (std::filesystem::path(directory) / ("probe-" + step.id + "-" + scene.name)).string();
+  const auto written = writeProbeImages(stem, region[2], region[3], components, values, summary.reference, 1e-3);
+  for (const auto& f : written.files) std::cout << "  wrote " << f << "\n";
+  if (!written.error.empty()) std::cerr << "phongcheck: warning: images: " << written.error << "\n";
+  if (!command.check.common.jsonFile.empty()) {
+    auto pixels = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      std::vector<double> yours, theirs;
+      for (int c = 0; c < components; ++c) {
+        yours.push_back(values[i * std::size_t(components) + std::size_t(c)]);
+        if (!summary.reference.empty()) theirs.push_back(summary.reference[i * std::size_t(components) + std::size_t(c)]);
+      }
+      nlohmann::ordered_json px{{"x", region[0] + int(i) % region[2]}, {"y", region[1] + int(i) / region[2]}, {"covered", ref[i].covered},
+                                {"value", numbers(yours)}};
+      if (ref[i].covered && !theirs.empty()) px["reference"] = numbers(theirs);
+      pixels.push_back(std::move(px));
+    }
+    nlohmann::ordered_json j{{"tool", "phongcheck"},
+                             {"probe", {{"expression", command.expression}, {"type", e["type"]}, {"stage", e["stage"]}, {"scene", scene.name},
+                                        {"region", {{"x", region[0]}, {"y", region[1]}, {"width", region[2]}, {"height", region[3]}}}}},
+                             {"compared_with", {{"name", summary.name}, {"space", summary.space}, {"agreeing_pixels", summary.agreeing},
+                                                {"covered_pixels", summary.covered}}},
+                             {"images", written.files}, {"pixels", pixels}};
+    if (auto error = writeFileAtomically(command.check.common.jsonFile, j.dump(1) + "\n"); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      return int(ExitCode::InternalError);
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -55,6 +165,14 @@ int runProbe(const ProbeCommand& command) {
   else if (command.stage == "fragment") request.stage = Stage::Fragment;
   else if (!command.stage.empty()) return usageError("--stage is vertex or fragment");
   request.scene = command.scene;
+  request.all = command.all;
+  if (!command.region.empty()) {
+    std::array<int, 4> r{};
+    if (std::sscanf(command.region.c_str(), "%d,%d,%d,%d", &r[0], &r[1], &r[2], &r[3]) != 4 || r[2] < 1 || r[3] < 1)
+      return usageError("--region X,Y,W,H with W, H ≥ 1, like --region 80,80,16,16");
+    request.region = r;
+  }
+  if (request.all && request.region) return usageError("--all and --region: choose one");
   if (!command.pixel.empty()) {
     int x = 0, y = 0;
     if (std::sscanf(command.pixel.c_str(), "%d,%d", &x, &y) != 2) return usageError("--pixel X,Y, like --pixel 96,80");
@@ -69,7 +187,8 @@ int runProbe(const ProbeCommand& command) {
     if (!state->validator) state->validator = makeGlslangValidator();
     ProbeOutcome p = runProbe(*step, pair, options, request, *state->validator, *state->renderer->renderer);
     return {p.step, state->renderer->renderer->describe(),
-            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", numbers(p.value)}}};
+            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", numbers(p.value)},
+             {"components", p.components}, {"region", p.region}, {"region_values", floats(p.regionValues)}}};
   };
   JobResult result = runJobs(1, job, [&](std::size_t) { return step->id; }, poolOptions(c.common, 1)).front();
   if (result.step.status != Status::Pass) {
@@ -86,6 +205,7 @@ int runProbe(const ProbeCommand& command) {
   const SceneSpec* scene = &step->scenes.front();
   for (const auto& s : step->scenes)
     if (s.name == e["scene"].get<std::string>()) scene = &s;
+  if (e["region"][2].get<int>() > 0) return reportRegion(command, *step, *scene, e);
   const auto mesh = meshFor(*scene);
   const auto ref = reference::intermediatesAt(scene->scene, mesh, step->model, x, y, scene->edgeBandPixels);
 

@@ -17,10 +17,12 @@ namespace fs = std::filesystem;
 
 using WriteRgb = decltype(&phongcheck_write_rgb_png);
 using WriteErrorMap = decltype(&phongcheck_write_error_map_png);
+using WriteExr = decltype(&phongcheck_write_float_exr);
 
 struct Plugin {
   WriteRgb writeRgb = nullptr;
   WriteErrorMap writeErrorMap = nullptr;
+  WriteExr writeExr = nullptr;
   std::string error;
 };
 
@@ -43,7 +45,8 @@ const Plugin& plugin() {
     }
     p.writeRgb = reinterpret_cast<WriteRgb>(dlsym(handle, "phongcheck_write_rgb_png"));
     p.writeErrorMap = reinterpret_cast<WriteErrorMap>(dlsym(handle, "phongcheck_write_error_map_png"));
-    if (!p.writeRgb || !p.writeErrorMap) p.error = "the image plug-in " + path.string() + " lacks its functions";
+    p.writeExr = reinterpret_cast<WriteExr>(dlsym(handle, "phongcheck_write_float_exr"));
+    if (!p.writeRgb || !p.writeErrorMap || !p.writeExr) p.error = "the image plug-in " + path.string() + " lacks its functions";
     return p;
   }();
   return loaded;
@@ -91,6 +94,43 @@ ArtifactsWritten writeSceneArtifacts(const std::string& directory, const std::st
   keep(p.writeErrorMap((stem + ".error.png").c_str(), actual.width, actual.height, actualRgb.data(), expectedRgb.data(),
                        flags.data(), float(tolerance), error, sizeof error),
        stem + ".error.png");
+  return out;
+}
+
+ArtifactsWritten writeProbeImages(const std::string& stem, int width, int height, int channels, const std::vector<float>& values,
+                                  const std::vector<float>& reference, double tolerance) {
+  ArtifactsWritten out;
+  const Plugin& p = plugin();
+  if (!p.error.empty()) {
+    out.error = p.error;
+    return out;
+  }
+  std::error_code ec;
+  fs::create_directories(fs::path(stem).parent_path().empty() ? fs::path(".") : fs::path(stem).parent_path(), ec);
+  const std::size_t pixels = std::size_t(width) * height;
+  // The heat map compares up to three channels, as colours.
+  std::vector<float> yours(pixels * 3, 0.0f), theirs(pixels * 3, 0.0f);
+  std::vector<unsigned char> flags(pixels, 0);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    for (int c = 0; c < std::min(channels, 3); ++c) {
+      const float v = values[i * std::size_t(channels) + std::size_t(c)];
+      if (!std::isfinite(v)) flags[i] = 1;
+      yours[i * 3 + std::size_t(c)] = std::isfinite(v) ? v : 0.0f;
+      if (!reference.empty()) theirs[i * 3 + std::size_t(c)] = reference[i * std::size_t(channels) + std::size_t(c)];
+      largest = std::max(largest, double(std::abs(yours[i * 3 + std::size_t(c)])));
+    }
+  }
+  const double unit = reference.empty() ? std::max(largest, 1e-30) / 8.0 : tolerance;
+  char error[512] = {0};
+  auto keep = [&](int rc, const std::string& file) {
+    if (rc == 0) out.files.push_back(file);
+    else out.error = file + ": " + error;
+  };
+  keep(p.writeExr((stem + ".exr").c_str(), width, height, channels, values.data(), error, sizeof error), stem + ".exr");
+  keep(p.writeErrorMap((stem + ".heat.png").c_str(), width, height, yours.data(), theirs.data(), flags.data(), float(unit), error,
+                       sizeof error),
+       stem + ".heat.png");
   return out;
 }
 

@@ -22,4 +22,12 @@ struct ArtifactsWritten {
                                                    const reference::ReferenceImage& expected,
                                                    const Comparison& comparison, double tolerance);
 
+// A probe over a region: its values as float EXR (`stem`.exr) and a heat
+// map of |yours − the reference quantity| in units of `tolerance`, NaN
+// magenta (`stem`.heat.png). `values` and `reference` hold `channels`
+// floats per pixel; an empty `reference` maps |yours| against its largest.
+[[nodiscard]] ArtifactsWritten writeProbeImages(const std::string& stem, int width, int height, int channels,
+                                                const std::vector<float>& values, const std::vector<float>& reference,
+                                                double tolerance);
+
 }  // namespace phongcheck

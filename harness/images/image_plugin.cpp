@@ -31,6 +31,14 @@ extern "C" int phongcheck_write_rgb_png(const char* path, int width, int height,
   return write(wrap(width, height, rgb), path, error, errorSize);
 }
 
+extern "C" int phongcheck_write_float_exr(const char* path, int width, int height, int channels, const float* values, char* error,
+                                          std::size_t errorSize) {
+  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf image(spec, const_cast<float*>(values));
+  if (!image.write(path, OIIO::TypeDesc::FLOAT)) return fail(error, errorSize, image.geterror());
+  return 0;
+}
+
 extern "C" int phongcheck_write_error_map_png(const char* path, int width, int height, const float* actualRgb,
                                               const float* expectedRgb, const unsigned char* flags, float tolerance,
                                               char* error, std::size_t errorSize) {

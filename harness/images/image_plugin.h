@@ -14,6 +14,11 @@ int phongcheck_write_rgb_png(const char* path, int width, int height, const floa
 // A heat map of max-channel |actual − expected| in units of the tolerance
 // (colour map "inferno", saturating at 8× the tolerance), with NaN pixels
 // magenta and implausible edge pixels cyan (`flags`: 1 NaN, 2 edge).
+// Float values, `channels` per pixel (1 to 4), image order, as an OpenEXR
+// file (half-free: 32-bit float), NaN and Inf kept.
+int phongcheck_write_float_exr(const char* path, int width, int height, int channels, const float* values, char* error,
+                               std::size_t errorSize);
+
 int phongcheck_write_error_map_png(const char* path, int width, int height, const float* actualRgb,
                                    const float* expectedRgb, const unsigned char* flags, float tolerance, char* error,
                                    std::size_t errorSize);

@@ -87,6 +87,20 @@ ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const Che
   const auto rgba = drawn.image.at(out.x, out.y);
   const int n = out.type == "vec4" ? 4 : out.type == "vec3" ? 3 : out.type == "vec2" ? 2 : 1;
   for (int i = 0; i < n; ++i) out.value.push_back(rgba[std::size_t(i)]);
+  out.components = n;
+  if (request.all) out.region = {0, 0, scene->scene.width, scene->scene.height};
+  else if (request.region) out.region = *request.region;
+  const auto [x0, y0, w, h] = out.region;
+  if (w > 0 || h > 0) {
+    if (x0 < 0 || y0 < 0 || w < 1 || h < 1 || x0 + w > scene->scene.width || y0 + h > scene->scene.height) {
+      return invalidProbe(std::move(out), "region outside the " + std::to_string(scene->scene.width) + "x" +
+                                              std::to_string(scene->scene.height) + " image");
+    }
+    out.regionValues.reserve(std::size_t(w) * h * std::size_t(n));
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x)
+        for (int i = 0; i < n; ++i) out.regionValues.push_back(drawn.image.at(x, y)[std::size_t(i)]);
+  }
   out.step.status = Status::Pass;
   return out;
 }

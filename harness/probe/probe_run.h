@@ -6,6 +6,7 @@
 #include "harness/pipeline/check_step.h"
 #include "harness/probe/instrument.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ struct ProbeRequest {
   std::optional<Stage> stage;  // empty: fragment, else vertex
   std::string scene;           // empty: the step's first
   std::optional<std::pair<int, int>> pixel;  // empty: the image centre
+  std::optional<std::array<int, 4>> region;  // x, y, width, height: every pixel of it
+  bool all = false;                          // the whole image
 };
 
 struct ProbeOutcome {
@@ -25,6 +28,10 @@ struct ProbeOutcome {
   std::string stage, type, scene;
   int x = 0, y = 0;
   std::vector<double> value;  // NaN kept
+  // With a region (or all): its place and `components` floats per pixel, row by row.
+  std::array<int, 4> region{0, 0, 0, 0};
+  int components = 1;
+  std::vector<float> regionValues;
 };
 
 [[nodiscard]] ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,

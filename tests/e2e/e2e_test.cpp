@@ -343,6 +343,31 @@ TEST_F(Probe, AForgottenRenormalisationShowsInLengthN) {
   EXPECT_LT(j["probe"]["value"][0].get<double>(), 0.99);
 }
 
+TEST_F(Probe, AllPixelsGiveAValueImageAHeatMapAndEveryPixelInTheJson) {
+  Outcome o;
+  const auto j = probeJson({bundledFrag, "--expr", "dot(normal, lightDirection)", "--all", "--artifacts", (scratch / "img").string()},
+                           scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_TRUE(fs::exists(scratch / "img" / "probe-4-phong-specular-front.exr"));
+  EXPECT_TRUE(fs::exists(scratch / "img" / "probe-4-phong-specular-front.heat.png"));
+  ASSERT_EQ(j["pixels"].size(), 192u * 192u);
+  // Unclamped N·L everywhere the sphere is: the whole region agrees with the reference's.
+  EXPECT_EQ(j["compared_with"]["name"], "N·L");
+  EXPECT_EQ(j["compared_with"]["agreeing_pixels"], j["compared_with"]["covered_pixels"]);
+  EXPECT_GT(j["compared_with"]["covered_pixels"].get<int>(), 10000);
+  const auto& centre = j["pixels"][96 * 192 + 96];
+  EXPECT_EQ(centre["x"], 96);
+  EXPECT_EQ(centre["y"], 96);
+  EXPECT_NEAR(centre["value"][0].get<double>(), centre["reference"][0].get<double>(), 1e-4);
+}
+
+TEST_F(Probe, ARegionOutsideTheImageIsInvalid) {
+  Outcome o;
+  (void)probeJson({bundledFrag, "--expr", "normal", "--region", "180,180,40,40"}, scratch, o);
+  EXPECT_EQ(o.exit, 1);
+  EXPECT_NE(o.out.find("region outside the 192x192 image"), std::string::npos) << o.out;
+}
+
 TEST_F(Probe, AnExpressionNotInScopeIsInvalidAtTheUsersLine) {
   // nDotL is declared on line 19; just after line 16 it does not exist yet.
   Outcome o;
