@@ -18,6 +18,7 @@ add_library(phongcheck_core STATIC
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
   probe/instrument.cpp
+  probe/divergence.cpp
   probe/nan_source.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp

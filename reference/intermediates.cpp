@@ -44,6 +44,9 @@ PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& co
     const glm::dvec3 R = glm::reflect(-L, N), H = glm::normalize(L + V);
     both("L", L, false);
     both("V", V, false);
+    both("light − P", toLight, false);  // L before normalising
+    both("eye − P", -positionEye, false);
+    both("L + V", L + V, false);        // H before normalising
     both("R", R, false);
     both("H", H, false);
     out.values.push_back({"N·L", "", {glm::dot(N, L)}});

@@ -2,6 +2,7 @@
 
 #include "harness/bind/delivery.h"
 #include "harness/pipeline/arrival.h"
+#include "harness/probe/divergence.h"
 #include "harness/probe/nan_source.h"
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
@@ -123,6 +124,7 @@ struct SceneContext {
   // The NaN search compiles a program per candidate operation; the first
   // scene with NaN names the step's source, later ones do not search again.
   bool nanSearched = false;
+  bool divergenceProbed = false;  // likewise: the first failing scene is probed
 };
 
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
@@ -207,6 +209,12 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
+    if (!context.divergenceProbed && comparison.worst && comparison.worst->error > comparison.worst->allowed) {
+      context.divergenceProbed = true;
+      result.probes = findDivergence(spec, delivered, step, context.shaders, plan, mesh, comparison.worst->x, comparison.worst->y,
+                                     context.validator, renderer);
+      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
+    }
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
         << settings.tolerance;

@@ -1,6 +1,34 @@
 #include "harness/pipeline/step_result.h"
 
+#include <fmt/format.h>
+
 namespace phongcheck {
+namespace {
+
+std::string values(const std::vector<double>& v) {
+  std::string s = v.size() > 1 ? "(" : "";
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.4f}", i ? ", " : "", v[i]);
+  return s + (v.size() > 1 ? ")" : "");
+}
+
+}  // namespace
+
+std::string Divergence::sentence() const {
+  std::string s = fmt::format("probed at ({}, {}):", x, y);
+  for (const auto& v : variables) {
+    if (!v.sameAs.empty()) {
+      s += fmt::format(" {} (line {}) = {}, which {} already holds: a mix-up? the first value that diverges", v.name, v.line, v.equals, v.sameAs);
+    } else if (!v.equals.empty()) {
+      s += fmt::format(" {} = {};", v.name, v.equals);
+    } else {
+      s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, values(v.value));
+      if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, values(v.closestValue));
+      s += " — the first value that diverges";
+    }
+  }
+  return s;
+}
+
 
 Status worstOf(const std::vector<SceneResult>& scenes) {
   Status s = Status::Skipped;

@@ -13,6 +13,29 @@
 
 namespace phongcheck {
 
+// The divergence probe's findings (harness/probe/divergence.h): the
+// student's variables at a failing pixel, each with the reference quantity
+// it equals, up to the first that equals none.
+struct ProbedVariable {
+  std::string name;
+  std::string file;
+  int line = 0;  // the user's line of its declaration
+  std::vector<double> value;
+  std::string equals;   // the reference quantity it equals ("N (world)"); empty: none
+  std::string sameAs;   // it equals what an earlier variable already holds: that variable (a mix-up, like V = L)
+  std::string closest;  // when it equals none: the nearest of the same size, and its value
+  std::vector<double> closestValue;
+};
+
+struct Divergence {
+  int x = 0, y = 0;  // the pixel probed (image coordinates)
+  std::vector<ProbedVariable> variables;  // in source order, up to and including the first that diverges
+  [[nodiscard]] const ProbedVariable* firstDiverging() const {
+    return !variables.empty() && (variables.back().equals.empty() || !variables.back().sameAs.empty()) ? &variables.back() : nullptr;
+  }
+  [[nodiscard]] std::string sentence() const;
+};
+
 struct SceneResult {
   std::string name;
   Status status = Status::Error;
@@ -27,6 +50,7 @@ struct SceneResult {
   std::string variant;    // the accepted variant that matched ("" for the model itself)
   std::string diagnosis;  // a hypothesis, when it failed: which wrong model the image looks like
   std::string nanSource;  // where NaN or Inf was first made, when searched (explainHiddenNan) and found
+  std::optional<Divergence> probes;  // for the step's first failing scene, per-pixel steps
 };
 
 struct StepTimings {

@@ -13,6 +13,17 @@ using nlohmann::json;
 ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 double numberFrom(const json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
 
+ojson numbers(const std::vector<double>& v) {
+  auto a = ojson::array();
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
+std::vector<double> numbersFrom(const json& j) {
+  std::vector<double> v;
+  for (const auto& x : j) v.push_back(numberFrom(x));
+  return v;
+}
+
 ojson rgb(const std::array<double, 3>& c) { return ojson::array({number(c[0]), number(c[1]), number(c[2])}); }
 std::array<double, 3> rgbFrom(const json& j) { return {numberFrom(j[0]), numberFrom(j[1]), numberFrom(j[2])}; }
 
@@ -83,6 +94,18 @@ ojson sceneJson(const SceneResult& s) {
   if (!s.variant.empty()) j["variant"] = s.variant;
   if (!s.diagnosis.empty()) j["diagnosis"] = s.diagnosis;
   if (!s.nanSource.empty()) j["nan_source"] = s.nanSource;
+  if (s.probes) {
+    auto variables = ojson::array();
+    for (const auto& v : s.probes->variables) {
+      ojson pv{{"name", v.name}, {"file", v.file}, {"line", v.line}, {"value", numbers(v.value)}, {"equals", v.equals}};
+      if (!v.sameAs.empty()) pv["same_as"] = v.sameAs;
+      if (!v.closest.empty()) pv["nearest"] = {{"name", v.closest}, {"value", numbers(v.closestValue)}};
+      variables.push_back(std::move(pv));
+    }
+    const auto* first = s.probes->firstDiverging();
+    j["probes"] = {{"x", s.probes->x}, {"y", s.probes->y}, {"variables", variables},
+                   {"first_diverging", first ? ojson(first->name) : ojson(nullptr)}, {"summary", s.probes->sentence()}};
+  }
   j["timings_ms"] = {{"draw", s.drawMs}, {"readback", s.readbackMs}, {"reference", s.referenceMs}, {"compare", s.compareMs}};
   return j;
 }
@@ -120,6 +143,16 @@ SceneResult sceneFrom(const json& j) {
   s.variant = j.value("variant", std::string());
   s.diagnosis = j.value("diagnosis", std::string());
   s.nanSource = j.value("nan_source", std::string());
+  if (j.contains("probes")) {
+    const auto& p = j.at("probes");
+    Divergence d{p.at("x").get<int>(), p.at("y").get<int>(), {}};
+    for (const auto& v : p.at("variables")) {
+      ProbedVariable pv{v.at("name"), v.at("file"), v.at("line"), numbersFrom(v.at("value")), v.at("equals"), v.value("same_as", ""), {}, {}};
+      if (v.contains("nearest")) pv.closest = v["nearest"]["name"], pv.closestValue = numbersFrom(v["nearest"]["value"]);
+      d.variables.push_back(std::move(pv));
+    }
+    s.probes = std::move(d);
+  }
   const auto& t = j.at("timings_ms");
   s.drawMs = t.value("draw", 0.0);
   s.readbackMs = t.value("readback", 0.0);

@@ -1,6 +1,7 @@
 #include "harness/probe/instrument.h"
 
 #include <regex>
+#include <sstream>
 
 namespace phongcheck {
 namespace {
@@ -111,6 +112,23 @@ std::optional<ShaderPair> instrumentForProbe(const ShaderPair& pair, const Probe
   if (!insertAt(out.vertex, site.afterLine, "pc_probe = " + value + ";", modern ? "out highp vec4 pc_probe; " : "varying highp vec4 pc_probe; ", error) ||
       !insertAt(out.fragment, std::nullopt, colour + " = pc_probe;", es300(out.fragment.text) ? "in highp vec4 pc_probe; " : "varying highp vec4 pc_probe; ", error)) {
     return std::nullopt;
+  }
+  return out;
+}
+
+std::vector<MainLine> linesOfMain(const ShaderSource& source) {
+  static const std::regex mainSignature(R"(\bvoid\s+main\s*\()");
+  std::vector<MainLine> out;
+  std::istringstream in(source.text);
+  std::string text;
+  bool inMain = false;
+  for (int i = 1; std::getline(in, text); ++i) {
+    const int userLine = source.lineOrigins.empty() ? i : i <= int(source.lineOrigins.size()) ? source.lineOrigins[std::size_t(i) - 1].line : 0;
+    if (std::regex_search(text, mainSignature)) {
+      inMain = true;
+      continue;
+    }
+    if (inMain) out.push_back({userLine, text.substr(0, text.find("//"))});
   }
   return out;
 }

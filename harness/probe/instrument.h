@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace phongcheck {
 
@@ -23,6 +24,15 @@ struct ProbeSite {
 // be found (no main, unbalanced braces, no such line).
 [[nodiscard]] std::optional<ShaderPair> instrumentForProbe(const ShaderPair& pair, const ProbeSite& site,
                                                            const std::string& glslType, std::string& error);
+
+// The lines inside main(), each with the user's line number (through the
+// line origins of a shader taken out of JavaScript or HTML) and its code
+// without a // comment: what the NaN search and the divergence probe scan.
+struct MainLine {
+  int userLine = 0;
+  std::string code;
+};
+[[nodiscard]] std::vector<MainLine> linesOfMain(const ShaderSource& source);
 
 // The same place with only `TYPE pc_probe_type = (EXPR);`, to learn the
 // expression's type from the validator.

@@ -45,15 +45,7 @@ std::vector<Candidate> candidatesIn(const ShaderSource& source, Stage stage) {
   static const std::regex call(R"(\b(normalize|pow|sqrt|inversesqrt|log|log2)\s*\()");
   static const std::regex division(R"(/\s*(\([^()]*\)|[A-Za-z_]\w*(?:\.\w+)?))");
   std::vector<Candidate> out;
-  std::istringstream in(source.text);
-  std::string text;
-  bool inMain = false;
-  for (int i = 1; std::getline(in, text); ++i) {
-    const int userLine = source.lineOrigins.empty() ? i : i <= int(source.lineOrigins.size()) ? source.lineOrigins[std::size_t(i) - 1].line : 0;
-    static const std::regex mainSignature(R"(\bvoid\s+main\s*\()");
-    if (std::regex_search(text, mainSignature)) { inMain = true; continue; }
-    if (!inMain) continue;
-    const std::string code = text.substr(0, text.find("//"));
+  for (const auto& [userLine, code] : linesOfMain(source)) {
     for (auto it = std::sregex_iterator(code.begin(), code.end(), call); it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1];
       const auto args = argumentsAt(code, std::size_t(it->position(0) + it->length(0)) - 1);

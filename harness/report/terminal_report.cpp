@@ -60,6 +60,7 @@ void printTerminalReport(std::ostream& out, const RunResult& run) {
                          ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
       if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
       if (!scene.variant.empty()) out << "    matched the accepted variant " << scene.variant << "\n";
+      if (scene.probes) out << "    " << scene.probes->sentence() << "\n";
 
     }
     if (!step.reason.empty()) out << "  " << step.reason << "\n";

@@ -1,0 +1,72 @@
+#include "harness/probe/divergence.h"
+
+#include "harness/bind/delivery.h"
+#include "harness/probe/instrument.h"
+#include "reference/intermediates.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <regex>
+
+namespace phongcheck {
+namespace {
+
+// The probe's agreement: the renderer matches the reference to ~1e-5; 1e-3
+// leaves room for the student's own fp32 order of operations.
+constexpr double kAgreement = 1e-3;
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return std::isfinite(worst) ? worst : INFINITY;
+}
+
+std::string label(const reference::NamedValue& v) { return v.name + (v.space.empty() ? "" : " (" + v.space + ")"); }
+
+}  // namespace
+
+std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
+                                         const ShaderPair& shaders, const BindingPlan& plan, const reference::Mesh& mesh, int x, int y,
+                                         Validator& validator, Renderer& renderer) {
+  if (step.model.evaluation != reference::Evaluation::PerPixel) return std::nullopt;
+  const auto ref = reference::intermediatesAt(scene, mesh, step.model, x, y, spec.edgeBandPixels);
+  if (!ref.error.empty() || !ref.covered) return std::nullopt;
+  static const std::regex declaration(R"(\b(float|vec2|vec3|vec4)\s+([A-Za-z_]\w*)\s*=)");
+  const Delivery inputs = deliver(plan, spec.scene, mesh);
+  const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
+  Divergence out{x, y, {}};
+  for (const auto& [line, code] : linesOfMain(shaders.fragment)) {
+    std::smatch m;
+    if (!std::regex_search(code, m, declaration)) continue;
+    const std::string type = m[1], name = m[2];
+    std::string error;
+    const auto instrumented = instrumentForProbe(shaders, {Stage::Fragment, name, line}, type, error);
+    if (!instrumented) continue;
+    const auto validated = validator.validate(*instrumented);
+    if (!validated.ok() || !renderer.compile(validated.vertex.text, validated.fragment.text).ok) continue;
+    const DrawResult drawn = renderer.draw(request);
+    if (!drawn.error.empty()) continue;
+    ProbedVariable v{name, shaders.fragment.file, line, {}, {}, {}, {}, {}};
+    const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
+    for (int i = 0; i < n; ++i) v.value.push_back(drawn.image.at(x, y)[std::size_t(i)]);
+    double nearest = INFINITY;
+    for (const auto& q : ref.values) {
+      if (q.value.size() != v.value.size()) continue;
+      const double d = distance(v.value, q.value);
+      if (d <= kAgreement && v.equals.empty()) v.equals = label(q);
+      if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
+    }
+    if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
+    // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
+    // the earlier one was only a step towards it (a copy renormalised later).
+    for (const auto& earlier : out.variables)
+      if (!v.equals.empty() && earlier.equals == v.equals && distance(earlier.value, v.value) <= kAgreement) v.sameAs = earlier.name;
+    out.variables.push_back(std::move(v));
+    if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
+  }
+  if (out.variables.empty()) return std::nullopt;
+  return out;
+}
+
+}  // namespace phongcheck
