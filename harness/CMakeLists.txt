@@ -19,6 +19,7 @@ add_library(phongcheck_core STATIC
   pipeline/step_result_json.cpp
   probe/instrument.cpp
   probe/divergence.cpp
+  probe/first_use.cpp
   probe/nan_source.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp

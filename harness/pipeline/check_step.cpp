@@ -3,6 +3,7 @@
 #include "harness/bind/delivery.h"
 #include "harness/pipeline/arrival.h"
 #include "harness/probe/divergence.h"
+#include "harness/probe/first_use.h"
 #include "harness/probe/nan_source.h"
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
@@ -125,6 +126,7 @@ struct SceneContext {
   // scene with NaN names the step's source, later ones do not search again.
   bool nanSearched = false;
   bool divergenceProbed = false;  // likewise: the first failing scene is probed
+  bool firstUseProbed = false;
 };
 
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
@@ -207,6 +209,15 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       const std::string nan = !result.nanSource.empty() ? result.nanSource
                               : nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
+    }
+    if (!context.firstUseProbed && comparison.worst) {
+      context.firstUseProbed = true;
+      std::string firstUse;
+      for (const auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, comparison.worst->x, comparison.worst->y,
+                                            context.validator, renderer))
+        firstUse += (firstUse.empty() ? "" : "; ") + p;
+      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
+      if (!firstUse.empty()) silent = firstUse + (silent.empty() ? "" : "; " + silent);
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     if (!context.divergenceProbed && comparison.worst && comparison.worst->error > comparison.worst->allowed) {
