@@ -20,6 +20,7 @@ add_library(phongcheck_core STATIC
   probe/instrument.cpp
   probe/divergence.cpp
   probe/first_use.cpp
+  probe/upload_check.cpp
   probe/nan_source.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp

@@ -5,6 +5,7 @@
 #include "harness/probe/divergence.h"
 #include "harness/probe/first_use.h"
 #include "harness/probe/nan_source.h"
+#include "harness/probe/upload_check.h"
 #include "harness/images/artifacts.h"
 #include "harness/validate/info_log.h"
 #include "reference/mesh.h"
@@ -107,6 +108,18 @@ std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene) 
   return {};
 }
 
+// A pixel where the sphere is, for the self-check and first-use probes: the
+// worst failing one if covered, else the first NaN, else any covered pixel.
+std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const reference::ReferenceImage& expected) {
+  const auto covered = [&](int x, int y) { return expected.raster.at(x, y).triangle >= 0; };
+  if (c.worst && c.worst->error > c.worst->allowed && covered(c.worst->x, c.worst->y)) return std::pair{c.worst->x, c.worst->y};
+  if (c.firstNan && covered(c.firstNan->x, c.firstNan->y)) return std::pair{c.firstNan->x, c.firstNan->y};
+  for (int y = expected.raster.height / 2; y < expected.raster.height; ++y)
+    for (int x = 0; x < expected.raster.width; ++x)
+      if (expected.raster.coverageAt(x, y) == reference::Coverage::Covered) return std::pair{x, y};
+  return std::nullopt;
+}
+
 // Where a NaN came from, as a sentence; the original program is current again after.
 std::string nanSourceSentence(const SceneSpec& spec, const ShaderPair& shaders, const ValidationResult& validated,
                               const BindingPlan& plan, const reference::Mesh& mesh, Validator& validator, Renderer& renderer) {
@@ -125,8 +138,12 @@ struct SceneContext {
   // The NaN search compiles a program per candidate operation; the first
   // scene with NaN names the step's source, later ones do not search again.
   bool nanSearched = false;
-  bool divergenceProbed = false;  // likewise: the first failing scene is probed
-  bool firstUseProbed = false;
+  // Likewise once per step, in the first failing scene: the upload
+  // self-check, the first-use checks and the divergence probe.
+  bool selfChecked = false;
+  std::string selfCheckFailure;  // the harness's uploads did not arrive: every failing scene after is suspect
+  bool firstUseDone = false;
+  bool divergenceProbed = false;
 };
 
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
@@ -210,10 +227,26 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
                               : nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
     }
-    if (!context.firstUseProbed && comparison.worst) {
-      context.firstUseProbed = true;
+    const auto probeAt = coveredProbePixel(comparison, expected);
+    if (!context.selfChecked && probeAt) {
+      context.selfChecked = true;
+      // The harness first: a value that did not arrive is our error, not the shader's.
+      for (const auto& p : uploadsThatDidNotArrive(step.id, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
+                                                   context.validator, renderer))
+        context.selfCheckFailure += (context.selfCheckFailure.empty() ? "" : "; ") + p;
+      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
+    }
+    if (!context.selfCheckFailure.empty()) {
+      result.status = Status::Error;
+      result.reason = context.selfCheckFailure;
+      result.diagnosis.clear();
+      result.comparison = std::move(comparison);
+      return result;
+    }
+    if (!context.firstUseDone && probeAt) {
+      context.firstUseDone = true;
       std::string firstUse;
-      for (const auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, comparison.worst->x, comparison.worst->y,
+      for (const auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second,
                                             context.validator, renderer))
         firstUse += (firstUse.empty() ? "" : "; ") + p;
       (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
