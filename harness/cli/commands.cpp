@@ -100,15 +100,7 @@ int runRun(const RunCommand& command) {
   if (!command.require.empty() && !(required = stepIds(command.require, *suite, error))) return usageError(error);
 
   std::optional<Manifest> manifest;
-  if (!command.submission.empty()) {
-    auto loaded = loadManifest(command.submission, *suite);
-    if (!loaded.errors.empty()) {
-      for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
-      std::cerr << "phongcheck: error: the manifest cannot be used; nothing was checked\n";
-      return int(ExitCode::BadUsage);
-    }
-    manifest = std::move(loaded.manifest);
-  }
+  if (!loadSubmission(command.submission, *suite, manifest)) return int(ExitCode::BadUsage);
 
   std::vector<const StepSpec*> steps;
   for (const auto& spec : suite->steps)  // suite order: the report's order

@@ -12,6 +12,18 @@
 
 namespace phongcheck {
 
+bool loadSubmission(const std::string& submission, const Suite& suite, std::optional<Manifest>& manifest) {
+  if (submission.empty()) return true;
+  auto loaded = loadManifest(submission, suite);
+  if (!loaded.errors.empty()) {
+    for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+    std::cerr << "phongcheck: error: the manifest cannot be used; nothing was checked\n";
+    return false;
+  }
+  manifest = std::move(loaded.manifest);
+  return true;
+}
+
 std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, const Manifest* manifest,
                                    const std::set<std::string>& required, const CommonOptions& common) {
   std::vector<PlannedStep> planned;

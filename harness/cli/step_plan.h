@@ -23,6 +23,10 @@ struct PlannedStep {
   CheckOptions options;
 };
 
+// The submission's manifest (none when `submission` is empty); false after
+// printing why it cannot be used.
+[[nodiscard]] bool loadSubmission(const std::string& submission, const Suite& suite, std::optional<Manifest>& manifest);
+
 // Each step with the manifest's pair for it (or, with no manifest, its
 // bundled pair). A step the manifest does not map is left out, unless
 // `required` names it: then it is `invalid`, saying what to add.

@@ -158,15 +158,7 @@ int runStress(const StressCommand& command) {
   const StressCatalogue& catalogue = loaded.catalogue;
 
   std::optional<Manifest> manifest;
-  if (!command.submission.empty()) {
-    auto m = loadManifest(command.submission, *suite);
-    if (!m.errors.empty()) {
-      for (const auto& d : m.errors) std::cerr << formatDiagnostic(d) << "\n";
-      std::cerr << "phongcheck: error: the manifest cannot be used; nothing was checked\n";
-      return int(ExitCode::BadUsage);
-    }
-    manifest = std::move(m.manifest);
-  }
+  if (!loadSubmission(command.submission, *suite, manifest)) return int(ExitCode::BadUsage);
   std::vector<const StepSpec*> steps;
   for (const auto& s : catalogue.steps) steps.push_back(&s.step);
   auto planned = planSteps(steps, manifest ? &*manifest : nullptr, {}, command.common);

@@ -52,6 +52,17 @@ const Plugin& plugin() {
   return loaded;
 }
 
+// The plug-in loaded and the directory there, or `out.error` says why not.
+bool readyToWrite(ArtifactsWritten& out, const fs::path& directory) {
+  if (!plugin().error.empty()) {
+    out.error = plugin().error;
+    return false;
+  }
+  std::error_code ec;
+  fs::create_directories(directory.empty() ? fs::path(".") : directory, ec);
+  return true;
+}
+
 std::string safeName(std::string s) {
   for (char& c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
@@ -64,13 +75,8 @@ ArtifactsWritten writeSceneArtifacts(const std::string& directory, const std::st
                                      const FloatImage& actual, const reference::ReferenceImage& expected,
                                      const Comparison& comparison, double tolerance) {
   ArtifactsWritten out;
+  if (!readyToWrite(out, directory)) return out;
   const Plugin& p = plugin();
-  if (!p.error.empty()) {
-    out.error = p.error;
-    return out;
-  }
-  std::error_code ec;
-  fs::create_directories(directory, ec);
   const std::size_t pixels = std::size_t(actual.width) * actual.height;
   std::vector<float> actualRgb(pixels * 3), expectedRgb(pixels * 3);
   std::vector<unsigned char> flags(pixels, 0);
@@ -100,13 +106,8 @@ ArtifactsWritten writeSceneArtifacts(const std::string& directory, const std::st
 ArtifactsWritten writeProbeImages(const std::string& stem, int width, int height, int channels, const std::vector<float>& values,
                                   const std::vector<float>& reference, double tolerance) {
   ArtifactsWritten out;
+  if (!readyToWrite(out, fs::path(stem).parent_path())) return out;
   const Plugin& p = plugin();
-  if (!p.error.empty()) {
-    out.error = p.error;
-    return out;
-  }
-  std::error_code ec;
-  fs::create_directories(fs::path(stem).parent_path().empty() ? fs::path(".") : fs::path(stem).parent_path(), ec);
   const std::size_t pixels = std::size_t(width) * height;
   // The heat map compares up to three channels, as colours.
   std::vector<float> yours(pixels * 3, 0.0f), theirs(pixels * 3, 0.0f);
