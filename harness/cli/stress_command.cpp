@@ -62,16 +62,21 @@ LongDoubleCheck checkAgainstLongDouble(const StressCatalogue& catalogue) {
   return out;
 }
 
+// Visible NaN pixels, and beside them those the NaN search found its source making (shown or hidden).
+std::string nanColumn(const Comparison& c, const SceneResult& r) {
+  return r.nanSource.empty() ? std::to_string(c.nanPixels) : fmt::format("{}/{}", c.nanPixels, r.nanSourcePixels);
+}
+
 void printTable(const std::vector<StressRow>& rows) {
-  std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>7} {:>9}\n", "STEP", "SCENE", "OUTCOME", "EXPECTED", "MAX ERR",
+  std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>9} {:>9}\n", "STEP", "SCENE", "OUTCOME", "EXPECTED", "MAX ERR",
                            "TOLERANCE", "NAN PX", "UNDEF PX");
   for (const auto& row : rows) {
     const SceneSpec& spec = row.stress->step.scenes[row.scene];
     const Comparison* c = row.result && row.result->comparison ? &*row.result->comparison : nullptr;
-    std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>7} {:>9}{}\n", row.stress->step.id, spec.name,
+    std::cout << fmt::format("{:<24} {:<26} {:<8} {:<8} {:>9} {:>15} {:>9} {:>9}{}\n", row.stress->step.id, spec.name,
                              statusName(row.outcome), statusName(row.stress->expected[row.scene]),
                              c ? fmt::format("{:.5f}", c->maxError) : "-", c ? toleranceRange(*c) : "-",
-                             c ? std::to_string(c->nanPixels) : "-", c ? std::to_string(c->undefinedPixels) : "-",
+                             c ? nanColumn(*c, *row.result) : "-", c ? std::to_string(c->undefinedPixels) : "-",
                              row.asExpected() ? "" : "   <- not as expected");
   }
 }
@@ -188,6 +193,7 @@ int runStress(const StressCommand& command) {
   if (!run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
   std::cout << "stress catalogue: " << file.string() << "\n";
   printTable(rows);
+  std::cout << "(NAN PX: pixels shown as NaN / where the NaN search found its source making NaN or Inf, shown or hidden)\n";
   if (!leftOut.empty()) std::cout << "left out (the submission maps no shaders to them): " << leftOut << "\n";
   printDetails(rows);
 

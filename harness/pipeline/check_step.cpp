@@ -122,10 +122,12 @@ std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const 
 
 // Where a NaN came from, as a sentence; the original program is current again after.
 std::string nanSourceSentence(const SceneSpec& spec, const ShaderPair& shaders, const ValidationResult& validated,
-                              const BindingPlan& plan, const reference::Mesh& mesh, Validator& validator, Renderer& renderer) {
+                              const BindingPlan& plan, const reference::Mesh& mesh, Validator& validator, Renderer& renderer,
+                              int* pixels = nullptr) {
   const auto source = findNanSource(spec, shaders, plan, mesh, validator, renderer);
   (void)renderer.compile(validated.vertex.text, validated.fragment.text);
   if (!source) return {};
+  if (pixels) *pixels = source->pixels;
   return "NaN or Inf first made at " + source->file + ":" + std::to_string(source->line) + " by " + source->operation + ": " +
          source->why + " at " + std::to_string(source->pixels) + " pixels, first (" + std::to_string(source->x) + ", " +
          std::to_string(source->y) + ")";
@@ -213,7 +215,11 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   }
   result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
   if (options.explainHiddenNan) {
-    result.nanSource = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
+    result.nanSource = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer,
+                                         &result.nanSourcePixels);
+    // A passing scene can still be unstable: NaN made where the answer is
+    // undefined, or hidden by max(NaN, 0). A hypothesis like any diagnosis.
+    if (result.status == Status::Pass && !result.nanSource.empty()) result.diagnosis = "unstable: " + result.nanSource;
   }
   if (result.status == Status::Fail) {
     result.variant.clear();

@@ -50,6 +50,7 @@ struct SceneResult {
   std::string variant;    // the accepted variant that matched ("" for the model itself)
   std::string diagnosis;  // a hypothesis, when it failed: which wrong model the image looks like
   std::string nanSource;  // where NaN or Inf was first made, when searched (explainHiddenNan) and found
+  int nanSourcePixels = 0;  // where that operation makes NaN or Inf, shown in the output or not
   std::optional<Divergence> probes;  // for the step's first failing scene, per-pixel steps
 };
 

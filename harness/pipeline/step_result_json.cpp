@@ -93,7 +93,10 @@ ojson sceneJson(const SceneResult& s) {
   if (!s.artifacts.empty()) j["artifacts"] = s.artifacts;
   if (!s.variant.empty()) j["variant"] = s.variant;
   if (!s.diagnosis.empty()) j["diagnosis"] = s.diagnosis;
-  if (!s.nanSource.empty()) j["nan_source"] = s.nanSource;
+  if (!s.nanSource.empty()) {
+    j["nan_source"] = s.nanSource;
+    j["nan_source_pixels"] = s.nanSourcePixels;
+  }
   if (s.probes) {
     auto variables = ojson::array();
     for (const auto& v : s.probes->variables) {
@@ -143,6 +146,7 @@ SceneResult sceneFrom(const json& j) {
   s.variant = j.value("variant", std::string());
   s.diagnosis = j.value("diagnosis", std::string());
   s.nanSource = j.value("nan_source", std::string());
+  s.nanSourcePixels = j.value("nan_source_pixels", 0);
   if (j.contains("probes")) {
     const auto& p = j.at("probes");
     Divergence d{p.at("x").get<int>(), p.at("y").get<int>(), {}};

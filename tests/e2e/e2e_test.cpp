@@ -407,7 +407,7 @@ TEST_F(Stress, BundledShadersDoWhatTheCatalogueExpects) {
   Outcome o;
   const auto j = stress({}, o);
   ASSERT_EQ(o.exit, 0) << o.out << o.err;
-  EXPECT_NE(o.out.find("OUTCOME  EXPECTED   MAX ERR       TOLERANCE  NAN PX  UNDEF PX"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("OUTCOME  EXPECTED   MAX ERR       TOLERANCE    NAN PX  UNDEF PX"), std::string::npos) << o.out;
   ASSERT_GE(j["stress"]["scenes"].size(), 20u);
   for (const auto& s : j["stress"]["scenes"]) {
     EXPECT_TRUE(s["as_expected"].get<bool>()) << s.dump();
@@ -437,6 +437,9 @@ TEST_F(Stress, BundledShadersDoWhatTheCatalogueExpects) {
   EXPECT_NE(opposite->value("nan_source", "").find("4-blinn-phong.frag:21 by normalize(lightDirection + eyeDirection)"), std::string::npos)
       << opposite->dump();
   EXPECT_NE(opposite->value("nan_source", "").find("first (95, 95)"), std::string::npos) << opposite->dump();
+  EXPECT_EQ(opposite->at("nan_pixels"), 0);         // hidden in the output...
+  EXPECT_EQ(opposite->at("nan_source_pixels"), 1);  // ...made at one pixel
+  EXPECT_EQ(opposite->value("diagnosis", "").rfind("unstable: NaN or Inf first made at", 0), 0u) << opposite->dump();
   // The bundled shaders declare highp: no drift under fp16.
   for (const auto& p : j["stress"]["precision"]) EXPECT_EQ(p["drifting_pixels"], 0) << p.dump();
 }
