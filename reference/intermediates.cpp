@@ -9,32 +9,18 @@ namespace {
 
 std::vector<double> v3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-// One pixel of an image already rendered.
-PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& context, const Scene& scene, const Mesh& mesh,
-                           const ShadingModel& model, int x, int y) {
-  PixelIntermediates out;
-  const Fragment& frag = image.raster.at(x, y);
-  out.covered = frag.triangle >= 0;
-  if (!out.covered) {
-    out.values.push_back({"colour", "", v3(scene.background)});
-    return out;
-  }
-  const std::uint32_t* tri = &mesh.indices[3 * std::size_t(frag.triangle)];
-  glm::dvec3 positionEye(0.0), normalEye(0.0), normalModel(0.0);
-  for (int k = 0; k < 3; ++k) {
-    const auto v = shadeVertex(model, glm::dvec3(mesh.positionsModel[tri[k]]), glm::dvec3(mesh.normalsModel[tri[k]]), context);
-    positionEye += frag.weights[std::size_t(k)] * v.positionEye;
-    normalEye += frag.weights[std::size_t(k)] * v.normalEye;
-    normalModel += frag.weights[std::size_t(k)] * glm::dvec3(mesh.normalsModel[tri[k]]);
-  }
+// The named quantities at one evaluation point (colour aside).
+std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const glm::dvec3& normalModel,
+                                     const ShadingContext& context, const ShadingModel& model) {
+  std::vector<NamedValue> values;
   const glm::dmat4 worldFromEye = glm::inverse(context.transforms.eyeFromWorld);
   const glm::dmat3 worldFromEyeDirections(worldFromEye);
   auto both = [&](const std::string& name, const glm::dvec3& eyeDirection, bool point) {
-    out.values.push_back({name, "eye", v3(eyeDirection)});
-    out.values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection)});
+    values.push_back({name, "eye", v3(eyeDirection)});
+    values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection)});
   };
-  out.values.push_back({"N", "model", v3(normalModel)});
-  out.values.push_back({"length(N)", "", {glm::length(normalEye)}});
+  values.push_back({"N", "model", v3(normalModel)});
+  values.push_back({"length(N)", "", {glm::length(normalEye)}});
   const glm::dvec3 N = glm::normalize(normalEye);
   both("N", N, false);
   both("P", positionEye, true);
@@ -49,20 +35,56 @@ PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& co
     both("L + V", L + V, false);        // H before normalising
     both("R", R, false);
     both("H", H, false);
-    out.values.push_back({"N·L", "", {glm::dot(N, L)}});
-    out.values.push_back({"max(0, N·L)", "", {std::max(0.0, glm::dot(N, L))}});
-    out.values.push_back({"R·V", "", {glm::dot(R, V)}});
-    out.values.push_back({"max(0, R·V)", "", {std::max(0.0, glm::dot(R, V))}});
-    out.values.push_back({"N·H", "", {glm::dot(N, H)}});
-    out.values.push_back({"max(0, N·H)", "", {std::max(0.0, glm::dot(N, H))}});
-    out.values.push_back({"d", "", {glm::length(toLight)}});
-    out.values.push_back({"Att", "", {attenuation(context.lights.front().light, glm::length(toLight))}});
-    const LightingTerms t = lightPoint(positionEye, N, context.lights, scene.material, model.lighting);
-    out.values.push_back({"emissive", "", v3(t.emissive)});
-    out.values.push_back({"ambient", "", v3(t.ambient)});
-    out.values.push_back({"diffuse", "", v3(t.diffuse)});
-    out.values.push_back({"specular", "", v3(t.specular)});
+    values.push_back({"N·L", "", {glm::dot(N, L)}});
+    values.push_back({"max(0, N·L)", "", {std::max(0.0, glm::dot(N, L))}});
+    values.push_back({"R·V", "", {glm::dot(R, V)}});
+    values.push_back({"max(0, R·V)", "", {std::max(0.0, glm::dot(R, V))}});
+    values.push_back({"N·H", "", {glm::dot(N, H)}});
+    values.push_back({"max(0, N·H)", "", {std::max(0.0, glm::dot(N, H))}});
+    values.push_back({"d", "", {glm::length(toLight)}});
+    values.push_back({"Att", "", {attenuation(context.lights.front().light, glm::length(toLight))}});
+    const LightingTerms t = lightPoint(positionEye, N, context.lights, context.scene->material, model.lighting);
+    values.push_back({"emissive", "", v3(t.emissive)});
+    values.push_back({"ambient", "", v3(t.ambient)});
+    values.push_back({"diffuse", "", v3(t.diffuse)});
+    values.push_back({"specular", "", v3(t.specular)});
   }
+  return values;
+}
+
+// One pixel of an image already rendered. `atVertices`: each quantity is
+// evaluated at the triangle's vertices and interpolated, as a vertex
+// shader's value reaches the pixel; else at the interpolated P and N.
+PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& context, const Scene& scene, const Mesh& mesh,
+                           const ShadingModel& model, int x, int y, bool atVertices) {
+  PixelIntermediates out;
+  const Fragment& frag = image.raster.at(x, y);
+  out.covered = frag.triangle >= 0;
+  if (!out.covered) {
+    out.values.push_back({"colour", "", v3(scene.background)});
+    return out;
+  }
+  const std::uint32_t* tri = &mesh.indices[3 * std::size_t(frag.triangle)];
+  glm::dvec3 positionEye(0.0), normalEye(0.0), normalModel(0.0);
+  for (int k = 0; k < 3; ++k) {
+    const double w = frag.weights[std::size_t(k)];
+    const glm::dvec3 vertexNormalModel(mesh.normalsModel[tri[k]]);
+    const auto v = shadeVertex(model, glm::dvec3(mesh.positionsModel[tri[k]]), vertexNormalModel, context);
+    positionEye += w * v.positionEye;
+    normalEye += w * v.normalEye;
+    normalModel += w * vertexNormalModel;
+    if (!atVertices) continue;
+    const auto atVertex = quantitiesAt(v.positionEye, v.normalEye, vertexNormalModel, context, model);
+    if (out.values.empty()) {
+      out.values = atVertex;
+      for (auto& q : out.values)
+        for (auto& c : q.value) c *= w;
+    } else {
+      for (std::size_t i = 0; i < atVertex.size(); ++i)
+        for (std::size_t c = 0; c < atVertex[i].value.size(); ++c) out.values[i].value[c] += w * atVertex[i].value[c];
+    }
+  }
+  if (!atVertices) out.values = quantitiesAt(positionEye, normalEye, normalModel, context, model);
   out.values.push_back({"colour", "", v3(image.colourAt(x, y))});
   return out;
 }
@@ -70,7 +92,7 @@ PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& co
 }  // namespace
 
 std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x0, int y0,
-                                                int width, int height, double band) {
+                                                int width, int height, double band, bool atVertices) {
   std::vector<PixelIntermediates> out;
   const ReferenceImage image = renderReference(scene, mesh, model, band);
   if (!image.ok() || x0 < 0 || y0 < 0 || width < 1 || height < 1 || x0 + width > scene.width || y0 + height > scene.height) {
@@ -80,13 +102,14 @@ std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& 
   const ShadingContext context = makeShadingContext(scene);
   out.reserve(std::size_t(width) * height);
   for (int y = y0; y < y0 + height; ++y)
-    for (int x = x0; x < x0 + width; ++x) out.push_back(atPixel(image, context, scene, mesh, model, x, y));
+    for (int x = x0; x < x0 + width; ++x) out.push_back(atPixel(image, context, scene, mesh, model, x, y, atVertices));
   return out;
 }
 
-PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x, int y, double band) {
+PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x, int y, double band,
+                                   bool atVertices) {
   if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return {false, {}, "pixel outside the image"};
-  return intermediatesIn(scene, mesh, model, x, y, 1, 1, band).front();
+  return intermediatesIn(scene, mesh, model, x, y, 1, 1, band, atVertices).front();
 }
 
 }  // namespace reference

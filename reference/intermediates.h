@@ -1,7 +1,9 @@
 // The reference's quantities at one pixel — the values a probe of the
 // student's shader is compared with: N, P, L, V, R, H in eye and world
 // space, N·L, R·V, N·H, the distance and attenuation, each term of the sum
-// and the colour. Per-vertex models show them interpolated to the pixel.
+// and the colour; evaluated at the interpolated P and N (what a fragment
+// shader sees) or, with `atVertices`, at the triangle's vertices and
+// interpolated (what a vertex shader's value becomes at the pixel).
 #pragma once
 
 #include "reference/mesh.h"
@@ -27,9 +29,10 @@ struct PixelIntermediates {
 // Every pixel of a region, row by row (one render); a single entry with
 // `error` set when the region leaves the image.
 [[nodiscard]] std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& mesh, const ShadingModel& model,
-                                                              int x0, int y0, int width, int height, double edgeBandPixels);
+                                                              int x0, int y0, int width, int height, double edgeBandPixels,
+                                                              bool atVertices = false);
 
 [[nodiscard]] PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x,
-                                                 int y, double edgeBandPixels);
+                                                 int y, double edgeBandPixels, bool atVertices = false);
 
 }  // namespace reference

@@ -145,8 +145,30 @@ struct SceneContext {
   bool selfChecked = false;
   std::string selfCheckFailure;  // the harness's uploads did not arrive: every failing scene after is suspect
   bool firstUseDone = false;
-  bool divergenceProbed = false;
 };
+
+// The divergence probe for a failed step, in one failing scene: preferably
+// one whose sphere is moved (on the unit sphere at the origin P = N in model
+// space, and a probe could not tell them apart).
+void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan& plan,
+                     SceneContext& context, Renderer& renderer) {
+  const auto moved = [](const SceneSpec& s) {
+    const auto& m = s.scene.model;
+    return m.translateWorld != glm::dvec3(0.0) || m.scale != glm::dvec3(1.0) || m.rotationDegrees != 0.0;
+  };
+  std::size_t chosen = result.scenes.size();
+  for (std::size_t i = 0; i < result.scenes.size(); ++i) {
+    const auto& c = result.scenes[i].comparison;
+    if (result.scenes[i].status != Status::Fail || !c || !c->worst || !(c->worst->error > c->worst->allowed)) continue;
+    if (chosen == result.scenes.size() || (moved(step.scenes[i]) && !moved(step.scenes[chosen]))) chosen = i;
+  }
+  if (chosen == result.scenes.size()) return;
+  const SceneSpec& spec = step.scenes[chosen];
+  const auto& worst = *result.scenes[chosen].comparison->worst;
+  const reference::Mesh mesh = meshFor(spec);
+  result.scenes[chosen].probes = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, worst.x,
+                                                worst.y, context.validator, renderer);
+}
 
 SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
                        Renderer& renderer, StepResult& stepResult, SceneContext& context) {
@@ -259,12 +281,6 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       if (!firstUse.empty()) silent = firstUse + (silent.empty() ? "" : "; " + silent);
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
-    if (!context.divergenceProbed && comparison.worst && comparison.worst->error > comparison.worst->allowed) {
-      context.divergenceProbed = true;
-      result.probes = findDivergence(spec, delivered, step, context.shaders, plan, mesh, comparison.worst->x, comparison.worst->y,
-                                     context.validator, renderer);
-      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
-    }
     std::ostringstream why;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
         << settings.tolerance;
@@ -320,6 +336,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   SceneContext context{shaders, validated, validator};
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
+  if (result.status == Status::Fail) probeDivergence(result, step, plan, context, renderer);
   for (const auto& s : result.scenes) {
     if (!s.diagnosis.empty()) {
       result.diagnosis = "scene " + s.name + ": " + s.diagnosis;  // the first failing scene speaks for the step

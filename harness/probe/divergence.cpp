@@ -29,25 +29,30 @@ std::string label(const reference::NamedValue& v) { return v.name + (v.space.emp
 std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
                                          const ShaderPair& shaders, const BindingPlan& plan, const reference::Mesh& mesh, int x, int y,
                                          Validator& validator, Renderer& renderer) {
-  if (step.model.evaluation != reference::Evaluation::PerPixel) return std::nullopt;
-  const auto ref = reference::intermediatesAt(scene, mesh, step.model, x, y, spec.edgeBandPixels);
+  if (step.model.kind == reference::ModelKind::NormalsAsColour) return std::nullopt;
+  // Per vertex, the lighting lives in the vertex shader: its variables reach
+  // the pixel interpolated, and so do the reference's quantities they meet.
+  const bool perVertex = step.model.evaluation == reference::Evaluation::PerVertex;
+  const Stage stage = perVertex ? Stage::Vertex : Stage::Fragment;
+  const ShaderSource& source = perVertex ? shaders.vertex : shaders.fragment;
+  const auto ref = reference::intermediatesAt(scene, mesh, step.model, x, y, spec.edgeBandPixels, perVertex);
   if (!ref.error.empty() || !ref.covered) return std::nullopt;
   static const std::regex declaration(R"(\b(float|vec2|vec3|vec4)\s+([A-Za-z_]\w*)\s*=)");
   const Delivery inputs = deliver(plan, spec.scene, mesh);
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   Divergence out{x, y, {}};
-  for (const auto& [line, code] : linesOfMain(shaders.fragment)) {
+  for (const auto& [line, code] : linesOfMain(source)) {
     std::smatch m;
     if (!std::regex_search(code, m, declaration)) continue;
     const std::string type = m[1], name = m[2];
     std::string error;
-    const auto instrumented = instrumentForProbe(shaders, {Stage::Fragment, name, line}, type, error);
+    const auto instrumented = instrumentForProbe(shaders, {stage, name, line}, type, error);
     if (!instrumented) continue;
     const auto validated = validator.validate(*instrumented);
     if (!validated.ok() || !renderer.compile(validated.vertex.text, validated.fragment.text).ok) continue;
     const DrawResult drawn = renderer.draw(request);
     if (!drawn.error.empty()) continue;
-    ProbedVariable v{name, shaders.fragment.file, line, {}, {}, {}, {}, {}};
+    ProbedVariable v{name, source.file, line, {}, {}, {}, {}, {}};
     const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
     for (int i = 0; i < n; ++i) v.value.push_back(drawn.image.at(x, y)[std::size_t(i)]);
     double nearest = INFINITY;

@@ -1,11 +1,12 @@
-// The first quantity that diverges. For a failing scene, each variable the
-// fragment shader declares in main() (`vec3 normal = …;`) is probed just
+// The first quantity that diverges. For a failing scene, each variable
+// main() declares (`vec3 normal = …;`) — in the fragment shader for a
+// per-pixel step, in the vertex shader for a per-vertex one — is probed just
 // after its line at a failing pixel and set beside the reference's
 // quantities there (N, L, V, R, H, light − P, N·L, d, Att, each term, in eye
-// and world space). The first variable that equals none of them is where
-// the student's computation leaves the lecture's; those before it are named
-// with what they equal. Per-pixel steps only: a vertex-stage value reaches a
-// pixel interpolated, where the reference's quantities are not.
+// and world space; per vertex, evaluated at the vertices and interpolated,
+// as the probe's varying is). The first variable that equals none of them
+// is where the student's computation leaves the lecture's; those before it
+// are named with what they equal.
 #pragma once
 
 #include "harness/bind/binding_plan.h"
