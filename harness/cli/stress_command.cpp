@@ -95,7 +95,9 @@ void printDetails(const std::vector<StressRow>& rows) {
     }
     const std::string& reason = row.result ? row.result->reason : row.step->reason;
     if (!reason.empty()) std::cout << "  " << reason << "\n";
-    if (row.result && !row.result->diagnosis.empty()) std::cout << "  diagnosis: " << row.result->diagnosis << "\n";
+    // A passing scene's diagnosis is its instability, said above.
+    if (row.result && row.result->status != Status::Pass && !row.result->diagnosis.empty())
+      std::cout << "  diagnosis: " << row.result->diagnosis << "\n";
     if (!row.result)
       for (const auto& d : row.step->diagnostics) std::cout << "  " << formatDiagnostic(d) << "\n";
   }
