@@ -470,16 +470,21 @@ TEST_F(Stress, UnstableAndWrongShadersAreNamedWithTheirCause) {
   EXPECT_NE(onSurface->value("nan_source", "").find("divide-by-distance.frag:21 by … / distance: it divides by zero at 1 pixels, first (95, 95)"),
             std::string::npos) << onSurface->dump();
   EXPECT_EQ(onSurface->at("nan_pixels"), 1);
-  // mediump really is fp16 on the precision check's renderer: the highlight drifts.
+  // mediump really is fp16 on the precision check's renderer: the highlight
+  // drifts. llvmpipe uses fp16 only on CPUs with F16C; elsewhere nothing can drift.
+  const bool f16c = slurp("/proc/cpuinfo").find(" f16c") != std::string::npos;
   bool sawMediump = false;
   for (const auto& p : j["stress"]["precision"]) {
     if (p["step"] != "4-phong-specular") continue;
     sawMediump = true;
+    if (!f16c) continue;
     EXPECT_GT(p["drifting_pixels"].get<int>(), 0) << p.dump();
     EXPECT_GT(p["max_drift"].get<double>(), 0.01) << p.dump();
   }
   EXPECT_TRUE(sawMediump);
-  EXPECT_NE(o.out.find("warning: "), std::string::npos) << o.out;
+  if (f16c) {
+    EXPECT_NE(o.out.find("warning: "), std::string::npos) << o.out;
+  }
 }
 
 }  // namespace
