@@ -55,7 +55,7 @@ Conditioning conditionAt(const ShadingModel& model, const glm::dvec3& P, const g
     out.undefined = Undefined::ZeroNormal;
     return out;
   }
-  const glm::dvec3 N = normalise ? rawNormal / normalLength : rawNormal;
+  const glm::dvec3 N = normalise ? glm::normalize(rawNormal) : rawNormal;  // as shadePixel has it
   const double dN = e * (1.0 + 1.0 / std::max(normalLength, e));  // angle error of N
   const double dV = 2.0 * e;                                      // V = normalize(−P)
   const double p = glm::length(P);
@@ -130,6 +130,7 @@ Conditioning conditionAt(const ShadingModel& model, const glm::dvec3& P, const g
     if (std::isfinite(value)) spread += ks * (g.attenuation * dHighlight + value * dAtt);
   }
   out.spread = spread;
+  out.colour = terms.sum();
   return out;
 }
 

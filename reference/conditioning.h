@@ -17,6 +17,7 @@
 #include "reference/models.h"
 
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace reference {
@@ -43,6 +44,7 @@ inline constexpr double kFp32InputError = 8.0 / 16777216.0;
 struct Conditioning {
   glm::dvec3 spread{0.0};  // per channel, absolute: how far the colour can move
   Undefined undefined = Undefined::None;
+  std::optional<glm::dvec3> colour;  // the lighting sum it evaluated on the way (Lighting models, defined points)
 };
 
 // At one evaluation point: P in eye space and N as the shader holds it

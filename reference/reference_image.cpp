@@ -80,9 +80,12 @@ ReferenceImage renderReference(const Scene& scene, const Mesh& mesh, const Shadi
       VertexOutput interpolated;  // varyings, perspective-correct
       interpolated.positionEye = blend(frag.weights, a.positionEye, b.positionEye, c.positionEye);
       interpolated.normalEye = blend(frag.weights, a.normalEye, b.normalEye, c.normalEye);
-      image.colour[i] = shadePixel(model, interpolated, context);
-      if (image.undefined[i] != Undefined::None) continue;
+      if (image.undefined[i] != Undefined::None) {
+        image.colour[i] = shadePixel(model, interpolated, context);
+        continue;
+      }
       const Conditioning pc = conditionAt(model, interpolated.positionEye, interpolated.normalEye, model.renormalisePerPixel, context);
+      image.colour[i] = pc.colour ? *pc.colour : shadePixel(model, interpolated, context);  // the sum once per pixel
       image.spread[i] = pc.spread;
       image.undefined[i] = pc.undefined;
       if (pc.undefined == Undefined::None) {
