@@ -26,9 +26,23 @@ nlohmann::ordered_json numbers(const std::vector<double>& v) {
   return a;
 }
 
-nlohmann::ordered_json floats(const std::vector<float>& v) {
+// Worker to parent: non-finite values as "nan", "inf", "-inf" (JSON has
+// none of them, and a probe must tell a division by zero from a NaN).
+nlohmann::ordered_json transported(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  return x;
+}
+double received(const nlohmann::json& v) {
+  if (!v.is_string()) return v.get<double>();
+  const std::string s = v.get<std::string>();
+  return s == "inf" ? INFINITY : s == "-inf" ? -INFINITY : NAN;
+}
+
+template <typename T>
+nlohmann::ordered_json transportedAll(const std::vector<T>& v) {
   auto a = nlohmann::ordered_json::array();
-  for (float x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr));
+  for (T x : v) a.push_back(transported(double(x)));
   return a;
 }
 
@@ -100,7 +114,7 @@ int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneS
   std::array<int, 4> region{};
   for (int i = 0; i < 4; ++i) region[std::size_t(i)] = e["region"][std::size_t(i)];
   std::vector<float> values;
-  for (const auto& v : e["region_values"]) values.push_back(v.is_null() ? NAN : v.get<float>());
+  for (const auto& v : e["region_values"]) values.push_back(float(received(v)));
   const auto mesh = meshFor(scene);
   const auto ref = reference::intermediatesIn(scene.scene, mesh, step.model, region[0], region[1], region[2], region[3], scene.edgeBandPixels);
   if (!ref.empty() && !ref.front().error.empty()) return usageError("reference: " + ref.front().error);
@@ -187,8 +201,8 @@ int runProbe(const ProbeCommand& command) {
     if (!state->validator) state->validator = makeGlslangValidator();
     ProbeOutcome p = runProbe(*step, pair, options, request, *state->validator, *state->renderer->renderer);
     return {p.step, state->renderer->renderer->describe(),
-            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", numbers(p.value)},
-             {"components", p.components}, {"region", p.region}, {"region_values", floats(p.regionValues)}}};
+            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", transportedAll(p.value)},
+             {"components", p.components}, {"region", p.region}, {"region_values", transportedAll(p.regionValues)}}};
   };
   JobResult result = runJobs(1, job, [&](std::size_t) { return step->id; }, poolOptions(c.common, 1)).front();
   if (result.step.status != Status::Pass) {
@@ -200,7 +214,7 @@ int runProbe(const ProbeCommand& command) {
   }
   const auto& e = result.extra;
   std::vector<double> value;
-  for (const auto& v : e["value"]) value.push_back(v.is_null() ? NAN : v.get<double>());
+  for (const auto& v : e["value"]) value.push_back(received(v));
   const int x = e["x"], y = e["y"];
   const SceneSpec* scene = &step->scenes.front();
   for (const auto& s : step->scenes)

@@ -361,6 +361,17 @@ TEST_F(Probe, AllPixelsGiveAValueImageAHeatMapAndEveryPixelInTheJson) {
   EXPECT_NEAR(centre["value"][0].get<double>(), centre["reference"][0].get<double>(), 1e-4);
 }
 
+TEST_F(Probe, InfAndNanAreToldApart) {
+  // 1/+0 is +Inf; normalize of a zero vector is NaN on llvmpipe.
+  Outcome o;
+  (void)probeJson({bundledFrag, "--expr", "1.0 / (0.0 * length(v_Normal))"}, scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("yours:     inf"), std::string::npos) << o.out;
+  (void)probeJson({bundledFrag, "--expr", "normalize(v_Normal * 0.0)"}, scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("yours:     (nan, nan, nan)"), std::string::npos) << o.out;
+}
+
 TEST_F(Probe, ARegionOutsideTheImageIsInvalid) {
   Outcome o;
   (void)probeJson({bundledFrag, "--expr", "normal", "--region", "180,180,40,40"}, scratch, o);
