@@ -22,6 +22,7 @@ add_library(phongcheck_core STATIC
   probe/first_use.cpp
   probe/upload_check.cpp
   probe/nan_source.cpp
+  probe/probe_draw.cpp
   probe/probe_run.cpp
   report/atomic_file.cpp
   report/svg_chart.cpp

@@ -1,6 +1,7 @@
 // `phongcheck probe`: an expression's value at a pixel beside the reference's.
 #include "harness/cli/command_support.h"
 #include "harness/images/artifacts.h"
+#include "harness/probe/agreement.h"
 #include "harness/probe/probe_run.h"
 #include "harness/report/atomic_file.h"
 #include "harness/report/terminal_report.h"
@@ -50,15 +51,6 @@ std::string formatValues(const std::vector<double>& v) {
   std::string s = v.size() > 1 ? "(" : "";
   for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.5f}", i ? ", " : "", v[i]);
   return s + (v.size() > 1 ? ")" : "");
-}
-
-// The renderer matches the reference to ~1e-5; 1e-3 leaves room for the
-// student's own (fp32) arithmetic order.
-bool agrees(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(std::abs(a[i] - b[i]) <= 1e-3)) return false;
-  return true;
 }
 
 struct RegionSummary {

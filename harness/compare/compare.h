@@ -11,6 +11,7 @@
 #include "reference/reference_image.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -55,6 +56,9 @@ struct Comparison {
   std::vector<PixelVerdict> verdicts;    // image order: the error mask
   [[nodiscard]] bool passed(const CompareSettings& s) const { return failingPixels <= s.allowedFailingPixels; }
 };
+
+// A channel as an 8-bit canvas stores it: NaN becomes 0, the rest clamps to [0, 1].
+[[nodiscard]] inline double canvasStored(double v) { return std::isnan(v) ? 0.0 : v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v; }
 
 // A reference as the image a perfect renderer would read back (alpha 1):
 // for comparing two models with each other.

@@ -83,8 +83,8 @@ ArtifactsWritten writeSceneArtifacts(const std::string& directory, const std::st
   for (std::size_t i = 0; i < pixels; ++i) {
     for (int c = 0; c < 3; ++c) {
       const float v = actual.rgba[i * 4 + std::size_t(c)];
-      actualRgb[i * 3 + std::size_t(c)] = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);  // as an 8-bit canvas stores it
-      expectedRgb[i * 3 + std::size_t(c)] = float(std::clamp(expected.colour[i][c], 0.0, 1.0));
+      actualRgb[i * 3 + std::size_t(c)] = float(canvasStored(v));
+      expectedRgb[i * 3 + std::size_t(c)] = float(canvasStored(expected.colour[i][c]));
     }
     if (comparison.verdicts[i] == PixelVerdict::NotANumber) flags[i] = 1;
     if (comparison.verdicts[i] == PixelVerdict::ImplausibleEdge) flags[i] = 2;

@@ -67,6 +67,10 @@ StepResult invalid(StepResult result, std::string reason) {
 
 }  // namespace
 
+BindingRequest bindingRequestFor(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options) {
+  return {options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings};
+}
+
 // Mesa's compile of what glslang accepted: report only what Mesa adds.
 bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result) {
   const CompileResult compiled = renderer.compile(validated.vertex.text, validated.fragment.text);
@@ -322,8 +326,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
 
-  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings};
-  const BindingPlan plan = planBindings(validated.interface, request);
+  const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, shaders, options));
   result.warnings.insert(result.warnings.end(), plan.warnings.begin(), plan.warnings.end());
   if (!plan.ok()) {
     result.diagnostics.insert(result.diagnostics.end(), plan.diagnostics.begin(), plan.diagnostics.end());

@@ -28,6 +28,10 @@ struct CheckOptions {
   bool explainHiddenNan = false;
 };
 
+// What the binder needs for this step's pair: the options' names and
+// constants, the step's required inputs, where messages point.
+[[nodiscard]] BindingRequest bindingRequestFor(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options);
+
 // Compiles what the validator accepted in the renderer; Mesa's own
 // diagnostics land in result (at the user's lines). False if it refused.
 [[nodiscard]] bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result);

@@ -6,12 +6,6 @@
 #include <cmath>
 
 namespace phongcheck {
-namespace {
-
-double canvasChannel(float v) { return std::isnan(v) ? 0.0 : std::clamp(double(v), 0.0, 1.0); }
-
-}  // namespace
-
 std::string withHighPrecision(const std::string& text) {
   const std::string defines = "#define mediump highp\n#define lowp highp\n";
   const auto version = text.find("#version");
@@ -30,8 +24,7 @@ PrecisionDrift checkPrecision(const StepSpec& step, const SceneSpec& scene, cons
     out.error = "the shaders do not compile";
     return out;
   }
-  BindingRequest request{options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings};
-  const BindingPlan plan = planBindings(validated.interface, request);
+  const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, shaders, options));
   if (!plan.ok()) {
     out.error = "the shaders' inputs cannot be bound";
     return out;
@@ -59,7 +52,7 @@ PrecisionDrift checkPrecision(const StepSpec& step, const SceneSpec& scene, cons
     for (int x = 0; x < images[0].width; ++x) {
       const auto a = images[0].at(x, y), b = images[1].at(x, y);
       double drift = 0.0;
-      for (std::size_t c = 0; c < 3; ++c) drift = std::max(drift, std::abs(canvasChannel(a[c]) - canvasChannel(b[c])));
+      for (std::size_t c = 0; c < 3; ++c) drift = std::max(drift, std::abs(canvasStored(a[c]) - canvasStored(b[c])));
       if (drift > scene.compare.tolerance) ++out.driftingPixels;
       if (drift > out.maxDrift) out.maxDrift = drift, out.x = x, out.y = y;
     }

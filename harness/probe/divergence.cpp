@@ -1,7 +1,9 @@
 #include "harness/probe/divergence.h"
 
 #include "harness/bind/delivery.h"
+#include "harness/probe/agreement.h"
 #include "harness/probe/instrument.h"
+#include "harness/probe/probe_draw.h"
 #include "reference/intermediates.h"
 
 #include <fmt/format.h>
@@ -11,16 +13,6 @@
 
 namespace phongcheck {
 namespace {
-
-// The probe's agreement: the renderer matches the reference to ~1e-5; 1e-3
-// leaves room for the student's own fp32 order of operations.
-constexpr double kAgreement = 1e-3;
-
-double distance(const std::vector<double>& a, const std::vector<double>& b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
-  return std::isfinite(worst) ? worst : INFINITY;
-}
 
 std::string label(const reference::NamedValue& v) { return v.name + (v.space.empty() ? "" : " (" + v.space + ")"); }
 
@@ -45,28 +37,23 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     std::smatch m;
     if (!std::regex_search(code, m, declaration)) continue;
     const std::string type = m[1], name = m[2];
-    std::string error;
-    const auto instrumented = instrumentForProbe(shaders, {stage, name, line}, type, error);
-    if (!instrumented) continue;
-    const auto validated = validator.validate(*instrumented);
-    if (!validated.ok() || !renderer.compile(validated.vertex.text, validated.fragment.text).ok) continue;
-    const DrawResult drawn = renderer.draw(request);
-    if (!drawn.error.empty()) continue;
+    const auto drawn = drawProbed(shaders, {stage, name, line}, type, request, validator, renderer);
+    if (!drawn) continue;
     ProbedVariable v{name, source.file, line, {}, {}, {}, {}, {}};
     const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
-    for (int i = 0; i < n; ++i) v.value.push_back(drawn.image.at(x, y)[std::size_t(i)]);
+    for (int i = 0; i < n; ++i) v.value.push_back(drawn->at(x, y)[std::size_t(i)]);
     double nearest = INFINITY;
     for (const auto& q : ref.values) {
       if (q.value.size() != v.value.size()) continue;
-      const double d = distance(v.value, q.value);
-      if (d <= kAgreement && v.equals.empty()) v.equals = label(q);
+      const double d = largestComponentDifference(v.value, q.value);
+      if (d <= kProbeAgreement && v.equals.empty()) v.equals = label(q);
       if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
     if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
     // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
     // the earlier one was only a step towards it (a copy renormalised later).
     for (const auto& earlier : out.variables)
-      if (!v.equals.empty() && earlier.equals == v.equals && distance(earlier.value, v.value) <= kAgreement) v.sameAs = earlier.name;
+      if (!v.equals.empty() && earlier.equals == v.equals && agrees(earlier.value, v.value)) v.sameAs = earlier.name;
     out.variables.push_back(std::move(v));
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }

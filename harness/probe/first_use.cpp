@@ -2,6 +2,7 @@
 
 #include "harness/bind/delivery.h"
 #include "harness/probe/instrument.h"
+#include "harness/probe/probe_draw.h"
 
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -108,15 +109,10 @@ std::vector<std::string> firstUseProblems(const SceneSpec& spec, const ShaderPai
     const InputBinding* m = inputNamed(plan, p.matrix);
     const int n = m->type == GlslType::Mat3 ? 3 : 4;
     const std::string type = n == 3 ? "vec3" : "vec4";
-    std::string error;
-    const auto instrumented = instrumentForProbe(shaders, {Stage::Vertex, p.text, std::nullopt}, type, error);
-    if (!instrumented) continue;
-    const auto validated = validator.validate(*instrumented);
-    if (!validated.ok() || !renderer.compile(validated.vertex.text, validated.fragment.text).ok) continue;
-    const DrawResult drawn = renderer.draw(request);
-    if (!drawn.error.empty()) continue;
+    const auto drawn = drawProbed(shaders, {Stage::Vertex, p.text, std::nullopt}, type, request, validator, renderer);
+    if (!drawn) continue;
     std::vector<double> value;
-    for (int i = 0; i < n; ++i) value.push_back(drawn.image.at(x, y)[std::size_t(i)]);
+    for (int i = 0; i < n; ++i) value.push_back(drawn->at(x, y)[std::size_t(i)]);
 
     const bool normal = inputNamed(plan, p.attribute)->quantity->kind == QuantityKind::Normal;
     const glm::dmat4 matrix = uploaded(inputs, p.matrix, m->type);

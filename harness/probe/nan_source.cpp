@@ -2,6 +2,7 @@
 
 #include "harness/bind/delivery.h"
 #include "harness/probe/instrument.h"
+#include "harness/probe/probe_draw.h"
 
 #include <regex>
 #include <sstream>
@@ -73,19 +74,14 @@ std::optional<NanSource> findNanSource(const SceneSpec& spec, const ShaderPair& 
   const Delivery inputs = deliver(plan, spec.scene, mesh);
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   for (const auto& c : candidates) {
-    std::string error;
-    // The flag written as the colour's red channel; 1 where the condition holds.
-    const auto instrumented = instrumentForProbe(shaders, {c.stage, "float(" + c.condition + ")", c.line}, "float", error);
-    if (!instrumented) continue;
-    const auto validated = validator.validate(*instrumented);
-    if (!validated.ok()) continue;  // a condition that does not type-check for this operand: not this one
-    if (!renderer.compile(validated.vertex.text, validated.fragment.text).ok) continue;
-    const DrawResult drawn = renderer.draw(request);
-    if (!drawn.error.empty()) continue;
+    // The flag written as the colour's red channel; 1 where the condition holds. Nothing drawn:
+    // a condition that does not type-check for this operand, so not this one.
+    const auto drawn = drawProbed(shaders, {c.stage, "float(" + c.condition + ")", c.line}, "float", request, validator, renderer);
+    if (!drawn) continue;
     NanSource found{c.stage == Stage::Vertex ? shaders.vertex.file : shaders.fragment.file, c.line, c.operation, c.why};
-    for (int y = 0; y < drawn.image.height; ++y)
-      for (int x = 0; x < drawn.image.width; ++x)
-        if (drawn.image.at(x, y)[0] > 0.5f) {
+    for (int y = 0; y < drawn->height; ++y)
+      for (int x = 0; x < drawn->width; ++x)
+        if (drawn->at(x, y)[0] > 0.5f) {
           if (found.pixels++ == 0) found.x = x, found.y = y;
         }
     if (found.pixels > 0) return found;

@@ -59,7 +59,8 @@ ProbeOutcome runProbe(const StepSpec& step, const ShaderPair& shaders, const Che
   const auto validated = validator.validate(*probed);
   if (!validated.ok()) return invalidProbe(std::move(out), "the instrumented shaders do not compile", validated.diagnostics);
 
-  BindingRequest bindingRequest{options.bindings, options.constants, {}, shaders.vertex.file, options.sharedBindings};
+  BindingRequest bindingRequest = bindingRequestFor(step, shaders, options);
+  bindingRequest.required.clear();  // a probe needs what the expression reads, not what the step requires
   const BindingPlan plan = planBindings(validated.interface, bindingRequest);
   out.step.warnings = plan.warnings;
   if (!plan.ok()) return invalidProbe(std::move(out), "the shaders' inputs cannot be bound", plan.diagnostics);

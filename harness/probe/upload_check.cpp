@@ -2,12 +2,13 @@
 
 #include "harness/bind/delivery.h"
 #include "harness/probe/instrument.h"
+#include "harness/probe/probe_draw.h"
+#include "harness/worker/worker_pool.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <regex>
 
 namespace phongcheck {
@@ -58,11 +59,6 @@ std::vector<std::string> declaredUniforms(const ShaderSource& source) {
   return names;
 }
 
-bool faultInjectedFor(const std::string& stepId) {
-  const char* spec = std::getenv("PHONGCHECK_FAULT_INJECT");
-  return spec && std::string(spec) == "upload:" + stepId;
-}
-
 }  // namespace
 
 std::vector<std::string> uploadsThatDidNotArrive(const std::string& stepId, const SceneSpec& spec, const ShaderPair& shaders,
@@ -71,19 +67,14 @@ std::vector<std::string> uploadsThatDidNotArrive(const std::string& stepId, cons
   std::vector<std::string> problems;
   const Delivery sent = deliver(plan, spec.scene, mesh);
   Delivery uploaded = sent;
-  if (faultInjectedFor(stepId))
+  if (faultRequested("upload", stepId))
     for (auto& u : uploaded.uniforms)
       for (auto& f : u.floats) f += 0.25f;  // what a broken upload path would do
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &uploaded, &mesh.indices};
   // 1 at the pixel when every condition holds.
   const auto holds = [&](Stage stage, const std::string& condition) {
-    std::string error;
-    const auto instrumented = instrumentForProbe(shaders, {stage, "float(" + condition + ")", std::nullopt}, "float", error);
-    if (!instrumented) return true;  // cannot ask: no claim
-    const auto validated = validator.validate(*instrumented);
-    if (!validated.ok() || !renderer.compile(validated.vertex.text, validated.fragment.text).ok) return true;
-    const DrawResult drawn = renderer.draw(request);
-    return !drawn.error.empty() || drawn.image.at(x, y)[0] > 0.5f;
+    const auto drawn = drawProbed(shaders, {stage, "float(" + condition + ")", std::nullopt}, "float", request, validator, renderer);
+    return !drawn || drawn->at(x, y)[0] > 0.5f;  // nothing drawn: cannot ask, no claim
   };
   for (Stage stage : {Stage::Vertex, Stage::Fragment}) {
     std::vector<const UniformValue*> checked;

@@ -11,8 +11,6 @@
 namespace phongcheck {
 namespace {
 
-double canvas(double v) { return std::isnan(v) ? 0.0 : std::clamp(v, 0.0, 1.0); }
-
 // Against the exact sphere, over the centres both the mesh (as the
 // rasteriser says llvmpipe covers it) and the exact sphere surely cover.
 void measureError(const FloatImage& drawn, const reference::ReferenceImage& meshCoverage, const reference::ReferenceImage& exact,
@@ -26,7 +24,7 @@ void measureError(const FloatImage& drawn, const reference::ReferenceImage& mesh
       const auto rgba = drawn.at(x, y);
       const glm::dvec3 want = exact.colourAt(x, y);
       for (int c = 0; c < 3; ++c) {
-        const double d = canvas(rgba[std::size_t(c)]) - canvas(want[c]);
+        const double d = canvasStored(rgba[std::size_t(c)]) - canvasStored(want[c]);
         sumSquares += d * d;
         point.maxError = std::max(point.maxError, std::abs(d));
       }
@@ -72,9 +70,7 @@ std::vector<StudyPoint> measureSweep(const std::vector<StudyModel>& models, cons
     }
     Prepared p{validator.validate(shaders), {}};
     if (!p.validated.ok()) return fail(model.name, "the bundled shaders do not compile");
-    BindingRequest request{model.options.bindings, model.options.constants, model.step->required, shaders.vertex.file,
-                           model.options.sharedBindings};
-    p.plan = planBindings(p.validated.interface, request);
+    p.plan = planBindings(p.validated.interface, bindingRequestFor(*model.step, shaders, model.options));
     if (!p.plan.ok()) return fail(model.name, "the bundled shaders' inputs cannot be bound");
     prepared.push_back(std::move(p));
   }

@@ -152,17 +152,16 @@ JobResult failedJob(std::string id, Status status, std::string reason) {
 
 }  // namespace
 
-void injectFaultFor(const std::string& stepId) {
+bool faultRequested(const std::string& kind, const std::string& stepId) {
   const char* spec = std::getenv("PHONGCHECK_FAULT_INJECT");
-  if (!spec) return;
-  const std::string s(spec);
-  const auto colon = s.find(':');
-  if (colon == std::string::npos || s.substr(colon + 1) != stepId) return;
-  const std::string kind = s.substr(0, colon);
-  if (kind == "crash") raise(SIGSEGV);
-  if (kind == "abort") std::abort();
-  if (kind == "hang") for (;;) pause();
-  if (kind == "oom") {
+  return spec && std::string(spec) == kind + ":" + stepId;
+}
+
+void injectFaultFor(const std::string& stepId) {
+  if (faultRequested("crash", stepId)) raise(SIGSEGV);
+  if (faultRequested("abort", stepId)) std::abort();
+  if (faultRequested("hang", stepId)) for (;;) pause();
+  if (faultRequested("oom", stepId)) {
     // Address space runs out without touching the pages (touching 1 GiB
     // takes seconds here: page faults are slow on this kind of VM).
     std::vector<std::unique_ptr<char[]>> hog;

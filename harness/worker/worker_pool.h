@@ -52,5 +52,8 @@ using WorkerJob = std::function<JobResult(std::size_t index)>;
 // that way when it starts step ID. Tests use it to prove the parent's
 // handling of each failure; it does nothing unless set.
 void injectFaultFor(const std::string& stepId);
+// Whether PHONGCHECK_FAULT_INJECT asks for `kind` at this step ("kind:STEP"),
+// for faults injected elsewhere than a worker's start (upload:STEP).
+[[nodiscard]] bool faultRequested(const std::string& kind, const std::string& stepId);
 
 }  // namespace phongcheck
