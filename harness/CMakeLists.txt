@@ -8,6 +8,7 @@ add_library(phongcheck_core STATIC
   bind/quantity.cpp
   compare/compare.cpp
   images/artifacts.cpp
+  core/clean_text.cpp
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/status.cpp
@@ -24,7 +25,7 @@ add_library(phongcheck_core STATIC
   probe/nan_source.cpp
   probe/probe_draw.cpp
   probe/probe_run.cpp
-  report/atomic_file.cpp
+  report/output_file.cpp
   report/svg_chart.cpp
   report/json_report.cpp
   report/junit_report.cpp
@@ -38,6 +39,7 @@ add_library(phongcheck_core STATIC
   suite/stress.cpp
   suite/suite.cpp
   suite/toml_reader.cpp
+  validate/character_set.cpp
   validate/info_log.cpp
   validate/program_interface.cpp
   worker/worker_pool.cpp)

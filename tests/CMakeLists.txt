@@ -16,6 +16,8 @@ add_executable(harness_tests
   validate/golden_test.cpp
   validate/info_log_test.cpp
   source/script_extract_test.cpp
+  core/clean_text_test.cpp
+  report/output_file_test.cpp
   bind/binding_test.cpp
   compare/compare_test.cpp
   pipeline/check_step_test.cpp

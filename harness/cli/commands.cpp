@@ -4,7 +4,7 @@
 #include "harness/cli/arguments.h"
 #include "harness/cli/step_plan.h"
 #include "harness/pipeline/check_step.h"
-#include "harness/report/atomic_file.h"
+#include "harness/report/output_file.h"
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
 #include "harness/report/terminal_report.h"

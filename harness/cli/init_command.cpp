@@ -1,6 +1,6 @@
 // `phongcheck init`: discovery and a starting manifest.
 #include "harness/cli/command_support.h"
-#include "harness/report/atomic_file.h"
+#include "harness/report/output_file.h"
 #include "harness/submission/discover.h"
 #include "harness/submission/manifest.h"
 
@@ -32,7 +32,7 @@ int runInit(const std::string& target, const std::string& suiteFile, bool force)
   }
   for (const auto& u : found.unpaired) std::cout << u << ": no partner stage found\n";
   auto validator = makeGlslangValidator();
-  if (auto error = writeFileAtomically(manifest, manifestFor(found, *suite, *validator)); !error.empty()) {
+  if (auto error = writeOutputFile(manifest, manifestFor(found, *suite, *validator)); !error.empty()) {
     std::cerr << "phongcheck: error: " << error << "\n";
     return int(ExitCode::InternalError);
   }

@@ -3,14 +3,39 @@
 #include "harness/core/status.h"
 #include "harness/core/version.h"
 
+#include "harness/core/clean_text.h"
+#include "harness/report/output_file.h"
+
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <malloc.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <optional>
 #include <iostream>
 
 namespace {
+
+// A number of seconds: finite and in [min, max]. (CLI::Range lets NaN
+// through: every comparison with NaN is false.)
+CLI::Validator secondsIn(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < min || v > max)
+          return fmt::format("must be a number of seconds from {:g} to {:g}, not '{}'", min, max, text);
+        return {};
+      },
+      fmt::format("SECONDS in [{:g}, {:g}]", min, max));
+}
+
+// Address space in MiB: at most 1 TiB, so that MiB << 20 cannot wrap.
+constexpr std::size_t kMaxMemoryLimitMiB = std::size_t(1) << 20;
 
 void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--suite", common.suiteFile, "the ladder to check against (default: the bundled shaders/ladder.toml)");
@@ -20,19 +45,30 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--artifacts", common.artifactsDirectory,
                  "for each failing scene, write the rendered and expected images and an error map (PNG) here");
   app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
-      ->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)");
+      ->check(secondsIn(0.1, 3600.0));
+  app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)")
+      ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
   app.add_option("--jobs", common.jobs, "worker processes (default: one per core)")->check(CLI::Range(1, 64));
 }
 
-}  // namespace
+// Output paths are looked at before any work: a run never ends with its
+// report lost to a path that could not have worked. A report written to
+// standard output sends the terminal table to standard error instead.
+std::optional<int> refuseUnusableOutputs(const phongcheck::CommonOptions& common) {
+  const auto problems = phongcheck::checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}});
+  for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
+  std::error_code ec;
+  if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
+      !std::filesystem::is_directory(common.artifactsDirectory, ec)) {
+    std::cerr << "phongcheck: error: --artifacts " << common.artifactsDirectory << ": not a folder\n";
+    return int(phongcheck::ExitCode::BadUsage);
+  }
+  if (!problems.empty()) return int(phongcheck::ExitCode::BadUsage);
+  if (phongcheck::isStandardOutput(common.jsonFile) || phongcheck::isStandardOutput(common.junitFile)) std::cout.rdbuf(std::cerr.rdbuf());
+  return std::nullopt;
+}
 
-int main(int argc, char** argv) {
-  // Keep large buffers (images, rasters) in the heap instead of fresh mmaps
-  // that fault in again on every allocation: measured here, the second
-  // reference render of a run fell from ~11.7 ms to ~1.6 ms.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+int dispatch(int argc, char** argv) {
   CLI::App app{"phongcheck: checks WebGL Phong-lighting shaders step by step against a CPU reference"};
   app.set_version_flag("--version", phongcheck::kVersion);
   app.require_subcommand(1);
@@ -89,7 +125,7 @@ int main(int argc, char** argv) {
   probeApp->add_option("--set", probe.check.sets, "NAME=VALUE[,VALUE…]")->take_all();
   probeApp->add_option("--suite", probe.check.common.suiteFile, "the ladder");
   probeApp->add_option("--json", probe.check.common.jsonFile, "write the values and the reference's as JSON");
-  probeApp->add_option("--timeout", probe.check.common.timeoutSeconds, "seconds the probe may take");
+  probeApp->add_option("--timeout", probe.check.common.timeoutSeconds, "seconds the probe may take")->check(secondsIn(0.1, 3600.0));
 
   std::string initTarget, initSuite;
   bool initForce = false;
@@ -104,6 +140,10 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : int(phongcheck::ExitCode::BadUsage);
   }
+  const phongcheck::CommonOptions* common = *checkApp ? &check.common : *runApp ? &run.common : *stressApp ? &stress.common
+                                            : *probeApp ? &probe.check.common : nullptr;
+  if (common)
+    if (auto refused = refuseUnusableOutputs(*common)) return *refused;
   try {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);
@@ -117,4 +157,30 @@ int main(int argc, char** argv) {
     return int(phongcheck::ExitCode::InternalError);
   }
   return int(phongcheck::ExitCode::BadUsage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Keep large buffers (images, rasters) in the heap instead of fresh mmaps
+  // that fault in again on every allocation: measured here, the second
+  // reference render of a run fell from ~11.7 ms to ~1.6 ms.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  // Everything printed is cleaned (harness/core/clean_text.h): a shader's
+  // bytes never reach the terminal raw.
+  std::streambuf* const rawOut = std::cout.rdbuf();
+  std::streambuf* const rawErr = std::cerr.rdbuf();
+  int code = 0;
+  {
+    phongcheck::CleaningStreambuf cleanOut(rawOut), cleanErr(rawErr);
+    std::cout.rdbuf(&cleanOut);
+    std::cerr.rdbuf(&cleanErr);
+    code = dispatch(argc, argv);
+    std::cout.flush();
+    std::cerr.flush();
+    std::cout.rdbuf(rawOut);  // before the cleaners go: the streams outlive main()
+    std::cerr.rdbuf(rawErr);
+  }
+  return code;
 }

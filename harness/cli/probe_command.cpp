@@ -3,7 +3,8 @@
 #include "harness/images/artifacts.h"
 #include "harness/probe/agreement.h"
 #include "harness/probe/probe_run.h"
-#include "harness/report/atomic_file.h"
+#include "harness/report/json_text.h"
+#include "harness/report/output_file.h"
 #include "harness/report/terminal_report.h"
 #include "reference/intermediates.h"
 #include "reference/mesh.h"
@@ -145,7 +146,7 @@ int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneS
                              {"compared_with", {{"name", summary.name}, {"space", summary.space}, {"agreeing_pixels", summary.agreeing},
                                                 {"covered_pixels", summary.covered}}},
                              {"images", written.files}, {"pixels", pixels}};
-    if (auto error = writeFileAtomically(command.check.common.jsonFile, j.dump(1) + "\n"); !error.empty()) {
+    if (auto error = writeOutputFile(command.check.common.jsonFile, jsonText(j, 1)); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::InternalError);
     }
@@ -235,7 +236,7 @@ int runProbe(const ProbeCommand& command) {
     nlohmann::ordered_json j{{"tool", "phongcheck"}, {"probe", {{"expression", command.expression}, {"type", e["type"]},
                              {"stage", e["stage"]}, {"scene", scene->name}, {"pixel", {{"x", x}, {"y", y}}}, {"value", numbers(value)}}},
                              {"reference", report}, {"matches", matches}};
-    if (auto error = writeFileAtomically(c.common.jsonFile, j.dump(2) + "\n"); !error.empty()) {
+    if (auto error = writeOutputFile(c.common.jsonFile, jsonText(j, 2)); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::InternalError);
     }

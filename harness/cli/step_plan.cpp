@@ -1,7 +1,8 @@
 #include "harness/cli/step_plan.h"
 
 #include "harness/cli/command_support.h"
-#include "harness/report/atomic_file.h"
+#include "harness/report/json_text.h"
+#include "harness/report/output_file.h"
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
 #include "harness/report/terminal_report.h"
@@ -99,7 +100,7 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
       {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")}};
   for (const auto& [file, contents] : reports) {
     if (file.empty()) continue;
-    if (auto error = writeFileAtomically(file, contents); !error.empty()) {
+    if (auto error = writeOutputFile(file, contents); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       ok = false;
     }
@@ -109,7 +110,7 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
 
 int reportRun(const RunResult& run, const CommonOptions& common) {
   printTerminalReport(std::cout, run);
-  const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : toJson(run).dump(2) + "\n");
+  const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2));
   return written ? int(exitCodeFor(run.status)) : int(ExitCode::InternalError);
 }
 

@@ -2,6 +2,7 @@
 // step's shaders, as a table of outcome, max error, tolerance range, NaN
 // pixels and pixels with no defined answer. It passes when every scene does
 // what the catalogue expects of a correct shader.
+#include "harness/report/json_text.h"
 #include "harness/cli/command_support.h"
 #include "harness/cli/step_plan.h"
 #include "harness/pipeline/precision_check.h"
@@ -219,7 +220,7 @@ int runStress(const StressCommand& command) {
     j["stress"] = {{"catalogue", file.string()}, {"scenes", table}, {"precision", drifts},
                    {"reference_long_double", {{"largest_relative_error", exact.largestRelativeError}, {"points", exact.points},
                                               {"at", exact.where}}}};
-    json = j.dump(2) + "\n";
+    json = jsonText(std::move(j), 2);
   }
   if (!writeReportFiles(run, command.common, json)) return int(ExitCode::InternalError);
   return unexpected ? int(ExitCode::SomeDidNotPass) : int(ExitCode::AllPassed);

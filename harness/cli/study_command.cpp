@@ -3,7 +3,8 @@
 // study.json and study.svg (error against median warm draw, one curve per
 // model, log scales where the data spans decades).
 #include "harness/cli/command_support.h"
-#include "harness/report/atomic_file.h"
+#include "harness/report/json_text.h"
+#include "harness/report/output_file.h"
 #include "harness/report/svg_chart.h"
 #include "harness/study/study.h"
 
@@ -150,9 +151,9 @@ int runStudy(const StudyCommand& command) {
   for (const auto& p : points) json["points"].push_back(pointJson(p));
   const std::filesystem::path out(command.outDirectory);
   const std::pair<std::filesystem::path, std::string> files[] = {
-      {out / "study.csv", csvOf(points)}, {out / "study.json", json.dump(2) + "\n"}, {out / "study.svg", chartSvg(chartOf(points, plotted, renderer))}};
+      {out / "study.csv", csvOf(points)}, {out / "study.json", jsonText(json, 2)}, {out / "study.svg", chartSvg(chartOf(points, plotted, renderer))}};
   for (const auto& [file, contents] : files) {
-    if (auto error = writeFileAtomically(file.string(), contents); !error.empty()) {
+    if (auto error = writeOutputFile(file.string(), contents); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::InternalError);
     }

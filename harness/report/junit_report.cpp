@@ -1,5 +1,7 @@
 #include "harness/report/junit_report.h"
 
+#include "harness/core/clean_text.h"
+
 #include <pugixml.hpp>
 
 #include <sstream>
@@ -7,6 +9,8 @@
 namespace phongcheck {
 namespace {
 
+// Every string goes in cleaned: pugixml writes a control character as a
+// character reference (&#27;), which XML 1.0 does not allow either.
 std::string details(const StepResult& step) {
   std::ostringstream out;
   if (!step.reason.empty()) out << step.reason << "\n";
@@ -15,7 +19,7 @@ std::string details(const StepResult& step) {
     if (s.status == Status::Pass) continue;
     out << "scene " << s.name << ": " << statusName(s.status) << (s.reason.empty() ? "" : ": " + s.reason) << "\n";
   }
-  return out.str();
+  return cleanText(out.str());
 }
 
 double seconds(const StepResult& step) {
@@ -41,7 +45,7 @@ std::string toJunitXml(const RunResult& run, const std::string& suiteName) {
   decl.append_attribute("encoding") = "UTF-8";
   auto suites = doc.append_child("testsuites");
   auto suite = suites.append_child("testsuite");
-  suite.append_attribute("name") = suiteName.c_str();
+  suite.append_attribute("name") = cleanText(suiteName).c_str();
   suite.append_attribute("tests") = int(run.steps.size());
   suite.append_attribute("failures") = failures;
   suite.append_attribute("errors") = errors;
@@ -49,11 +53,11 @@ std::string toJunitXml(const RunResult& run, const std::string& suiteName) {
   suite.append_attribute("time") = total;
   for (const auto& step : run.steps) {
     auto test = suite.append_child("testcase");
-    test.append_attribute("classname") = suiteName.c_str();
-    test.append_attribute("name") = step.id.c_str();
+    test.append_attribute("classname") = cleanText(suiteName).c_str();
+    test.append_attribute("name") = cleanText(step.id).c_str();
     test.append_attribute("time") = seconds(step);
     const std::string text = details(step);
-    const std::string headline = step.reason.empty() ? text.substr(0, text.find('\n')) : step.reason;
+    const std::string headline = step.reason.empty() ? text.substr(0, text.find('\n')) : cleanText(step.reason);
     if (step.status == Status::Pass) continue;
     const char* element = step.status == Status::Error ? "error" : step.status == Status::Skipped ? "skipped" : "failure";
     auto node = test.append_child(element);

@@ -1,6 +1,7 @@
 // The glslang-backed Validator. GLSL ES 1.00 is judged under WebGL 1's rules:
 // glslang enforces ES 1.00 Appendix A (loops with a constant bound, constant
 // indexing) only when the resource limits switch the general forms off.
+#include "harness/validate/character_set.h"
 #include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_stage_io.h"
 #include "harness/validate/info_log.h"
@@ -86,6 +87,11 @@ class GlslangValidator final : public Validator {
     ValidationResult result;
     result.vertex = prepareForCompile(pair.vertex);
     result.fragment = prepareForCompile(pair.fragment);
+    for (const PreparedSource* source : {&result.vertex, &result.fragment}) {
+      auto outside = checkCharacterSet(*source);
+      result.diagnostics.insert(result.diagnostics.end(), outside.begin(), outside.end());
+    }
+    if (!result.ok()) return result;  // glslang would only echo the stray bytes
 
     glslang::TShader vertex(language(Stage::Vertex));
     glslang::TShader fragment(language(Stage::Fragment));

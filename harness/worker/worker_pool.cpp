@@ -2,6 +2,8 @@
 
 #include "harness/pipeline/step_result_json.h"
 
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 
 #include <poll.h>
@@ -64,14 +66,14 @@ bool readAll(int fd, void* data, std::size_t size) {
     std::string message;
     try {
       const JobResult r = job(index);
-      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}, {"extra", r.extra}}.dump();
+      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}, {"extra", r.extra}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     } catch (const std::bad_alloc&) {
       _exit(kOutOfMemoryExit);
     } catch (const std::exception& e) {
       StepResult failed;
       failed.status = Status::Error;
       failed.reason = std::string("internal error in the worker: ") + e.what();
-      message = nlohmann::json{{"renderer", ""}, {"step", stepToJson(failed)}}.dump();
+      message = nlohmann::json{{"renderer", ""}, {"step", stepToJson(failed)}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     }
     const auto size = std::uint32_t(message.size());
     if (!writeAll(resultsOut, &size, sizeof size) || !writeAll(resultsOut, message.data(), message.size())) _exit(0);
@@ -179,6 +181,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeoutSeconds));
 
   auto finish = [&](Worker& w, JobResult r) {
+    if (r.step.id.empty()) r.step.id = fallbackId(*w.job);  // a worker that failed before it knew the step
     results[*w.job] = std::move(r);
     w.job.reset();
     ++done;
@@ -252,7 +255,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
       }
       if (w.job && Clock::now() >= w.deadline) {
         bury(w, Status::Timeout,
-             "did not finish within " + std::to_string(int(options.timeoutSeconds)) +
+             "did not finish within " + fmt::format("{:g}", options.timeoutSeconds) +
                  " s (an endless or very long loop in a shader?); its worker was stopped");
       }
     }

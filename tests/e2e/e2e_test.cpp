@@ -245,6 +245,34 @@ TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
 
 namespace {
 
+// A folder name with an escape sequence and a byte that is not UTF-8 reaches
+// every report cleaned: the JUnit file is well-formed XML, the JSON parses,
+// and the terminal gets no raw ESC (it lost both reports, exit 3, before).
+TEST(Reports, ControlCharactersAndNonUtf8InAPathStayOutOfEveryReport) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-dirty-" + std::to_string(::getpid()));
+  const fs::path folder = scratch / "bad\x1b[31m\xff" "dir";
+  fs::create_directories(folder);
+  fs::copy_file(fs::path(PHONGCHECK_SHADERS_DIR) / "1-normals.vert", folder / "n.vert");
+  std::ofstream(folder / "n.frag") << "precision mediump float;\nvarying vec4 v_Color;\nvoid main() { gl_FragColor = v_Colour; }\n";
+  const Outcome o = runInFolder(scratch, {"check", "--step", "1-normals", (folder / "n.vert").string(), (folder / "n.frag").string(),
+                                          "--json", (scratch / "r.json").string(), "--junit", (scratch / "r.xml").string()},
+                                scratch, nullptr);
+  EXPECT_EQ(o.exit, 1) << o.out << o.err;
+  EXPECT_EQ(o.out.find('\x1b'), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("bad\\x1B[31m\xEF\xBF\xBD" "dir/n.frag:3:30: error:"), std::string::npos) << o.out;
+  const auto json = nlohmann::json::parse(slurp(scratch / "r.json"));
+  EXPECT_EQ(json["steps"][0]["id"], "1-normals");
+  EXPECT_EQ(json["steps"][0]["status"], "invalid");
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file((scratch / "r.xml").c_str()));
+  EXPECT_EQ(slurp(scratch / "r.xml").find("&#27;"), std::string::npos);
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+
+namespace {
+
 // `phongcheck init` on a course project writes a manifest that `run` passes,
 // and will not write over it a second time without --force.
 TEST(Init, WritesAManifestThatRunPasses) {
