@@ -30,6 +30,8 @@ add_library(phongcheck_core STATIC
   report/json_report.cpp
   report/junit_report.cpp
   report/terminal_report.cpp
+  source/html_scan.cpp
+  source/js_lexer.cpp
   source/read_source.cpp
   source/script_extract.cpp
   source/shader_source.cpp

@@ -1,17 +1,16 @@
 #include "harness/source/script_extract.h"
 
+#include "harness/source/html_scan.h"
+#include "harness/source/js_lexer.h"
+
 #include <cctype>
-#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
-#include <regex>
 #include <sstream>
-#include <vector>
 
 namespace phongcheck {
 namespace {
-
-bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '$'; }
 
 // The text being built, with the file position of each of its lines.
 struct Builder {
@@ -26,120 +25,69 @@ struct Builder {
   }
 };
 
-// A cursor over the file that knows its line and column.
-struct Cursor {
-  std::reference_wrapper<const std::string> text;  // assignable, so a probe can be copied back
-  std::size_t i = 0;
-  int line = 1, column = 1;
-  [[nodiscard]] const std::string& s() const { return text.get(); }
-  [[nodiscard]] bool done() const { return i >= s().size(); }
-  [[nodiscard]] char peek(std::size_t ahead = 0) const { return i + ahead < s().size() ? s()[i + ahead] : '\0'; }
-  char next() {
-    const char c = s()[i++];
-    if (c == '\n') ++line, column = 1;
-    else ++column;
-    return c;
-  }
-  // White space and comments; false at an unterminated /* comment.
-  bool skipBlank() {
-    while (!done()) {
-      if (std::isspace(static_cast<unsigned char>(peek()))) next();
-      else if (peek() == '/' && peek(1) == '/') while (!done() && peek() != '\n') next();
-      else if (peek() == '/' && peek(1) == '*') {
-        next(), next();
-        while (!done() && !(peek() == '*' && peek(1) == '/')) next();
-        if (done()) return false;
-        next(), next();
-      } else break;
-    }
-    return true;
-  }
+struct Located {
+  std::string message;
+  int line = 0;
+  [[nodiscard]] bool failed() const { return !message.empty(); }
 };
 
-// An error found at a line: kept as "line|message" until finish() splits it.
-std::string at(const std::string& /*file*/, int line, const std::string& message) {
-  return std::to_string(line) + "|" + message;
-}
-
-ExtractResult failed(const std::string& located) {
+ExtractResult failed(Located why) {
   ExtractResult r;
-  const auto bar = located.find('|');
-  if (bar == std::string::npos || located.find_first_not_of("0123456789") != bar) {
-    r.error = located;
-  } else {
-    r.errorLine = std::stoi(located.substr(0, bar));
-    r.error = located.substr(bar + 1);
-  }
+  r.error = std::move(why.message);
+  r.errorLine = why.line;
   return r;
 }
 
-// One string literal at the cursor ('…', "…" or `…`), appended to `out`.
-// When only skipping past it (`evaluate` false), a template's ${…} is
-// stepped over rather than refused.
-std::string readLiteral(Cursor& c, Builder& out, bool evaluate = true) {
-  const char quote = c.next();
-  const int startLine = c.line;
-  while (!c.done()) {
-    const int line = c.line, column = c.column;
-    char ch = c.next();
-    if (ch == quote) return {};
-    if (ch == '\n' && quote != '`') return at(out.file, startLine, "this string is not closed on its line (a missing quote?)");
-    if (quote == '`' && ch == '$' && c.peek() == '{') {
-      if (evaluate) return at(out.file, line, "the template uses a ${…} substitution, which phongcheck cannot evaluate; write the text out");
-      for (int depth = 0; !c.done();) {
-        const char inner = c.next();
-        if (inner == '{') ++depth;
-        if (inner == '}' && --depth == 0) break;
-      }
-      continue;
-    }
-    if (ch == '\\') {
-      if (c.done()) break;
-      const char e = c.next();
-      switch (e) {
-        case 'n': ch = '\n'; break;
-        case 't': ch = '\t'; break;
-        case 'r': continue;
-        case '\n': continue;  // a line continuation
-        case '0': ch = '\0'; break;
-        default: ch = e; break;  // \' \" \\ \` and the rest stand for themselves
-      }
-    }
-    out.put(ch, line, column);
-  }
-  return at(out.file, startLine, "this string is never closed");
+bool isPunctuator(const JsLexer& lex, const JsToken& t, std::string_view p) {
+  return t.kind == JsTokenKind::Punctuator && lex.text(t) == p;
 }
 
-// The value after NAME = or NAME: — string literals joined by +, a tagged
-// template allowed — up to the end of the statement or property.
-std::string readValue(Cursor& c, Builder& out) {
+// The value after NAME = or NAME: — string literals joined by +, in
+// parentheses or not, a tagged template allowed — up to the end of the
+// statement or property.
+Located readValue(JsLexer& lex, std::string_view text, Builder& out) {
   bool expectPiece = true;
   while (true) {
-    if (!c.skipBlank()) return at(out.file, c.line, "a /* comment is never closed");
-    if (c.done()) break;
-    const char ch = c.peek();
+    JsLexer ahead = lex;  // a token is taken (lex = ahead) only once it belongs to the value
+    const JsToken t = ahead.next();
+    if (t.kind == JsTokenKind::End) {
+      if (expectPiece && !ahead.error().empty()) return {ahead.error(), ahead.errorLine()};
+      break;
+    }
     if (expectPiece) {
-      if (ch == '(') { c.next(); continue; }
-      if (ch == '\'' || ch == '"' || ch == '`') {
-        if (auto e = readLiteral(c, out); !e.empty()) return e;
+      if (t.kind == JsTokenKind::Unclosed) return {"this string is not closed on its line (a missing quote?)", t.line};
+      if (t.kind != JsTokenKind::Punctuator || lex.text(t) == "(") lex = ahead;
+      if (isPunctuator(lex, t, "(")) continue;
+      if (t.kind == JsTokenKind::String || t.kind == JsTokenKind::Template) {
+        int errorLine = t.line;
+        const std::string e = decodeJsLiteral(text, t, [&](char c, int line, int column) { out.put(c, line, column); }, errorLine);
+        if (!e.empty()) return {e, errorLine};
         expectPiece = false;
         continue;
       }
-      if (identChar(ch)) {  // a tag (glsl`…`), or a variable we cannot evaluate
-        const int line = c.line;
-        std::string word;
-        while (identChar(c.peek())) word += c.next();
-        if (c.peek() == '`') continue;
-        return at(out.file, line, "the shader text uses '" + word + "', which phongcheck cannot evaluate; make it string literals");
+      if (t.kind == JsTokenKind::Identifier) {  // a tag (glsl`…`), or a variable we cannot evaluate
+        if (lex.peek().kind == JsTokenKind::Template) continue;
+        return {"the shader text uses '" + std::string(lex.text(t)) + "', which phongcheck cannot evaluate; make it string literals", t.line};
       }
-      return at(out.file, c.line, "expected a string here");
+      return {"expected a string here", t.line};
     }
-    if (ch == '+') { c.next(); expectPiece = true; continue; }
-    if (ch == ')') { c.next(); continue; }
-    if (ch == '.' && c.s().compare(c.i, 5, ".join") == 0) return at(out.file, c.line, "an array joined with .join() is not read yet; use + between strings");
+    if (isPunctuator(lex, t, "+")) {
+      lex = ahead;
+      expectPiece = true;
+      continue;
+    }
+    if (isPunctuator(lex, t, ")")) {
+      lex = ahead;
+      continue;
+    }
+    if (isPunctuator(lex, t, ".")) {
+      const JsToken method = ahead.next();
+      if (method.kind == JsTokenKind::Identifier && ahead.text(method) == "join")
+        return {"an array joined with .join() is not read yet; use + between strings", t.line};
+    }
     break;  // ; , } or a new statement
   }
-  if (out.text.empty()) return at(out.file, c.line, "the shader text is empty");
+  if (out.text.empty()) return {"the shader text is empty", lex.position().line};
   return {};
 }
 
@@ -148,174 +96,234 @@ struct Selector {
   int occurrence = 1;
 };
 
-std::optional<Selector> parseSelector(const std::string& text) {
-  static const std::regex form(R"(^(?:([A-Za-z_$][\w$]*)\.)?([A-Za-z_$][\w$]*)(?:#(\d+))?$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, form)) return std::nullopt;
-  return Selector{m[1], m[2], m[3].matched ? std::stoi(m[3]) : 1};
+constexpr int kMaxOccurrence = 100000;
+
+bool identifier(std::string_view s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (const char c : s)
+    if (!isJsIdentifierChar(c)) return false;
+  return true;
 }
 
-// Where the owner's body begins: "function OWNER", "class OWNER",
-// "OWNER = function", "OWNER.prototype".
-std::optional<std::size_t> ownerStart(const std::string& text, const std::string& owner) {
-  const std::regex pattern("(function\\s+" + owner + "\\b|class\\s+" + owner + "\\b|\\b" + owner + "\\s*=\\s*function\\b)");
-  std::smatch m;
-  if (!std::regex_search(text, m, pattern)) return std::nullopt;
-  return std::size_t(m.position(0));
+// "N" → N in [1, kMaxOccurrence], read without a conversion that can throw.
+std::optional<int> occurrenceOf(std::string_view digits) {
+  if (digits.empty() || digits.size() > 6) return std::nullopt;
+  int n = 0;
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + (c - '0');
+  }
+  if (n < 1 || n > kMaxOccurrence) return std::nullopt;
+  return n;
 }
 
-// Walks the file as tokens (skipping strings and comments) and stops after
-// the `occurrence`-th "NAME =" or "NAME:" at or after `from`.
-bool findAssignment(Cursor& c, const Selector& sel, std::size_t from) {
+std::optional<Selector> parseSelector(std::string_view text) {
+  Selector s;
+  if (const auto hash = text.find('#'); hash != std::string_view::npos) {
+    const auto n = occurrenceOf(text.substr(hash + 1));
+    if (!n) return std::nullopt;
+    s.occurrence = *n;
+    text = text.substr(0, hash);
+  }
+  if (const auto dot = text.find('.'); dot != std::string_view::npos) {
+    s.owner = std::string(text.substr(0, dot));
+    text = text.substr(dot + 1);
+    if (!identifier(s.owner)) return std::nullopt;
+  }
+  if (!identifier(text)) return std::nullopt;
+  s.name = std::string(text);
+  return s;
+}
+
+// Where the owner's body begins: "function OWNER", "class OWNER", "OWNER = function".
+std::optional<std::size_t> ownerStart(std::string_view text, const std::string& owner) {
+  JsLexer lex(text);
+  JsToken before, previous;
+  for (JsToken t = lex.next(); t.kind != JsTokenKind::End; before = previous, previous = t, t = lex.next()) {
+    const bool word = t.kind == JsTokenKind::Identifier;
+    if (word && lex.text(t) == owner && previous.kind == JsTokenKind::Identifier &&
+        (lex.text(previous) == "function" || lex.text(previous) == "class"))
+      return previous.begin;
+    if (word && lex.text(t) == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier &&
+        lex.text(before) == owner)
+      return before.begin;
+  }
+  return std::nullopt;
+}
+
+bool assigns(const JsLexer& lex) {
+  const JsToken t = lex.peek();
+  return isPunctuator(lex, t, "=") || isPunctuator(lex, t, ":");
+}
+
+// Leaves `lex` after the `occurrence`-th "NAME =" or "NAME:" at or after `from`.
+bool findAssignment(JsLexer& lex, const Selector& sel, std::size_t from) {
   int seen = 0;
-  while (c.skipBlank() && !c.done()) {
-    const char ch = c.peek();
-    if (ch == '\'' || ch == '"' || ch == '`') {
-      Builder ignored;
-      (void)readLiteral(c, ignored, false);  // a broken string elsewhere is not this one's problem
-      continue;
-    }
-    if (!identChar(ch)) { c.next(); continue; }
-    const bool wordStart = c.i == 0 || !identChar(c.s()[c.i - 1]);
-    const std::size_t start = c.i;
-    std::string word;
-    while (identChar(c.peek())) word += c.next();
-    if (!wordStart || word != sel.name || start < from) continue;
-    if (!c.skipBlank()) return false;
-    const bool assigns = (c.peek() == '=' && c.peek(1) != '=') || c.peek() == ':';
-    if (assigns && ++seen == sel.occurrence) {
-      c.next();
+  for (JsToken t = lex.next(); t.kind != JsTokenKind::End; t = lex.next()) {
+    if (t.kind != JsTokenKind::Identifier || t.begin < from || lex.text(t) != sel.name || !assigns(lex)) continue;
+    if (++seen == sel.occurrence) {
+      lex.next();  // = or :
       return true;
     }
   }
   return false;
 }
 
-std::vector<std::string> linesOf(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
+std::shared_ptr<const std::vector<std::string>> linesOf(std::string_view text) {
+  auto lines = std::make_shared<std::vector<std::string>>();
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    lines->emplace_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
   return lines;
 }
 
-ExtractResult finish(Builder& b, const std::string& file, const std::string& text) {
+ShaderSource finish(Builder& b, const std::string& file, std::shared_ptr<const std::vector<std::string>> lines) {
+  ShaderSource s;
+  s.file = file;
+  s.text = std::move(b.text);
+  s.lineOrigins = std::move(b.origins);
+  s.fileLines = std::move(lines);
+  return s;
+}
+
+// "vertex", "fragment[2]": a script by type and order; anything else an id.
+struct HtmlSelector {
+  std::string type;  // "vertex" or "fragment"; empty: by id
+  std::string id;
+  int occurrence = 1;
+};
+
+std::optional<HtmlSelector> parseHtmlSelector(std::string_view text) {
+  for (const std::string_view type : {"vertex", "fragment"}) {
+    if (text.substr(0, type.size()) != type) continue;
+    const std::string_view rest = text.substr(type.size());
+    if (rest.empty()) return HtmlSelector{std::string(type), "", 1};
+    if (rest.front() == '[' && rest.back() == ']') {
+      const auto n = occurrenceOf(rest.substr(1, rest.size() - 2));
+      if (!n) return std::nullopt;
+      return HtmlSelector{std::string(type), "", *n};
+    }
+  }
+  if (text.empty()) return std::nullopt;
+  return HtmlSelector{"", std::string(text), 1};
+}
+
+// "vertex" or "fragment" from type="x-shader/x-vertex" (any case), else empty.
+std::string shaderTypeOf(const HtmlScript& script) {
+  std::string type = script.attribute("type");
+  for (char& c : type) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (type.find("x-shader/x-vertex") != std::string::npos) return "vertex";
+  if (type.find("x-shader/x-fragment") != std::string::npos) return "fragment";
+  return {};
+}
+
+ExtractResult scriptText(const std::string& file, std::string_view text, const HtmlScript& script,
+                         std::shared_ptr<const std::vector<std::string>> lines) {
+  if (!script.closed) return failed({"this <script> is never closed", script.tagLine});
+  Builder b{file};
+  int line = script.textLine, column = script.textColumn;
+  for (std::size_t i = script.textBegin; i < script.textEnd; ++i) {
+    b.put(text[i], line, column);
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  if (b.text.find_first_not_of(" \t\r\n") == std::string::npos) return failed({"this <script> is empty", script.tagLine});
   ExtractResult r;
-  r.source.file = file;
-  r.source.text = std::move(b.text);
-  r.source.lineOrigins = std::move(b.origins);
-  r.source.fileLines = linesOf(text);
+  r.source = finish(b, file, std::move(lines));
   return r;
 }
 
 }  // namespace
 
+std::string selectorProblem(const std::string& path, const std::string& selector) {
+  const bool html = path.size() >= 4 && (path.ends_with(".html") || path.ends_with(".htm"));
+  if (html ? parseHtmlSelector(selector).has_value() : parseSelector(selector).has_value()) return {};
+  if (html) return "'" + selector + "' is not a <script> id, vertex, fragment, or vertex[N] with N from 1 to " + std::to_string(kMaxOccurrence);
+  return "'" + selector + "' is not a variable name (NAME, OWNER.NAME, or NAME#N for the N-th, N from 1 to " +
+         std::to_string(kMaxOccurrence) + ")";
+}
+
 ExtractResult extractFromJavaScript(const std::string& file, const std::string& text, const std::string& selectorText) {
   const auto sel = parseSelector(selectorText);
-  if (!sel) return failed("'" + selectorText + "' is not a variable name (NAME, OWNER.NAME, or NAME#2 for the second)");
+  if (!sel) return failed({selectorProblem(file, selectorText), 0});
   std::size_t from = 0;
   if (!sel->owner.empty()) {
     const auto start = ownerStart(text, sel->owner);
-    if (!start) return failed("no function or class named '" + sel->owner + "'");
+    if (!start) return failed({"no function or class named '" + sel->owner + "'", 0});
     from = *start;
   }
-  Cursor c{text};
-  if (!findAssignment(c, *sel, from)) {
-    return failed("no assignment to '" + selectorText + "' (looked for " + sel->name + " = … or " + sel->name + ": …" +
-                  (sel->owner.empty() ? "" : " after " + sel->owner) + ")");
+  JsLexer lex(text);
+  if (!findAssignment(lex, *sel, from)) {
+    if (!lex.error().empty()) return failed({lex.error() + "; the script cannot be read past it", lex.errorLine()});
+    return failed({"no assignment to '" + selectorText + "' (looked for " + sel->name + " = … or " + sel->name + ": …" +
+                       (sel->owner.empty() ? "" : " after " + sel->owner) + ")",
+                   0});
   }
   Builder b{file};
-  if (auto e = readValue(c, b); !e.empty()) return failed(e);
-  return finish(b, file, text);
+  if (auto e = readValue(lex, text, b); e.failed()) return failed(e);
+  ExtractResult r;
+  r.source = finish(b, file, linesOf(text));
+  return r;
 }
 
 std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const std::string& text) {
   std::vector<FoundShader> found;
   std::map<std::string, int> seen;
-  std::string owner, previousWord;
-  Cursor c{text};
-  while (c.skipBlank() && !c.done()) {
-    const char ch = c.peek();
-    if (ch == '\'' || ch == '"' || ch == '`') {
-      Builder ignored;
-      (void)readLiteral(c, ignored, false);
-      continue;
-    }
-    if (!identChar(ch)) { c.next(); continue; }
-    std::string word;
-    while (identChar(c.peek())) word += c.next();
-    if (previousWord == "function" || previousWord == "class") owner = word;
-    previousWord = word;
-    Cursor probe = c;
-    if (!probe.skipBlank()) break;
-    const bool assigns = (probe.peek() == '=' && probe.peek(1) != '=') || probe.peek() == ':';
-    if (!assigns) continue;
-    probe.next();
-    const int line = probe.line;
+  std::string owner;
+  const auto lines = linesOf(text);
+  JsLexer lex(text);
+  JsToken previous;
+  for (JsToken t = lex.next(); t.kind != JsTokenKind::End; previous = t, t = lex.next()) {
+    if (t.kind != JsTokenKind::Identifier) continue;
+    const std::string word(lex.text(t));
+    if (previous.kind == JsTokenKind::Identifier && (lex.text(previous) == "function" || lex.text(previous) == "class")) owner = word;
+    if (!assigns(lex)) continue;
+    JsLexer probe = lex;
+    const int line = probe.next().line;
     Builder value{file};
-    if (!readValue(probe, value).empty() || value.text.find("void main") == std::string::npos) continue;
+    if (readValue(probe, text, value).failed() || value.text.find("void main") == std::string::npos) continue;
     std::string selector = owner.empty() ? word : owner + "." + word;
     const int n = ++seen[selector];
     if (n > 1) selector += "#" + std::to_string(n);
-    found.push_back({selector, finish(value, file, text).source, line});
-    c = probe;
+    found.push_back({selector, finish(value, file, lines), line});
+    lex = probe;
+    t = JsToken{};  // the value's last token is not a word that names an owner
   }
   return found;
 }
 
 std::vector<FoundShader> findShadersInHtml(const std::string& file, const std::string& text) {
   std::vector<FoundShader> found;
-  static const std::regex tag(R"(<script\b([^>]*)>)", std::regex::icase);
-  static const std::regex idAttr(R"(\bid\s*=\s*["']([^"']*)["'])", std::regex::icase);
-  static const std::regex typeAttr(R"(\btype\s*=\s*["']x-shader/x-(vertex|fragment)["'])", std::regex::icase);
   std::map<std::string, int> perType;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string attributes = (*it)[1];
-    std::smatch id, type;
-    if (!std::regex_search(attributes, type, typeAttr)) continue;
-    const int n = ++perType[type[1]];
-    const std::string selector = std::regex_search(attributes, id, idAttr) ? id[1].str() : type[1].str() + "[" + std::to_string(n) + "]";
-    const auto extracted = extractFromHtml(file, text, selector);
-    if (extracted.error.empty()) {
-      const int line = extracted.source.lineOrigins.front().line;
-      found.push_back({selector, std::move(extracted.source), line});
-    }
+  const auto lines = linesOf(text);
+  for (const auto& script : scriptsOf(text)) {
+    const std::string type = shaderTypeOf(script);
+    if (type.empty()) continue;
+    const int n = ++perType[type];
+    const std::string id = script.attribute("id");
+    auto extracted = scriptText(file, text, script, lines);
+    if (!extracted.error.empty()) continue;
+    found.push_back({id.empty() ? type + "[" + std::to_string(n) + "]" : id, std::move(extracted.source), script.textLine});
   }
   return found;
 }
 
-ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selector) {
-  static const std::regex tag(R"(<script\b([^>]*)>)", std::regex::icase);
-  static const std::regex idAttr(R"(\bid\s*=\s*["']([^"']*)["'])", std::regex::icase);
-  static const std::regex typeAttr(R"(\btype\s*=\s*["']([^"']*)["'])", std::regex::icase);
-  static const std::regex byType(R"(^(vertex|fragment)(?:\[(\d+)\])?$)");
-  std::smatch kind;
-  const bool wantType = std::regex_match(selector, kind, byType);
-  int wanted = wantType && kind[2].matched ? std::stoi(kind[2]) : 1, seen = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string attributes = (*it)[1];
-    std::smatch id, type;
-    const bool hasId = std::regex_search(attributes, id, idAttr);
-    const bool hasType = std::regex_search(attributes, type, typeAttr);
-    const bool match = wantType ? hasType && type[1].str().find("x-shader/x-" + kind[1].str()) != std::string::npos
-                                : hasId && id[1] == selector;
-    if (!match || (wantType && ++seen != wanted)) continue;
-    const std::size_t begin = std::size_t(it->position(0) + it->length(0));
-    const std::size_t end = text.find("</script", begin);
-    Cursor c{text};
-    while (c.i < begin) c.next();
-    const int tagLine = c.line;
-    if (end == std::string::npos) return failed(at(file, tagLine, "this <script> is never closed"));
-    Builder b{file};
-    while (c.i < end) {
-      const int line = c.line, column = c.column;
-      b.put(c.next(), line, column);
-    }
-    if (b.text.find_first_not_of(" \t\r\n") == std::string::npos) return failed(at(file, tagLine, "this <script> is empty"));
-    return finish(b, file, text);
+ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selectorText) {
+  const auto sel = parseHtmlSelector(selectorText);
+  if (!sel) return failed({selectorProblem(file, selectorText), 0});
+  int seen = 0;
+  for (const auto& script : scriptsOf(text)) {
+    const bool match = sel->type.empty() ? script.attributes.count("id") && script.attribute("id") == sel->id
+                                         : shaderTypeOf(script) == sel->type && ++seen == sel->occurrence;
+    if (match) return scriptText(file, text, script, linesOf(text));
   }
-  return failed("no <script> " + (wantType ? "of type x-shader/x-" + kind[1].str() + " number " + std::to_string(wanted)
-                                          : "with id \"" + selector + "\""));
+  return failed({"no <script> " + (sel->type.empty() ? "with id \"" + sel->id + "\""
+                                                     : "of type x-shader/x-" + sel->type + " number " + std::to_string(sel->occurrence)),
+                 0});
 }
 
 }  // namespace phongcheck

@@ -9,7 +9,10 @@
 //   <script id="fs" type="x-shader/x-fragment">  page.html#fs, page.html#fragment,
 //                                                page.html#vertex[2] (by type and order)
 //
-// The pieces are joined with their escapes resolved; every line of the
+// The JavaScript is read as tokens (js_lexer.h) and the HTML as a browser's
+// tokenizer would (html_scan.h): nothing in a comment, another string or a
+// regular expression is taken for a shader. The pieces are joined with
+// their escapes resolved; every line of the
 // result remembers where it starts in the file, so diagnostics point at the
 // line the user edits. Anything that cannot be read as plain string
 // literals (a ${…} substitution, a variable in the sum) is an error naming
@@ -28,6 +31,10 @@ struct ExtractResult {
   std::string error;  // what is wrong, when nothing was extracted
   int errorLine = 0;  // where, in the file (0: the file as a whole)
 };
+
+// Why `selector` cannot name a shader in the .js or .html file `path`, or
+// empty: the manifest checks this before anything is read.
+[[nodiscard]] std::string selectorProblem(const std::string& path, const std::string& selector);
 
 // `selector`: NAME, OWNER.NAME, or either with #N for the N-th occurrence (1-based).
 [[nodiscard]] ExtractResult extractFromJavaScript(const std::string& file, const std::string& text, const std::string& selector);

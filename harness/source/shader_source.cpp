@@ -48,13 +48,14 @@ SourceLine PreparedSource::map(int compilerLine) const {
 }
 
 std::string PreparedSource::userLine(int line) const {
-  return line >= 1 && std::size_t(line) <= userLines.size() ? userLines[std::size_t(line) - 1] : std::string();
+  return userLines && line >= 1 && std::size_t(line) <= userLines->size() ? (*userLines)[std::size_t(line) - 1] : std::string();
 }
 
 PreparedSource prepareForCompile(const ShaderSource& source) {
   PreparedSource prepared;
   const bool extracted = !source.lineOrigins.empty();
-  prepared.userLines = extracted ? source.fileLines : splitLines(source.text);
+  prepared.userLines = extracted && source.fileLines ? source.fileLines
+                                                    : std::make_shared<const std::vector<std::string>>(splitLines(source.text));
   std::size_t directiveAt = 0;
   if (firstDirective(source.text, directiveAt) == "version") {
     const std::size_t eol = source.text.find('\n', directiveAt);
@@ -72,7 +73,7 @@ PreparedSource prepareForCompile(const ShaderSource& source) {
     prepared.origin.push_back(source.lineOrigins.back());  // a diagnostic past the end
     return prepared;
   }
-  const std::size_t lines = std::max<std::size_t>(prepared.userLines.size(), 1);
+  const std::size_t lines = std::max<std::size_t>(prepared.userLines->size(), 1);
   for (std::size_t i = 1; i <= lines + 1; ++i) prepared.origin.push_back({source.file, int(i)});
   return prepared;
 }

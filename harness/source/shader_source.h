@@ -4,6 +4,7 @@
 // the user's file and line, so diagnostics point where the user edits.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,10 @@ struct ShaderSource {
   std::string text;
   // For text taken out of a .js or .html file: where each line of `text`
   // starts in that file, and that file's lines (for columns). Empty for a
-  // plain shader file, whose line i is the user's line i.
+  // plain shader file, whose line i is the user's line i. The file's lines
+  // are shared by every shader taken out of it.
   std::vector<SourceLine> lineOrigins;
-  std::vector<std::string> fileLines;
+  std::shared_ptr<const std::vector<std::string>> fileLines;
 };
 
 struct ShaderPair {
@@ -37,7 +39,7 @@ struct ShaderPair {
 struct PreparedSource {
   std::string text;                 // what the compiler gets
   std::vector<SourceLine> origin;   // origin[compilerLine - 1]
-  std::vector<std::string> userLines;  // the user's file, line by line (for columns)
+  std::shared_ptr<const std::vector<std::string>> userLines;  // the user's file, line by line (for columns)
   int esVersion = 100;              // 100 or 300
   bool versionInserted = false;
   [[nodiscard]] SourceLine map(int compilerLine) const;

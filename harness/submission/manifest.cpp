@@ -2,6 +2,7 @@
 
 #include "harness/bind/quantity.h"
 #include "harness/source/read_source.h"
+#include "harness/source/script_extract.h"
 #include "harness/suite/toml_reader.h"
 
 #include <algorithm>
@@ -12,8 +13,20 @@ namespace {
 namespace fs = std::filesystem;
 using toml_reader::Reader;
 
-bool inside(const fs::path& child, const fs::path& folder) {
-  const auto c = fs::weakly_canonical(child), f = fs::weakly_canonical(folder);
+// Whether `child` lies inside `folder` once links are followed; a path that
+// cannot be resolved (a loop of links, a name too long) says why in `why`.
+bool inside(const fs::path& child, const fs::path& folder, std::string& why) {
+  std::error_code ec;
+  const auto c = fs::weakly_canonical(child, ec);
+  if (ec) {
+    why = ec.message();
+    return false;
+  }
+  const auto f = fs::weakly_canonical(folder, ec);
+  if (ec) {
+    why = ec.message();
+    return false;
+  }
   auto [fi, ci] = std::mismatch(f.begin(), f.end(), c.begin(), c.end());
   return fi == f.end();
 }
@@ -36,10 +49,23 @@ SourceRef readSourceRef(Reader& r, const toml::node* node, const char* key, cons
     return ref;
   }
   ref.file = fs::absolute(directory / path).lexically_normal();
-  if (!inside(ref.file, directory)) {
+  std::string why;
+  std::error_code ec;
+  const bool within = inside(ref.file, directory, why);
+  if (!why.empty()) {
+    r.error(node, std::string(key) + " '" + ref.shown + "': " + why);
+  } else if (!within) {
     r.error(node, std::string(key) + " '" + ref.shown + "' is outside the manifest's folder; keep the submission's files inside it");
-  } else if (!fs::is_regular_file(ref.file)) {
+  } else if (const auto st = fs::status(ref.file, ec); ec && ec != std::errc::no_such_file_or_directory) {
+    r.error(node, std::string(key) + " '" + ref.shown + "': " + ec.message());
+  } else if (st.type() == fs::file_type::directory) {
+    r.error(node, std::string(key) + " '" + ref.shown + "' is a folder; name a shader file");
+  } else if (st.type() != fs::file_type::regular && st.type() != fs::file_type::not_found) {
+    r.error(node, std::string(key) + " '" + ref.shown + "' is not a regular file (a pipe or a device?)");
+  } else if (st.type() == fs::file_type::not_found) {
     r.error(node, std::string(key) + " '" + ref.shown + "': no such file in " + directory.string());
+  } else if (!ref.selector.empty()) {
+    if (auto problem = selectorProblem(path, ref.selector); !problem.empty()) r.error(node, std::string(key) + ": " + problem);
   }
   return ref;
 }
@@ -107,7 +133,10 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
   if (const auto* steps = root->get("step")) {
     const auto* t = steps->as_table();
     if (!t) r.error(steps, "write each step as [step.\"ID\"]");
-    for (const auto& [id, node] : t ? *t : toml::table{}) {
+    static const toml::table kNone;
+    // Iterated in place: `t ? *t : toml::table{}` copied the table, and
+    // toml++ drops source regions on copy, so errors inside a step lost their line.
+    for (const auto& [id, node] : t ? *t : kNone) {
       const auto* st = node.as_table();
       if (!st) {
         r.error(&node, "[step.\"" + std::string(id.str()) + "\"] must be a table with vertex and fragment");

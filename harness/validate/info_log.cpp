@@ -46,8 +46,8 @@ void addSemicolonHint(Diagnostic& d, const PreparedSource& source) {
 
 int declarationLine(const PreparedSource& source, const std::string& name) {
   const std::regex declaration("\\b(varying|uniform|attribute|in|out)\\b[^;]*\\b" + name + "\\b");
-  for (std::size_t i = 0; i < source.userLines.size(); ++i) {
-    if (std::regex_search(source.userLines[i], declaration)) return int(i) + 1;
+  for (std::size_t i = 0; source.userLines && i < source.userLines->size(); ++i) {
+    if (std::regex_search((*source.userLines)[i], declaration)) return int(i) + 1;
   }
   return 0;
 }

@@ -269,6 +269,26 @@ TEST(Reports, ControlCharactersAndNonUtf8InAPathStayOutOfEveryReport) {
   fs::remove_all(scratch);
 }
 
+// A loop of symbolic links and a 300-byte file name in a manifest threw out
+// of std::filesystem (exit 3, "internal error"): now exit 2 at the line.
+TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-paths-" + std::to_string(::getpid()));
+  fs::create_directories(scratch / "sub");
+  fs::create_symlink("loop-b.vert", scratch / "sub" / "loop-a.vert");
+  fs::create_symlink("loop-a.vert", scratch / "sub" / "loop-b.vert");
+  const std::string longName(300, 'n');
+  std::ofstream(scratch / "sub" / "phongcheck.toml") << "[step.\"1-normals\"]\nvertex = \"loop-a.vert\"\nfragment = \"" << longName
+                                                     << ".frag\"\n";
+  const Outcome o = runInFolder(scratch, {"run", "sub"}, scratch, nullptr);
+  EXPECT_EQ(o.exit, 2) << o.out << o.err;
+  EXPECT_NE(o.err.find("phongcheck.toml:2:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("vertex 'loop-a.vert': Too many levels of symbolic links"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("phongcheck.toml:3:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("File name too long"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+  fs::remove_all(scratch);
+}
+
 }  // namespace
 
 namespace {

@@ -86,6 +86,75 @@ TEST(JavaScript, AStringElsewhereMayHoldAnything) {
   EXPECT_EQ(extractFromJavaScript("p.js", js, "S").source.text, "found");
 }
 
+TEST(JavaScript, ARegexLiteralWithAQuoteHidesNothingAfterIt) {
+  // A bundle's /'/g or /`/ read as the start of a string hid every shader after it.
+  const std::string js =
+      "var q = s.replace(/'/g, \"\\\\'\"), t = /[/`]/.test(x) ? 1 : 2 / 3 / 4;\n"
+      "if (a) /\"/.exec(b);\n"
+      "var S = 'void main() {}';\n";
+  const auto r = extractFromJavaScript("p.js", js, "S");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, "void main() {}");
+  EXPECT_EQ(r.source.lineOrigins[0].line, 3);
+  ASSERT_EQ(phongcheck::findShadersInJavaScript("p.js", js).size(), 1u);
+}
+
+TEST(JavaScript, DivisionIsNotARegex) {
+  const std::string js = "var half = w / 2, third = (h) / 3; var S = 'x' + /* c */ 'y';\n";
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "S").source.text, "xy");
+}
+
+TEST(JavaScript, EveryEscapeIsDecoded) {
+  // \xHH and \uHHHH were read as the letters x and u.
+  const std::string js = R"(var S = '\x41\u0042\u{43} \b\f\v \101 \0';)";
+  const auto r = extractFromJavaScript("p.js", js, "S");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, std::string("ABC \b\f\v A ") + '\0');
+  EXPECT_NE(extractFromJavaScript("p.js", R"(var S = '\xZZ';)", "S").error.find("two hex digits"), std::string::npos);
+}
+
+TEST(JavaScript, LongRunsAreReadInLinearTimeWithoutRecursion) {
+  // std::regex recursed per character here and overflowed the stack.
+  std::string js = "function" + std::string(200000, ' ') + "VBObox1() { this.VERT_SRC = 'void main() {}'; }\n";
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "VBObox1.VERT_SRC").source.text, "void main() {}");
+  const std::string unclosed = "var S = `" + std::string(300000, 'a');
+  EXPECT_NE(extractFromJavaScript("p.js", unclosed, "S").error.find("never closed"), std::string::npos);
+}
+
+TEST(JavaScript, SelectorsOutOfRangeAreRefusedNotThrown) {
+  EXPECT_NE(phongcheck::selectorProblem("a.js", "V#99999999999").find("N from 1 to 100000"), std::string::npos);
+  EXPECT_NE(phongcheck::selectorProblem("a.js", "V#0"), "");
+  EXPECT_NE(phongcheck::selectorProblem("a.js", "1V"), "");
+  EXPECT_EQ(phongcheck::selectorProblem("a.js", "VBObox2.VERT_SRC#2"), "");
+  EXPECT_NE(phongcheck::selectorProblem("p.html", "vertex[99999999999]"), "");
+  EXPECT_EQ(phongcheck::selectorProblem("p.html", "fragment[2]"), "");
+  EXPECT_NE(extractFromJavaScript("p.js", "var V = 'x';", "V#99999999999").error.find("N from 1"), std::string::npos);
+}
+
+TEST(Html, CommentsAndScriptTextHoldNoElements) {
+  // A <script id="fs"> inside <!-- --> or inside a JavaScript string is not an element.
+  const std::string html =
+      "<!-- <script id=\"fs\" type=\"x-shader/x-fragment\">old</script> -->\n"
+      "<script>var s = '<script id=\"fs\">in a string';</script>\n"
+      "<SCRIPT ID=fs TYPE=\"X-Shader/X-Fragment\">\nreal\n</SCRIPT >\n";
+  const auto r = extractFromHtml("p.html", html, "fs");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, "\nreal\n");
+  EXPECT_EQ(r.source.lineOrigins[1].line, 4);
+  EXPECT_EQ(extractFromHtml("p.html", html, "fragment").source.text, "\nreal\n");
+  const auto found = phongcheck::findShadersInHtml("p.html", html);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].selector, "fs");
+}
+
+TEST(Html, ATagThatNeverEndsIsReadInLinearTime) {
+  const std::string html = "<script" + std::string(300000, ' ') + "id=a";
+  EXPECT_FALSE(extractFromHtml("p.html", html, "a").error.empty());
+  std::string many;
+  for (int i = 0; i < 3000; ++i) many += "<script type=\"x-shader/x-vertex\">void main(){}</script>\n";
+  EXPECT_EQ(phongcheck::findShadersInHtml("p.html", many).size(), 3000u);
+}
+
 TEST(Html, ByIdAndByTypeAndOrder) {
   const std::string html =
       "<html>\n"
