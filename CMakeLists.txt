@@ -14,6 +14,13 @@ include(cmake/Dependencies.cmake)
 add_subdirectory(reference)
 add_subdirectory(harness)
 
+# The libFuzzer targets alone (clang; see tests/fuzz/CMakeLists.txt).
+option(PHONGCHECK_FUZZ "Build only the libFuzzer targets of tests/fuzz" OFF)
+if(PHONGCHECK_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

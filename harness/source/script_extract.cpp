@@ -3,6 +3,7 @@
 #include "harness/source/html_scan.h"
 #include "harness/source/js_lexer.h"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <memory>
@@ -135,20 +136,22 @@ std::optional<Selector> parseSelector(std::string_view text) {
   return s;
 }
 
-// Where the owner's body begins: "function OWNER", "class OWNER", "OWNER = function".
-std::optional<std::size_t> ownerStart(std::string_view text, const std::string& owner) {
+// Where each owner's body begins: its first "function OWNER", "class
+// OWNER" or "OWNER = function". Extraction and discovery both count
+// occurrences from there, so a selector discovery writes names the same
+// assignment when extracted.
+std::map<std::string, std::size_t, std::less<>> ownerStarts(std::string_view text) {
+  std::map<std::string, std::size_t, std::less<>> starts;
   JsLexer lex(text);
   JsToken before, previous;
   for (JsToken t = lex.next(); t.kind != JsTokenKind::End; before = previous, previous = t, t = lex.next()) {
-    const bool word = t.kind == JsTokenKind::Identifier;
-    if (word && lex.text(t) == owner && previous.kind == JsTokenKind::Identifier &&
-        (lex.text(previous) == "function" || lex.text(previous) == "class"))
-      return previous.begin;
-    if (word && lex.text(t) == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier &&
-        lex.text(before) == owner)
-      return before.begin;
+    if (t.kind != JsTokenKind::Identifier) continue;
+    if (previous.kind == JsTokenKind::Identifier && (lex.text(previous) == "function" || lex.text(previous) == "class"))
+      starts.try_emplace(std::string(lex.text(t)), previous.begin);
+    else if (lex.text(t) == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier)
+      starts.try_emplace(std::string(lex.text(before)), before.begin);
   }
-  return std::nullopt;
+  return starts;
 }
 
 bool assigns(const JsLexer& lex) {
@@ -252,9 +255,10 @@ ExtractResult extractFromJavaScript(const std::string& file, const std::string& 
   if (!sel) return failed({selectorProblem(file, selectorText), 0});
   std::size_t from = 0;
   if (!sel->owner.empty()) {
-    const auto start = ownerStart(text, sel->owner);
-    if (!start) return failed({"no function or class named '" + sel->owner + "'", 0});
-    from = *start;
+    const auto starts = ownerStarts(text);
+    const auto start = starts.find(sel->owner);
+    if (start == starts.end()) return failed({"no function or class named '" + sel->owner + "'", 0});
+    from = start->second;
   }
   JsLexer lex(text);
   if (!findAssignment(lex, *sel, from)) {
@@ -272,7 +276,8 @@ ExtractResult extractFromJavaScript(const std::string& file, const std::string& 
 
 std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const std::string& text) {
   std::vector<FoundShader> found;
-  std::map<std::string, int> seen;
+  std::map<std::string, std::vector<std::size_t>> assignments;  // where each name is assigned, in order
+  const auto starts = ownerStarts(text);
   std::string owner;
   const auto lines = linesOf(text);
   JsLexer lex(text);
@@ -282,12 +287,17 @@ std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const 
     const std::string word(lex.text(t));
     if (previous.kind == JsTokenKind::Identifier && (lex.text(previous) == "function" || lex.text(previous) == "class")) owner = word;
     if (!assigns(lex)) continue;
+    auto& at = assignments[word];
+    at.push_back(t.begin);
     JsLexer probe = lex;
     const int line = probe.next().line;
     Builder value{file};
     if (readValue(probe, text, value).failed() || value.text.find("void main") == std::string::npos) continue;
+    // The occurrence as extraction counts it: assignments to the name from the owner's start on.
+    const auto start = owner.empty() ? starts.end() : starts.find(owner);
+    const std::size_t from = start == starts.end() ? 0 : start->second;
+    const auto n = at.end() - std::lower_bound(at.begin(), at.end(), from);
     std::string selector = owner.empty() ? word : owner + "." + word;
-    const int n = ++seen[selector];
     if (n > 1) selector += "#" + std::to_string(n);
     found.push_back({selector, finish(value, file, lines), line});
     lex = probe;

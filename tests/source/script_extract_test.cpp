@@ -99,6 +99,19 @@ TEST(JavaScript, ARegexLiteralWithAQuoteHidesNothingAfterIt) {
   ASSERT_EQ(phongcheck::findShadersInJavaScript("p.js", js).size(), 1u);
 }
 
+TEST(JavaScript, EveryFoundShaderIsExtractedAgainByItsSelector) {
+  // The first VERT_SRC in VBObox1 is no string literal: the shader found is
+  // the second assignment, and its selector must say #2 (found by the fuzzer).
+  const std::string js =
+      "function VBObox1() {\n  this.VERT_SRC = SHARED;\n  this.VERT_SRC = 'void main() {}';\n}\n"
+      "function VBObox2() { this.VERT_SRC = 'void main() { }'; }\n";
+  const auto found = phongcheck::findShadersInJavaScript("p.js", js);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0].selector, "VBObox1.VERT_SRC#2");
+  EXPECT_EQ(found[1].selector, "VBObox2.VERT_SRC");
+  for (const auto& f : found) EXPECT_EQ(extractFromJavaScript("p.js", js, f.selector).source.text, f.source.text) << f.selector;
+}
+
 TEST(JavaScript, DivisionIsNotARegex) {
   const std::string js = "var half = w / 2, third = (h) / 3; var S = 'x' + /* c */ 'y';\n";
   EXPECT_EQ(extractFromJavaScript("p.js", js, "S").source.text, "xy");

@@ -1,0 +1,23 @@
+// Step 3, Gouraud diffuse + ambient: Ia·Ka lightens the shadows.
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;   // inverse transpose of the model matrix
+uniform vec3 u_Lamp0Pos;       // world coordinates
+uniform vec3 u_Lamp0Diff;      // Id
+uniform vec3 u_Kd;             // Kd
+uniform vec3 u_Lamp0Amb;       // Ia
+uniform vec3 u_Ka;             // Ka
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+varying vec4 v_Color;
+
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  vec3 positionWorld = vec3(u_ModelMatrix * a_Position);
+  vec3 normal = normalize(vec3(u_NormalMatrix * a_Normal));
+  vec3 lightDirection = normalize(u_Lamp0Pos - positionWorld);
+  float nDotL = max(dot(normal, lightDirection), 0.0);
+  vec3 ambient = u_Lamp0Amb * u_Ka;
+  vec3 diffuse = u_Lamp0Diff * u_Kd * nDotL;
+  v_Color = vec4(ambient + diffuse, 1.0);
+}
