@@ -37,7 +37,8 @@ target_compile_definitions(e2e_tests PRIVATE
   PHONGCHECK_BINARY="$<TARGET_FILE:phongcheck>")
 add_dependencies(e2e_tests phongcheck)
 phongcheck_compile_options(e2e_tests)
-gtest_discover_tests(e2e_tests TEST_PREFIX "e2e.")
+# Discovered when ctest runs: a new folder in e2e/cases is a new test without a rebuild.
+gtest_discover_tests(e2e_tests TEST_PREFIX "e2e." DISCOVERY_MODE PRE_TEST)
 
 # The mutation test: named `mutation` in CTest, as the probes issue asks.
 add_executable(mutation_tests mutation/mutation_test.cpp)

@@ -36,6 +36,18 @@ std::string firstDirective(const std::string& text, std::size_t& at) {
   return text.substr(j, k - j);
 }
 
+// The number a `#version` line states: "#version 100 // not 300 es" is 100
+// (the line was searched for "300", which switched WebGL 1's rules off).
+long versionNumber(const std::string& line) {
+  std::size_t i = line.find("version");
+  if (i == std::string::npos) return 0;
+  i += 7;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  long n = 0;
+  for (; i < line.size() && std::isdigit(static_cast<unsigned char>(line[i])) && n < 100000; ++i) n = n * 10 + (line[i] - '0');
+  return n;
+}
+
 }  // namespace
 
 const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
@@ -60,7 +72,7 @@ PreparedSource prepareForCompile(const ShaderSource& source) {
   if (firstDirective(source.text, directiveAt) == "version") {
     const std::size_t eol = source.text.find('\n', directiveAt);
     const std::string versionLine = source.text.substr(directiveAt, eol == std::string::npos ? std::string::npos : eol - directiveAt);
-    if (versionLine.find("300") != std::string::npos) prepared.esVersion = 300;
+    if (versionNumber(versionLine) == 300) prepared.esVersion = 300;
     prepared.text = source.text;
   } else {
     // One inserted line; its diagnostics (if any) belong to the user's line 1.

@@ -7,6 +7,15 @@
 namespace phongcheck::toml_reader {
 
 std::shared_ptr<toml::table> Reader::parseFile(const std::filesystem::path& path) {
+  // A manifest or ladder is a few kilobytes; an 82 MB one was parsed for
+  // 28 s and then called a timeout.
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxTomlBytes) {
+    errors_.push_back({file_, 0, 0, Severity::Error,
+                       "larger than " + std::to_string(kMaxTomlBytes >> 20) + " MiB (" + std::to_string(size) + " bytes); that is no manifest",
+                       "phongcheck"});
+    return nullptr;
+  }
   try {
     return std::make_shared<toml::table>(toml::parse_file(path.string()));
   } catch (const toml::parse_error& e) {

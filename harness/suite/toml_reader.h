@@ -11,12 +11,16 @@
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 namespace phongcheck::toml_reader {
+
+// What a TOML file of ours may weigh: every one is a few kilobytes.
+inline constexpr std::uintmax_t kMaxTomlBytes = std::uintmax_t(1) << 20;
 
 class Reader {
  public:

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -115,9 +116,25 @@ void expectJunitAgrees(const fs::path& file, const nlohmann::json& json, const t
 
 class EndToEnd : public ::testing::TestWithParam<std::string> {};
 
+// A case can only assert what the runner reads: an unknown key (a typo) is
+// an error, not an assertion silently skipped.
+const std::set<std::string> kCaseKeys = {"args", "exit", "status", "step_status", "scene_status", "diagnostic", "diagnosis_contains",
+                                         "stdout_contains", "stderr_contains", "junit", "junit_contains", "nan_pixels_at_least",
+                                         "out_files", "max_seconds", "env"};
+// What says why a run did not pass: a case with a non-zero exit asserts one.
+const std::set<std::string> kReasonKeys = {"diagnostic", "diagnosis_contains", "stdout_contains", "stderr_contains", "junit_contains"};
+
 TEST_P(EndToEnd, BehavesAsTheCaseSays) {
   const fs::path folder = kCases / GetParam();
   const toml::table spec = toml::parse_file((folder / "case.toml").string());
+  bool saysWhy = false;
+  for (const auto& [key, value] : spec) {
+    EXPECT_TRUE(kCaseKeys.count(std::string(key.str()))) << "case.toml: unknown key '" << key.str() << "'";
+    saysWhy = saysWhy || kReasonKeys.count(std::string(key.str()));
+  }
+  ASSERT_TRUE(spec["exit"].is_integer()) << "case.toml: exit is required";
+  EXPECT_TRUE(spec["exit"].value_or(0) == 0 || saysWhy)
+      << "case.toml: a case with a non-zero exit must say why (diagnostic, diagnosis_contains, stdout_contains or stderr_contains)";
   const fs::path scratch = fs::temp_directory_path() / ("phongcheck-e2e-" + GetParam() + "-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
 
@@ -286,6 +303,24 @@ TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {
   EXPECT_NE(o.err.find("phongcheck.toml:3:"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("File name too long"), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+  fs::remove_all(scratch);
+}
+
+// An 82 MB manifest was parsed for 28 s and then called a timeout; past
+// 1 MiB a manifest is refused at once.
+TEST(Manifest, OneLargerThanAMebibyteIsRefusedAtOnce) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-big-" + std::to_string(::getpid()));
+  fs::create_directories(scratch / "big");
+  {
+    std::ofstream out(scratch / "big" / "phongcheck.toml");
+    out << "[set]\n";
+    for (int i = 0; i < 100000; ++i) out << "u_switch" << i << " = 1\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome o = runInFolder(scratch, {"run", "big"}, scratch, nullptr);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(o.exit, 2) << o.out << o.err;
+  EXPECT_NE(o.err.find("phongcheck.toml: error: larger than 1 MiB"), std::string::npos) << o.err;
   fs::remove_all(scratch);
 }
 
