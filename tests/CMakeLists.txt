@@ -37,8 +37,11 @@ target_compile_definitions(e2e_tests PRIVATE
   PHONGCHECK_BINARY="$<TARGET_FILE:phongcheck>")
 add_dependencies(e2e_tests phongcheck)
 phongcheck_compile_options(e2e_tests)
-# Discovered when ctest runs: a new folder in e2e/cases is a new test without a rebuild.
-gtest_discover_tests(e2e_tests TEST_PREFIX "e2e." DISCOVERY_MODE PRE_TEST)
+# The cases are listed when the test binary starts: a new case folder
+# rebuilds it (the glob is re-read at build time), so its test is discovered.
+file(GLOB e2e_case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases/*/case.toml)
+set_property(SOURCE e2e/e2e_test.cpp APPEND PROPERTY OBJECT_DEPENDS ${e2e_case_files})
+gtest_discover_tests(e2e_tests TEST_PREFIX "e2e.")
 
 # The mutation test: named `mutation` in CTest, as the probes issue asks.
 add_executable(mutation_tests mutation/mutation_test.cpp)

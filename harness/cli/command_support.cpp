@@ -82,8 +82,8 @@ PairCommand preparePairCommand(const CheckCommand& command) {
   const std::string* args[2] = {&command.vertexFile, &command.fragmentFile};
   for (int i = 0; i < 2; ++i) {
     const auto ref = splitSourceRef(*args[i]);
-    if (!std::filesystem::is_regular_file(ref.path)) {
-      out.exitCode = usageError(ref.path + ": no such file (give the path of a vertex or fragment shader)");
+    if (auto problem = notAShaderFile(ref.path); !problem.empty()) {
+      out.exitCode = usageError(ref.path + ": " + problem);
       return out;
     }
     auto read = readShaderRef(ref.path, ref.selector, ref.path);

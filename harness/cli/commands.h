@@ -51,6 +51,14 @@ struct StressCommand {
   std::string catalogue;   // empty: stress.toml beside the suite
 };
 
+struct InitCommand {
+  std::string target;      // a folder, or one file
+  std::string suiteFile;
+  bool force = false;      // write over an existing phongcheck.toml
+  double timeoutSeconds = 30.0;  // the worker that reads the submission
+  std::size_t memoryLimitMiB = 4096;
+};
+
 struct StudyCommand {
   CommonOptions common;
   std::string outDirectory = "study";
@@ -63,6 +71,6 @@ struct StudyCommand {
 [[nodiscard]] int runProbe(const ProbeCommand& command);
 [[nodiscard]] int runRun(const RunCommand& command);
 [[nodiscard]] int runSteps(const std::string& suiteFile, bool quantities);
-[[nodiscard]] int runInit(const std::string& target, const std::string& suiteFile, bool force);
+[[nodiscard]] int runInit(const InitCommand& command);
 
 }  // namespace phongcheck

@@ -1,38 +1,83 @@
-// `phongcheck init`: discovery and a starting manifest.
+// `phongcheck init`: discovery and a starting manifest. Everything that
+// reads the submission's text (the JS and HTML readers, glslang) runs in a
+// worker with the time and memory limits of a step: a hostile file costs
+// that worker, never the parent.
 #include "harness/cli/command_support.h"
 #include "harness/report/output_file.h"
 #include "harness/submission/discover.h"
 #include "harness/submission/manifest.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace phongcheck {
+namespace {
 
-int runInit(const std::string& target, const std::string& suiteFile, bool force) {
+// In the worker: what was found, as the terminal shows it, and the manifest's text.
+JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite) {
+  injectFaultFor("init");
+  const Discovery found = discoverPrograms(target, folder);
+  std::ostringstream listing;
+  for (const auto& p : found.programs) {
+    listing << p.vertex.ref << " (line " << p.vertex.line << ") + " << p.fragment.ref << " (line " << p.fragment.line
+            << ")\n    looks like " << p.looksLike << "; steps:";
+    for (const auto& g : p.steps) listing << " " << g.step << (g.set.empty() ? "" : " " + g.set);
+    listing << "\n";
+  }
+  for (const auto& u : found.unpaired) listing << u << ": no partner stage found\n";
+  for (const auto& s : found.skipped) listing << s << "\n";
+  JobResult r;
+  r.step.id = "init";
+  r.step.status = Status::Pass;  // read to the end: what was found is in `extra`
+  r.extra = {{"programs", found.programs.size()}, {"listing", listing.str()}};
+  if (!found.programs.empty()) {
+    auto validator = makeGlslangValidator();
+    r.extra["manifest"] = manifestFor(found, suite, *validator);
+  }
+  return r;
+}
+
+}  // namespace
+
+int runInit(const InitCommand& command) {
   namespace fs = std::filesystem;
-  const auto suite = loadSuiteOrReport(suiteFile);
+  const std::string& target = command.target;
+  const auto suite = loadSuiteOrReport(command.suiteFile);
   if (!suite) return int(ExitCode::BadUsage);
-  if (!fs::exists(target)) return usageError(target + ": no such folder or file");
-  const fs::path folder = fs::absolute(fs::is_directory(target) ? fs::path(target) : fs::path(target).parent_path()).lexically_normal();
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return usageError(target + ": no such folder or file");
+  const fs::path given(target);
+  const fs::path container = fs::is_directory(given, ec) ? given : given.has_parent_path() ? given.parent_path() : fs::path(".");
+  const fs::path folder = fs::absolute(container, ec).lexically_normal();
   const fs::path manifest = folder / kManifestName;
-  if (fs::exists(manifest) && !force) {
+  if (fs::exists(manifest, ec) && !command.force) {
     return usageError(manifest.string() + " exists already; edit it, or pass --force to write a new one over it");
   }
-  const Discovery found = discoverPrograms(fs::absolute(target), folder);
-  if (found.programs.empty()) {
+  if (auto problems = checkOutputPaths({{"the manifest", manifest.string()}}); !problems.empty()) return usageError(problems.front());
+
+  const WorkerJob job = [&](std::size_t) { return discoverInWorker(fs::absolute(target), folder, *suite); };
+  PoolOptions pool;
+  pool.workers = 1;
+  pool.timeoutSeconds = command.timeoutSeconds;
+  pool.memoryLimitMiB = command.memoryLimitMiB;
+  const JobResult result = runJobs(1, job, [](std::size_t) { return std::string("init"); }, pool).front();
+  if (result.step.status == Status::Timeout) {
+    return usageError(fmt::format("reading {} took longer than {:g} s and was stopped (a file too large for a shader project?); "
+                                  "--timeout raises the limit", target, command.timeoutSeconds));
+  }
+  if (result.step.status != Status::Pass) {
+    return usageError("reading " + target + " was stopped: " + result.step.reason + " (--memory-limit raises the memory limit)");
+  }
+  const auto& e = result.extra;
+  std::cout << e.value("listing", std::string());
+  if (e.value("programs", 0) == 0) {
     return usageError("no shader program found in " + target +
                       " (looked for .vert/.frag/.glsl files, shader strings in .js, x-shader script tags in .html)");
   }
-  for (const auto& p : found.programs) {
-    std::cout << p.vertex.ref << " (line " << p.vertex.line << ") + " << p.fragment.ref << " (line " << p.fragment.line
-              << ")\n    looks like " << p.looksLike << "; steps:";
-    for (const auto& g : p.steps) std::cout << " " << g.step << (g.set.empty() ? "" : " " + g.set);
-    std::cout << "\n";
-  }
-  for (const auto& u : found.unpaired) std::cout << u << ": no partner stage found\n";
-  auto validator = makeGlslangValidator();
-  if (auto error = writeOutputFile(manifest, manifestFor(found, *suite, *validator)); !error.empty()) {
+  if (auto error = writeOutputFile(manifest, e.value("manifest", std::string())); !error.empty()) {
     std::cerr << "phongcheck: error: " << error << "\n";
     return int(ExitCode::InternalError);
   }

@@ -127,12 +127,14 @@ int dispatch(int argc, char** argv) {
   probeApp->add_option("--json", probe.check.common.jsonFile, "write the values and the reference's as JSON");
   probeApp->add_option("--timeout", probe.check.common.timeoutSeconds, "seconds the probe may take")->check(secondsIn(0.1, 3600.0));
 
-  std::string initTarget, initSuite;
-  bool initForce = false;
+  phongcheck::InitCommand init;
   auto* initApp = app.add_subcommand("init", "find the shader programs in a folder or file and write a starting phongcheck.toml");
-  initApp->add_option("DIR-OR-FILE", initTarget, "a submission folder, or one .js/.html/.vert file")->required();
-  initApp->add_option("--suite", initSuite, "the ladder to match against");
-  initApp->add_flag("--force", initForce, "write over an existing phongcheck.toml");
+  initApp->add_option("DIR-OR-FILE", init.target, "a submission folder, or one .js/.html/.vert file")->required();
+  initApp->add_option("--suite", init.suiteFile, "the ladder to match against");
+  initApp->add_flag("--force", init.force, "write over an existing phongcheck.toml");
+  initApp->add_option("--timeout", init.timeoutSeconds, "seconds reading the submission may take")->check(secondsIn(0.1, 3600.0));
+  initApp->add_option("--memory-limit", init.memoryLimitMiB, "MiB of address space the reading worker may use (0: no limit)")
+      ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
 
   try {
     app.parse(argc, argv);
@@ -151,7 +153,7 @@ int dispatch(int argc, char** argv) {
     if (*studyApp) return phongcheck::runStudy(study);
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
     if (*probeApp) return phongcheck::runProbe(probe);
-    if (*initApp) return phongcheck::runInit(initTarget, initSuite, initForce);
+    if (*initApp) return phongcheck::runInit(init);
   } catch (const std::exception& e) {
     std::cerr << "phongcheck: internal error: " << e.what() << "\n";
     return int(phongcheck::ExitCode::InternalError);

@@ -34,16 +34,27 @@ bool isHtml(const std::string& path) { return endsWith(path, ".html") || endsWit
 
 }  // namespace
 
+std::string notAShaderFile(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto type = fs::status(path, ec).type();
+  if (type == fs::file_type::regular) return {};
+  if (type == fs::file_type::not_found) return "no such file (give the path of a vertex or fragment shader)";
+  if (type == fs::file_type::directory) return "a folder, not a shader file";
+  if (ec) return ec.message();
+  return "not a regular file (a pipe or a device?); give a shader file";
+}
+
 SourceOrError readShaderFile(const std::filesystem::path& path) {
   SourceOrError out;
   out.source.file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    out.error = path.string() + ": no such file (give the path of a vertex or fragment shader)";
+  if (auto problem = notAShaderFile(path); !problem.empty()) {
+    out.error = path.string() + ": " + problem;
     return out;
   }
+  std::error_code ec;
   if (std::filesystem::file_size(path, ec) > kMaxSourceBytes) {
-    out.error = path.string() + ": larger than 1 MiB; that is not a shader";
+    out.error = path.string() + ": larger than 1 MiB; phongcheck reads no file that large (shaders, and scripts holding them, are far smaller: a minified bundle?)";
     return out;
   }
   std::ifstream in(path, std::ios::binary);

@@ -20,6 +20,8 @@ struct SourceOrError {
 
 inline constexpr std::size_t kMaxSourceBytes = 1 << 20;
 
+// Why `path` cannot be read as a shader file (missing, a folder, a pipe), or empty.
+[[nodiscard]] std::string notAShaderFile(const std::filesystem::path& path);
 [[nodiscard]] SourceOrError readShaderFile(const std::filesystem::path& path);
 
 // "shader.frag", "ProjC.js:VSHADER_SOURCE", "lib.js:VBObox1.VERT_SRC",

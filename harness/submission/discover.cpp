@@ -6,6 +6,8 @@
 #include "harness/source/script_extract.h"
 #include "harness/validate/validator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
 #include <regex>
@@ -96,13 +98,19 @@ void addStage(std::vector<std::pair<std::string, FoundStage>>& stages, const std
 }  // namespace
 
 Discovery discoverPrograms(const fs::path& target, const fs::path& folder) {
+  Discovery out;
   std::vector<fs::path> files;
-  if (fs::is_directory(target)) {
-    for (auto it = fs::recursive_directory_iterator(target); it != fs::recursive_directory_iterator(); ++it) {
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) {
+    // Errors (a loop of links, a folder it may not read) end the walk with a note, never a throw.
+    auto it = fs::recursive_directory_iterator(target, fs::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
       const std::string name = it->path().filename().string();
-      if (it->is_directory() && (name == "node_modules" || name[0] == '.' || it.depth() >= 3)) it.disable_recursion_pending();
-      else if (it->is_regular_file()) files.push_back(it->path());
+      std::error_code kind;
+      if (it->is_directory(kind) && (name == "node_modules" || name[0] == '.' || it.depth() >= 3)) it.disable_recursion_pending();
+      else if (it->is_regular_file(kind)) files.push_back(it->path());
     }
+    if (ec) out.skipped.push_back(target.string() + ": the folder walk stopped: " + ec.message());
   } else {
     files.push_back(target);
   }
@@ -115,7 +123,10 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder) {
     const bool shader = ext == ".vert" || ext == ".frag" || ext == ".glsl" || ext == ".vs" || ext == ".fs";
     if (!script && !html && !shader) continue;
     auto read = readShaderFile(path);
-    if (!read.error.empty()) continue;
+    if (!read.error.empty()) {
+      out.skipped.push_back(rel + ": not read: " + (read.errorFile.empty() ? read.error.substr(read.error.find(": ") + 2) : read.error));
+      continue;
+    }
     if (shader) {
       read.source.file = rel;
       addStage(stages, (path.parent_path() / path.stem()).string(), {rel, 1, read.source});
@@ -127,7 +138,6 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder) {
       addStage(stages, script ? pairingKey(rel, f.selector) : rel, {ref, f.line, f.source});
     }
   }
-  Discovery out;
   std::vector<bool> used(stages.size(), false);
   for (std::size_t i = 0; i < stages.size(); ++i) {
     if (used[i] || !isVertex(stages[i].second.source.text)) continue;
@@ -145,6 +155,22 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder) {
   return out;
 }
 
+namespace {
+
+// A TOML basic string: quotes, backslashes and control characters escaped
+// (a file name may hold any of them).
+std::string tomlString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
+    else out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 std::string manifestFor(const Discovery& found, const Suite& suite, Validator& validator) {
   std::ostringstream out;
   out << "# Written by `phongcheck init`: every step below is a guess from what the\n"
@@ -160,7 +186,8 @@ std::string manifestFor(const Discovery& found, const Suite& suite, Validator& v
       const bool taken = !mapped.insert(guess.step).second;
       const std::string c = taken ? "# " : "";
       if (taken) out << "# (" << guess.step << " is mapped above already)\n";
-      out << "\n" << c << "[step.\"" << guess.step << "\"]\n" << c << "vertex = \"" << p.vertex.ref << "\"\n" << c << "fragment = \"" << p.fragment.ref << "\"\n";
+      out << "\n" << c << "[step." << tomlString(guess.step) << "]\n" << c << "vertex = " << tomlString(p.vertex.ref) << "\n" << c
+          << "fragment = " << tomlString(p.fragment.ref) << "\n";
       if (!guess.set.empty()) out << c << "set = " << guess.set << "\n";
     }
     const auto validated = validator.validate({p.vertex.source, p.fragment.source});
@@ -180,10 +207,10 @@ std::string manifestFor(const Discovery& found, const Suite& suite, Validator& v
   }
   out << "\n[bind]\n";
   out << "# Recognised by convention (uncomment a line to bind a name differently):\n";
-  for (const auto& [name, quantity] : recognised) out << "# \"" << name << "\" = \"" << quantity << "\"\n";
+  for (const auto& [name, quantity] : recognised) out << "# " << tomlString(name) << " = " << tomlString(quantity) << "\n";
   if (unplaced.empty()) out << "# every input is named by a convention phongcheck knows\n";
   else out << "# Not recognised: give each the quantity it holds (`phongcheck steps --quantities`):\n";
-  for (const auto& [name, comment] : unplaced) out << "# \"" << name << "\" = \"\"   # " << comment << " (a mode switch? set it per step instead)\n";
+  for (const auto& [name, comment] : unplaced) out << "# " << tomlString(name) << " = \"\"   # " << comment << " (a mode switch? set it per step instead)\n";
   for (const auto& u : found.unpaired) out << "\n# found without a partner stage: " << u << "\n";
   return out.str();
 }

@@ -35,6 +35,7 @@ struct FoundProgram {
 struct Discovery {
   std::vector<FoundProgram> programs;
   std::vector<std::string> unpaired;  // stages without a partner
+  std::vector<std::string> skipped;   // files it would have read, and why it did not
 };
 
 [[nodiscard]] Discovery discoverPrograms(const std::filesystem::path& folderOrFile, const std::filesystem::path& folder);
