@@ -78,17 +78,13 @@ PairCommand preparePairCommand(const CheckCommand& command) {
     out.exitCode = int(ExitCode::BadUsage);
     return out;
   }
-  ShaderSource* stages[2] = {&out.shaders.vertex, &out.shaders.fragment};
-  const std::string* args[2] = {&command.vertexFile, &command.fragmentFile};
-  for (int i = 0; i < 2; ++i) {
-    const auto ref = splitSourceRef(*args[i]);
+  for (auto [arg, stage] : {std::pair{&command.vertexFile, &out.sources.vertex}, std::pair{&command.fragmentFile, &out.sources.fragment}}) {
+    const auto ref = splitSourceRef(*arg);
     if (auto problem = notAShaderFile(ref.path); !problem.empty()) {
       out.exitCode = usageError(ref.path + ": " + problem);
       return out;
     }
-    auto read = readShaderRef(ref.path, ref.selector, ref.path);
-    if (!read.error.empty()) out.problems.push_back(read.diagnostic());
-    *stages[i] = std::move(read.source);
+    *stage = plainSourceRef(ref.path, ref.selector);
   }
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include "harness/cli/arguments.h"
 #include "harness/cli/commands.h"
+#include "harness/cli/step_plan.h"
 #include "harness/pipeline/check_step.h"
 #include "harness/render/renderer.h"
 #include "harness/suite/suite.h"
@@ -41,16 +42,14 @@ struct WorkerState {
                                       std::map<std::string, std::string> shared,
                                       std::map<std::string, std::vector<double>> constants);
 
-// What `check` and `probe` share: the suite, the step, --bind/--set and the
-// two sources. A file that is not there is bad usage (exitCode set); one
-// that cannot be used as the step's shader (not text, no such variable in
-// it) is left in `problems`.
+// What `check` and `probe` share: the suite, the step, --bind/--set and
+// where the two sources are. A file that is not there is bad usage
+// (exitCode set); its text is read in the worker (step_plan.h: readPair).
 struct PairCommand {
   std::optional<Suite> suite;
   const StepSpec* step = nullptr;
   ParsedAssignments assignments;
-  ShaderPair shaders;
-  std::vector<Diagnostic> problems;
+  PairSource sources;
   std::optional<int> exitCode;
 };
 [[nodiscard]] PairCommand preparePairCommand(const CheckCommand& command);

@@ -81,10 +81,7 @@ int runCheck(const CheckCommand& command) {
   if (prepared.exitCode) return *prepared.exitCode;
   PlannedStep p;
   p.spec = prepared.step;
-  p.shaders = std::move(prepared.shaders);
-  if (!prepared.problems.empty()) {
-    p.decided = decidedStep(p.spec->id, Status::Invalid, "this step's shader sources cannot be used", prepared.problems);
-  }
+  p.sources = std::move(prepared.sources);
   p.options = optionsFor(command.common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));

@@ -160,11 +160,9 @@ int runProbe(const ProbeCommand& command) {
   const CheckCommand& c = command.check;
   PairCommand prepared = preparePairCommand(c);
   if (prepared.exitCode) return *prepared.exitCode;
-  for (const auto& d : prepared.problems) std::cerr << formatDiagnostic(d) << "\n";
-  if (!prepared.problems.empty()) return int(ExitCode::BadUsage);
   const StepSpec* step = prepared.step;
   const auto& assignments = prepared.assignments;
-  const ShaderPair& pair = prepared.shaders;
+  const PairSource& sources = prepared.sources;
   ProbeRequest request;
   request.expression = command.expression;
   if (command.afterLine > 0) request.afterLine = command.afterLine;
@@ -191,6 +189,8 @@ int runProbe(const ProbeCommand& command) {
   const WorkerJob job = [&, state](std::size_t) -> JobResult {
     if (!state->renderer) state->renderer = makeRenderer({});
     if (!state->renderer->renderer) return {decidedStep(step->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
+    ShaderPair pair;
+    if (auto unreadable = readPair(*step, sources, pair)) return {std::move(*unreadable), "", {}};
     if (!state->validator) state->validator = makeGlslangValidator();
     ProbeOutcome p = runProbe(*step, pair, options, request, *state->validator, *state->renderer->renderer);
     return {p.step, state->renderer->renderer->describe(),

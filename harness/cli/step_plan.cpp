@@ -38,7 +38,8 @@ std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, co
                               "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec->id +
                                   "\"] to " + manifest->file.string());
     } else {
-      p.decided = readPair(*spec, mapped ? &mapped->vertex : nullptr, mapped ? &mapped->fragment : nullptr, p.shaders);
+      p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment}
+                         : PairSource{plainSourceRef(spec->vertexShader), plainSourceRef(spec->fragmentShader)};
       p.options = manifest ? optionsFor(common, *spec, {}, manifest->bindings, mapped->constants) : optionsFor(common, *spec, {}, {}, {});
     }
     planned.push_back(std::move(p));
@@ -46,19 +47,24 @@ std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, co
   return planned;
 }
 
-// A per-step source problem: that step is invalid, the run goes on.
-std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment, ShaderPair& pair) {
-  const std::filesystem::path paths[2] = {vertex ? vertex->file : spec.vertexShader, fragment ? fragment->file : spec.fragmentShader};
-  const SourceRef* refs[2] = {vertex, fragment};
+SourceRef plainSourceRef(const std::filesystem::path& file, const std::string& selector) {
+  SourceRef ref;
+  ref.file = file;
+  ref.shown = file.string() + (selector.empty() ? "" : ":" + selector);
+  ref.shownFile = file.string();
+  ref.selector = selector;
+  return ref;
+}
+
+std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sources, ShaderPair& pair) {
   std::vector<Diagnostic> problems;
-  ShaderSource* out[2] = {&pair.vertex, &pair.fragment};
-  for (int i = 0; i < 2; ++i) {
-    auto read = refs[i] ? readShaderRef(paths[i], refs[i]->selector, refs[i]->shownFile) : readShaderFile(paths[i]);
+  for (auto [ref, out] : {std::pair{&sources.vertex, &pair.vertex}, std::pair{&sources.fragment, &pair.fragment}}) {
+    auto read = readShaderRef(ref->file, ref->selector, ref->shownFile);
     if (!read.error.empty()) {
       problems.push_back(read.diagnostic());
       continue;
     }
-    *out[i] = std::move(read.source);
+    *out = std::move(read.source);
   }
   if (problems.empty()) return std::nullopt;
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
@@ -75,8 +81,10 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
     injectFaultFor(p.spec->id);
     if (!state->renderer) state->renderer = makeRenderer({});
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
+    ShaderPair shaders;
+    if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
     if (!state->validator) state->validator = makeGlslangValidator();
-    return {checkStep(*p.spec, p.shaders, p.options, *state->validator, *state->renderer->renderer),
+    return {checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
             state->renderer->renderer->describe()};
   };
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },

@@ -7,6 +7,7 @@
 #include "harness/pipeline/check_step.h"
 #include "harness/submission/manifest.h"
 
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,12 +15,21 @@
 
 namespace phongcheck {
 
+// Where a step's two shaders come from. They are read in the worker that
+// checks them: nothing parses submission text in the parent process.
+struct PairSource {
+  SourceRef vertex, fragment;
+};
+
+// A stage from a file given as is (the bundled shaders, check's arguments).
+[[nodiscard]] SourceRef plainSourceRef(const std::filesystem::path& file, const std::string& selector = "");
+
 // One row of the report: a step to check in a worker, or one already decided
-// (its sources could not be read, or --require asked for a step not mapped).
+// (--require asked for a step the manifest does not map).
 struct PlannedStep {
   const StepSpec* spec = nullptr;
   std::optional<StepResult> decided;
-  ShaderPair shaders;
+  PairSource sources;
   CheckOptions options;
 };
 
@@ -33,9 +43,9 @@ struct PlannedStep {
 [[nodiscard]] std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, const Manifest* manifest,
                                                  const std::set<std::string>& required, const CommonOptions& common);
 
-// A per-step source problem: that step is invalid, the run goes on.
-[[nodiscard]] std::optional<StepResult> readPair(const StepSpec& spec, const SourceRef* vertex, const SourceRef* fragment,
-                                                 ShaderPair& pair);
+// In a worker: the pair's text, or, when a source cannot be used, the step's
+// `invalid` result saying why (the run goes on).
+[[nodiscard]] std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sources, ShaderPair& pair);
 
 // Checks every undecided step in worker processes; the report's order is `planned`'s.
 [[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common);

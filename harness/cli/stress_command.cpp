@@ -117,7 +117,9 @@ std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned,
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
     if (!state->validator) state->validator = makeGlslangValidator();
     const SceneSpec& scene = suite.find(p.spec->id)->scenes.front();
-    const PrecisionDrift d = checkPrecision(*p.spec, scene, p.shaders, p.options, *state->validator, *state->renderer->renderer);
+    ShaderPair shaders;
+    if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), "", {}};
+    const PrecisionDrift d = checkPrecision(*p.spec, scene, shaders, p.options, *state->validator, *state->renderer->renderer);
     return {decidedStep(p.spec->id, Status::Pass, ""), state->renderer->renderer->describe(),
             {{"step", p.spec->id}, {"scene", d.scene}, {"drifting_pixels", d.driftingPixels}, {"max_drift", d.maxDrift},
              {"x", d.x}, {"y", d.y}, {"error", d.error}}};
