@@ -325,6 +325,12 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   result.diagnostics = validated.diagnostics;
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
+  if (!validated.writesColour) {
+    // Nothing to compare: an unwritten output is undefined (GLSL ES 1.00 §7.2), so no image is a verdict.
+    result.status = Status::Fail;
+    result.reason = "the fragment shader never writes gl_FragColor, so the colour on the canvas is undefined; assign gl_FragColor in main()";
+    return result;
+  }
 
   const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, shaders, options));
   result.warnings.insert(result.warnings.end(), plan.warnings.begin(), plan.warnings.end());

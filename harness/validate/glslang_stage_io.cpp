@@ -113,6 +113,11 @@ class IoCollector : public glslang::TIntermTraverser {
   void markWritten(const TIntermNode* node) {
     if (const auto* symbol = baseSymbol(node)) {
       if (auto* v = find(*symbol)) v->written = true;
+      const auto storage = symbol->getQualifier().storage;
+      if (varyingStorage_ == glslang::EvqVaryingIn &&
+          (storage == glslang::EvqFragColor || storage == glslang::EvqVaryingOut ||
+           symbol->getQualifier().builtIn == glslang::EbvFragColor || symbol->getQualifier().builtIn == glslang::EbvFragData))
+        io_.writesColour = true;
     }
   }
 

@@ -26,6 +26,7 @@ struct StageVariable {
 struct StageIo {
   std::map<std::string, StageVariable> varyings;  // outputs in a vertex shader, inputs in a fragment shader
   std::map<std::string, StageVariable> uniforms;
+  bool writesColour = false;  // a fragment shader assigns gl_FragColor, gl_FragData or an `out` somewhere
 };
 
 [[nodiscard]] StageIo collectStageIo(const glslang::TIntermediate& intermediate);

@@ -104,6 +104,7 @@ class GlslangValidator final : public Validator {
     // which variable; its words are kept only when ours find nothing.
     const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate());
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
+    result.writesColour = fragmentIo.writesColour;
     auto interfaceErrors = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
     result.diagnostics.insert(result.diagnostics.end(), interfaceErrors.begin(), interfaceErrors.end());
     for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {

@@ -31,6 +31,9 @@ struct ValidationResult {
   ProgramInterface interface;
   PreparedSource vertex;    // what the compilers get, with the line map
   PreparedSource fragment;
+  // False when the fragment shader assigns no colour output anywhere: the
+  // canvas would show an undefined value (llvmpipe's differed run to run).
+  bool writesColour = true;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
