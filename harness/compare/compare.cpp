@@ -124,6 +124,10 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
       result.minAllowed = result.comparedPixels == 0 ? allowed : std::min(result.minAllowed, allowed);
       result.maxAllowed = std::max(result.maxAllowed, allowed);
       ++result.comparedPixels;
+      if (expected.raster.coverageAt(x, y) == Coverage::Covered) {
+        ++result.surfacePixels;
+        if (largestDifference(shown, canvas(expected.background)) <= settings.tolerance) ++result.surfaceShowingBackground;
+      }
       for (int c = 0; c < 3; ++c) sumSquares += (shown[std::size_t(c)] - want[std::size_t(c)]) * (shown[std::size_t(c)] - want[std::size_t(c)]);
       verdict = excess > 0.0 ? PixelVerdict::Fails : PixelVerdict::Ok;
       if (verdict == PixelVerdict::Fails) ++result.failingPixels;

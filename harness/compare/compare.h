@@ -43,6 +43,8 @@ struct Comparison {
   int implausibleEdgePixels = 0;  // edge pixels neither background nor nearby surface
   int alphaNotOnePixels = 0;
   int undefinedPixels = 0;        // no defined answer there: not compared
+  int surfacePixels = 0;          // compared pixels the sphere surely covers
+  int surfaceShowingBackground = 0;  // of those, the ones that show the background colour (nothing drawn there)
   std::array<int, reference::kUndefinedKinds> undefinedByCause{};
   double maxError = 0.0;
   double minAllowed = 0.0, maxAllowed = 0.0;  // the per-pixel tolerance's range over compared pixels

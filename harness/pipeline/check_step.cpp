@@ -286,19 +286,23 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     std::ostringstream why;
-    why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels off by more than "
-        << settings.tolerance;
+    if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
+      why << "nothing is drawn: all " << comparison.surfacePixels
+          << " pixels the sphere covers show the background (is gl_Position right? is every fragment discarded?); ";
+    }
+    const int offPixels = comparison.failingPixels - comparison.nanPixels - comparison.implausibleEdgePixels;
+    why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels wrong: " << offPixels
+        << " off by more than " << settings.tolerance;
     if (comparison.maxAllowed > settings.tolerance * 1.5) why << " (up to " << comparison.maxAllowed << " where the lighting is stiff)";
     if (comparison.worst && comparison.worst->error > comparison.worst->allowed) {
       why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected "
           << formatRgb(comparison.worst->expected) << ", got " << formatRgb(comparison.worst->actual);
     }
-    if (comparison.nanPixels > 0) {
-      why << "; " << comparison.nanPixels << " NaN pixels, first at (" << comparison.firstNan->x << ", "
-          << comparison.firstNan->y << ")";
+    if (comparison.nanPixels > 0 && comparison.firstNan) {
+      why << "; " << comparison.nanPixels << " NaN, first at (" << comparison.firstNan->x << ", " << comparison.firstNan->y << ")";
     }
     if (comparison.implausibleEdgePixels > 0) {
-      why << "; " << comparison.implausibleEdgePixels << " edge pixels are neither background nor surface";
+      why << "; " << comparison.implausibleEdgePixels << " at the edge, neither background nor surface";
     }
     result.reason = why.str();
     if (!options.artifactsDirectory.empty()) {
