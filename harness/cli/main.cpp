@@ -52,8 +52,9 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
 }
 
 // Output paths are looked at before any work: a run never ends with its
-// report lost to a path that could not have worked. A report written to
-// standard output sends the terminal table to standard error instead.
+// report lost to a path that could not have worked, and a previous run's
+// reports are removed (a killed run leaves none to be taken for its own).
+// A report written to standard output sends the terminal table to stderr.
 std::optional<int> refuseUnusableOutputs(const phongcheck::CommonOptions& common) {
   const auto problems = phongcheck::checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}});
   for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
@@ -65,6 +66,12 @@ std::optional<int> refuseUnusableOutputs(const phongcheck::CommonOptions& common
   }
   if (!problems.empty()) return int(phongcheck::ExitCode::BadUsage);
   if (phongcheck::isStandardOutput(common.jsonFile) || phongcheck::isStandardOutput(common.junitFile)) std::cout.rdbuf(std::cerr.rdbuf());
+  for (const auto* file : {&common.jsonFile, &common.junitFile}) {
+    if (auto error = phongcheck::removeStaleOutput(*file); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      return int(phongcheck::ExitCode::BadUsage);
+    }
+  }
   return std::nullopt;
 }
 

@@ -70,10 +70,25 @@ std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sourc
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
 }
 
-RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common) {
+RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common, const StepDone& onStep) {
   std::vector<std::size_t> jobRows;
   for (std::size_t i = 0; i < planned.size(); ++i)
     if (!planned[i].decided) jobRows.push_back(i);
+
+  // Rows are handed on in order: a row waits for the ones above it.
+  std::vector<std::optional<std::pair<StepResult, std::string>>> ready(planned.size());
+  std::size_t nextRow = 0;
+  auto handOn = [&] {
+    for (; nextRow < ready.size() && ready[nextRow]; ++nextRow)
+      if (onStep) onStep(ready[nextRow]->first, ready[nextRow]->second);
+  };
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    if (planned[i].decided) ready[i] = std::pair{*planned[i].decided, std::string()};
+  handOn();
+  const JobDone onJob = [&](std::size_t index, const JobResult& r) {
+    ready[jobRows[index]] = std::pair{r.step, r.renderer};
+    handOn();
+  };
 
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
   const WorkerJob job = [&planned, &jobRows, state](std::size_t index) -> JobResult {
@@ -88,7 +103,7 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
             state->renderer->renderer->describe()};
   };
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
-                         poolOptions(common, jobRows.size()));
+                         poolOptions(common, jobRows.size()), onJob);
 
   RunResult run;
   for (std::size_t i = 0; i < jobRows.size(); ++i) {
@@ -116,8 +131,18 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
   return ok;
 }
 
-int reportRun(const RunResult& run, const CommonOptions& common) {
-  printTerminalReport(std::cout, run);
+int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common) {
+  bool headerShown = false, rendererShown = false;
+  const StepDone show = [&](const StepResult& step, const std::string& renderer) {
+    if (!headerShown) printReportHeader(std::cout, renderer);
+    rendererShown = rendererShown || (!headerShown && !renderer.empty());
+    headerShown = true;
+    printStep(std::cout, step);
+  };
+  const RunResult run = checkInWorkers(std::move(planned), common, show);
+  if (!headerShown) printReportHeader(std::cout, run.renderer);
+  else if (!rendererShown && !run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
+  std::cout << summaryLine(run) << "\n";
   const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2));
   return written ? int(exitCodeFor(run.status)) : int(ExitCode::InternalError);
 }

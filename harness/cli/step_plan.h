@@ -8,6 +8,7 @@
 #include "harness/submission/manifest.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -47,11 +48,16 @@ struct PlannedStep {
 // `invalid` result saying why (the run goes on).
 [[nodiscard]] std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sources, ShaderPair& pair);
 
-// Checks every undecided step in worker processes; the report's order is `planned`'s.
-[[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common);
+// Each step's result once it is final, in the report's order, with the
+// renderer that drew it ("" for a step decided without a worker).
+using StepDone = std::function<void(const StepResult& step, const std::string& renderer)>;
 
-// The terminal report, then --json and --junit; the exit code.
-[[nodiscard]] int reportRun(const RunResult& run, const CommonOptions& common);
+// Checks every undecided step in worker processes; the report's order is `planned`'s.
+[[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common, const StepDone& onStep = {});
+
+// Checks the steps, printing each as it is final (a long run is never
+// silent until its end), then the summary, --json and --junit; the exit code.
+[[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common);
 // --json and --junit only (whole or not at all); false after printing why.
 [[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json);
 

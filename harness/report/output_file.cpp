@@ -18,9 +18,18 @@ struct Target {
   fs::path path;               // the file itself, links followed
   std::optional<struct stat> info;  // absent: not there yet
   std::string error;           // why it cannot be resolved
+  bool descriptor = false;     // an open descriptor's name (/dev/stdout, /dev/fd/3): written through it
 };
 
 bool direct(const struct stat& st) { return S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode); }
+bool direct(const Target& t) { return t.descriptor || (t.info && direct(*t.info)); }
+
+// /dev/stdout redirected to a file is that file, already open: replacing it
+// would unlink what the shell is writing to. Such names are written through.
+bool namesADescriptor(const fs::path& given) {
+  const std::string p = given.lexically_normal().string();
+  return p == "/dev/stdout" || p == "/dev/stderr" || p.rfind("/dev/fd/", 0) == 0 || p.rfind("/proc/self/fd/", 0) == 0;
+}
 
 // The path a link chain ends at (a dangling link: where its target would be).
 Target followLinks(const fs::path& given) {
@@ -52,6 +61,10 @@ Target followLinks(const fs::path& given) {
 // that only the kernel can follow, and a device is opened by the name given.
 Target resolve(const fs::path& given) {
   struct stat st {};
+  if (namesADescriptor(given)) {
+    if (::stat(given.c_str(), &st) != 0) return {given, std::nullopt, std::strerror(errno)};
+    return {given, st, {}, true};
+  }
   if (::stat(given.c_str(), &st) == 0) {
     if (direct(st) || !S_ISREG(st.st_mode)) return {given, st, {}};
     return followLinks(given);  // a regular file is replaced where it really is
@@ -67,7 +80,7 @@ std::string problemWith(const Target& t) {
   if (!t.error.empty()) return t.error;
   if (t.info) {
     if (S_ISDIR(t.info->st_mode)) return "it is a folder; give a file name";
-    if (direct(*t.info)) return ::access(t.path.c_str(), W_OK) == 0 ? "" : std::strerror(errno);
+    if (direct(t)) return ::access(t.path.c_str(), W_OK) == 0 ? "" : std::strerror(errno);
     if (!S_ISREG(t.info->st_mode)) return "not a regular file, device or pipe";
   }
   const fs::path folder = folderOf(t.path);
@@ -105,7 +118,7 @@ std::string writeAll(int fd, const std::string& contents) {
 }
 
 std::string writeDirectly(const fs::path& target, const std::string& contents) {
-  const int fd = ::open(target.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  const int fd = ::open(target.c_str(), O_WRONLY | O_APPEND | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) return std::strerror(errno);
   std::string why = writeAll(fd, contents);
   if (::close(fd) != 0 && why.empty()) why = std::strerror(errno);
@@ -156,10 +169,17 @@ bool isStandardOutput(const std::string& path) {
          out.st_ino == t.info->st_ino;
 }
 
+std::string removeStaleOutput(const std::string& path) {
+  if (path.empty()) return {};
+  const Target t = resolve(path);
+  if (!t.info || !S_ISREG(t.info->st_mode) || t.descriptor) return {};
+  return ::unlink(t.path.c_str()) == 0 || errno == ENOENT ? "" : "cannot remove the previous " + path + ": " + std::strerror(errno);
+}
+
 std::string writeOutputFile(const fs::path& path, const std::string& contents) {
   const Target t = resolve(path);
   std::string why = problemWith(t);
-  if (why.empty()) why = t.info && direct(*t.info) ? writeDirectly(t.path, contents) : writeAtomically(t.path, contents);
+  if (why.empty()) why = direct(t) ? writeDirectly(t.path, contents) : writeAtomically(t.path, contents);
   return why.empty() ? "" : "cannot write " + path.string() + ": " + why;
 }
 

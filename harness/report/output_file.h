@@ -26,6 +26,11 @@ struct OutputPath {
 // terminal report should go elsewhere).
 [[nodiscard]] bool isStandardOutput(const std::string& path);
 
+// Removes a previous run's report at `path` (a regular file, through links;
+// a device or pipe is left alone), so that a run that is killed leaves no
+// stale report to be read as its own. Empty on success, else why not.
+[[nodiscard]] std::string removeStaleOutput(const std::string& path);
+
 // Empty on success, else what went wrong; a regular target is left untouched then.
 [[nodiscard]] std::string writeOutputFile(const std::filesystem::path& path, const std::string& contents);
 

@@ -42,33 +42,39 @@ std::string summaryLine(const RunResult& run) {
                      parts.empty() ? "none checked" : parts);
 }
 
-void printTerminalReport(std::ostream& out, const RunResult& run) {
-  if (!run.renderer.empty()) out << "renderer: " << run.renderer << "\n";
+void printReportHeader(std::ostream& out, const std::string& renderer) {
+  if (!renderer.empty()) out << "renderer: " << renderer << "\n";
   out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", "STEP", "STATUS", "MAX ERR", "FAILING PX",
                      "VALIDATE", "COMPILE", "FIRST DRAW");
-  for (const auto& step : run.steps) {
-    out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", step.id, statusName(step.status),
-                       maxErrorOf(step), failingOf(step), ms(step.timings.validateMs), ms(step.timings.compileMs),
-                       ms(step.timings.firstDrawMs));
-    for (const auto& scene : step.scenes) {
-      out << fmt::format("  {:<22} {:<8} {:>9} {:>15}   draw {}, reference {}, compare {}\n", scene.name,
-                         statusName(scene.status),
-                         scene.comparison ? fmt::format("{:.5f}", scene.comparison->maxError) : "-",
-                         scene.comparison ? fmt::format("{}/{}", scene.comparison->failingPixels,
-                                                        scene.comparison->comparedPixels + scene.comparison->edgePixels)
-                                          : "-",
-                         ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
-      if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
-      if (!scene.variant.empty()) out << "    matched the accepted variant " << scene.variant << "\n";
-      if (scene.probes) out << "    " << scene.probes->sentence() << "\n";
+}
 
-    }
-    if (!step.reason.empty()) out << "  " << step.reason << "\n";
-    if (!step.diagnosis.empty()) out << "  diagnosis: " << step.diagnosis << "\n";
-    for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
-    for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
-  }
+void printTerminalReport(std::ostream& out, const RunResult& run) {
+  printReportHeader(out, run.renderer);
+  for (const auto& step : run.steps) printStep(out, step);
   out << summaryLine(run) << "\n";
+}
+
+void printStep(std::ostream& out, const StepResult& step) {
+  out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", step.id, statusName(step.status),
+                     maxErrorOf(step), failingOf(step), ms(step.timings.validateMs), ms(step.timings.compileMs),
+                     ms(step.timings.firstDrawMs));
+  for (const auto& scene : step.scenes) {
+    out << fmt::format("  {:<22} {:<8} {:>9} {:>15}   draw {}, reference {}, compare {}\n", scene.name,
+                       statusName(scene.status),
+                       scene.comparison ? fmt::format("{:.5f}", scene.comparison->maxError) : "-",
+                       scene.comparison ? fmt::format("{}/{}", scene.comparison->failingPixels,
+                                                      scene.comparison->comparedPixels + scene.comparison->edgePixels)
+                                        : "-",
+                       ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
+    if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
+    if (!scene.variant.empty()) out << "    matched the accepted variant " << scene.variant << "\n";
+    if (scene.probes) out << "    " << scene.probes->sentence() << "\n";
+  }
+  if (!step.reason.empty()) out << "  " << step.reason << "\n";
+  if (!step.diagnosis.empty()) out << "  diagnosis: " << step.diagnosis << "\n";
+  for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
+  for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
+  out.flush();  // a long run shows each step as it finishes
 }
 
 }  // namespace phongcheck

@@ -10,6 +10,10 @@
 namespace phongcheck {
 
 void printTerminalReport(std::ostream& out, const RunResult& run);
+// The same report in pieces, for printing steps as they finish: the
+// renderer line (when known), the table's header, one step, the summary.
+void printReportHeader(std::ostream& out, const std::string& renderer);
+void printStep(std::ostream& out, const StepResult& step);
 [[nodiscard]] std::string summaryLine(const RunResult& run);
 
 }  // namespace phongcheck

@@ -172,7 +172,8 @@ void injectFaultFor(const std::string& stepId) {
 }
 
 std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
-                               const std::function<std::string(std::size_t)>& fallbackId, const PoolOptions& options) {
+                               const std::function<std::string(std::size_t)>& fallbackId, const PoolOptions& options,
+                               const JobDone& onDone) {
   signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
   std::vector<std::optional<JobResult>> results(jobCount);
   std::vector<Worker> workers;
@@ -182,6 +183,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
 
   auto finish = [&](Worker& w, JobResult r) {
     if (r.step.id.empty()) r.step.id = fallbackId(*w.job);  // a worker that failed before it knew the step
+    if (onDone) onDone(*w.job, r);
     results[*w.job] = std::move(r);
     w.job.reset();
     ++done;
@@ -201,6 +203,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
       auto w = spawnWorker(job, options.memoryLimitMiB, workers);
       if (!w) {
         results[next] = failedJob(fallbackId(next), Status::Error, std::string("cannot start a worker: ") + std::strerror(errno));
+        if (onDone) onDone(next, *results[next]);
         ++next, ++done;
         continue;
       }

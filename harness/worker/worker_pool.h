@@ -43,10 +43,13 @@ struct JobResult {
 // Runs in a worker: the job at `index`. Must not throw for a shader's fault.
 using WorkerJob = std::function<JobResult(std::size_t index)>;
 
+// Called in the parent as each job's result arrives (in whatever order they finish).
+using JobDone = std::function<void(std::size_t index, const JobResult& result)>;
+
 // `fallbackId(i)` names job i when its worker never answered.
 [[nodiscard]] std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
                                              const std::function<std::string(std::size_t)>& fallbackId,
-                                             const PoolOptions& options);
+                                             const PoolOptions& options, const JobDone& onDone = {});
 
 // PHONGCHECK_FAULT_INJECT=crash:ID|abort:ID|oom:ID|hang:ID makes a worker fail
 // that way when it starts step ID. Tests use it to prove the parent's

@@ -232,12 +232,15 @@ bool anyProcessMentions(const std::string& needle) {
 }
 
 // A run killed while a worker spins in a shader leaves neither a report
-// (written whole or not at all) nor a worker (they die with the parent).
+// (written whole or not at all; a previous run's is removed when it starts)
+// nor a worker (they die with the parent).
 TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
   const fs::path folder = kCases / "run-endless-loop-times-out-and-run-goes-on";
   const fs::path scratch = fs::temp_directory_path() / ("phongcheck-killed-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const std::string json = (scratch / "r.json").string(), junit = (scratch / "r.xml").string();
+  std::ofstream(json) << "{\"stale\": true}";  // a previous run's reports: they must not pass for this run's
+  std::ofstream(junit) << "<stale/>";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -248,6 +251,7 @@ TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the good step is done, the bad one spins
   EXPECT_TRUE(anyProcessMentions(json)) << "the run should still be going";
+  EXPECT_FALSE(fs::exists(json)) << "the previous run's report is still there while this run goes on";
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
