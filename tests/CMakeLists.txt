@@ -18,6 +18,7 @@ add_executable(harness_tests
   source/script_extract_test.cpp
   core/clean_text_test.cpp
   report/output_file_test.cpp
+  report/golden_report_test.cpp
   bind/binding_test.cpp
   compare/compare_test.cpp
   pipeline/check_step_test.cpp
@@ -31,6 +32,7 @@ gtest_discover_tests(harness_tests TEST_PREFIX "harness.")
 
 add_executable(e2e_tests e2e/e2e_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
+target_include_directories(e2e_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(e2e_tests PRIVATE
   PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders"

@@ -1,5 +1,6 @@
 #include "harness/worker/worker_pool.h"
 
+#include "harness/core/sanitizers.h"
 #include "harness/pipeline/step_result_json.h"
 
 #include <fmt/format.h>
@@ -56,7 +57,7 @@ bool readAll(int fd, void* data, std::size_t size) {
 }
 
 [[noreturn]] void workerLoop(int jobsIn, int resultsOut, const WorkerJob& job, std::size_t memoryLimitMiB) {
-  if (memoryLimitMiB > 0) {
+  if (memoryLimitMiB > 0 && !kAddressSanitizer) {  // ASan's shadow memory needs the address space
     const rlim_t bytes = rlim_t(memoryLimitMiB) << 20;
     const rlimit limit{bytes, bytes};
     setrlimit(RLIMIT_AS, &limit);

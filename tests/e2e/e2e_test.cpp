@@ -8,6 +8,8 @@
 // junit (the JUnit report at @out/r.xml must agree with the JSON one),
 // diagnosis_contains (the first step's diagnosis), nan_pixels_at_least (the first step's), junit_contains, out_files (files the run must write under @out/),
 // max_seconds (wall-clock bound on the whole run).
+#include "harness/core/sanitizers.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
@@ -120,7 +122,7 @@ class EndToEnd : public ::testing::TestWithParam<std::string> {};
 // an error, not an assertion silently skipped.
 const std::set<std::string> kCaseKeys = {"args", "exit", "status", "step_status", "scene_status", "diagnostic", "diagnosis_contains",
                                          "stdout_contains", "stderr_contains", "junit", "junit_contains", "nan_pixels_at_least",
-                                         "out_files", "max_seconds", "env"};
+                                         "out_files", "max_seconds", "env", "not_under_asan"};
 // What says why a run did not pass: a case with a non-zero exit asserts one.
 const std::set<std::string> kReasonKeys = {"diagnostic", "diagnosis_contains", "stdout_contains", "stderr_contains", "junit_contains"};
 
@@ -133,6 +135,9 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
     saysWhy = saysWhy || kReasonKeys.count(std::string(key.str()));
   }
   ASSERT_TRUE(spec["exit"].is_integer()) << "case.toml: exit is required";
+  if (phongcheck::kAddressSanitizer) {
+    if (auto why = spec["not_under_asan"].value<std::string>()) GTEST_SKIP() << *why;
+  }
   EXPECT_TRUE(spec["exit"].value_or(0) == 0 || saysWhy)
       << "case.toml: a case with a non-zero exit must say why (diagnostic, diagnosis_contains, stdout_contains or stderr_contains)";
   const fs::path scratch = fs::temp_directory_path() / ("phongcheck-e2e-" + GetParam() + "-" + std::to_string(::getpid()));
@@ -145,6 +150,12 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
     if (arg.rfind("@out/", 0) == 0) arg = (scratch / arg.substr(5)).string();
     args.push_back(arg);
   }
+  // Under AddressSanitizer everything runs several times slower: a step's
+  // default 5 s would turn slow passes into timeouts. Cases about time set theirs.
+  const std::set<std::string> timed = {"check", "run", "stress", "probe", "init"};
+  if (phongcheck::kAddressSanitizer && !args.empty() && timed.count(args.front()) &&
+      std::find(args.begin(), args.end(), "--timeout") == args.end())
+    args.insert(args.end(), {"--timeout", "60"});
   const bool wantsReport = spec.contains("status");
   const fs::path report = scratch / "report.json";
   if (wantsReport) args.insert(args.end(), {"--json", report.string()});
