@@ -3,7 +3,14 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace {
@@ -18,10 +25,44 @@ OIIO::ImageBuf wrap(int width, int height, const float* rgb) {
   return OIIO::ImageBuf(spec, const_cast<float*>(rgb));
 }
 
+// Written whole or not at all: into a temporary file beside `path` (same
+// extension, so the format is the same), flushed, read back, renamed over
+// it. OpenImageIO's writers can report success on a full disk and leave an
+// empty or truncated file; reading it back is what shows that.
+int writeChecked(const OIIO::ImageBuf& image, const char* path, OIIO::TypeDesc format, char* error, std::size_t size) {
+  const std::string target(path);
+  const std::size_t slash = target.rfind('/');
+  const std::size_t dot = target.rfind('.');
+  const std::string extension = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : target.substr(dot);
+  std::string temporary = target.substr(0, slash == std::string::npos ? 0 : slash + 1) + "." +
+                          target.substr(slash == std::string::npos ? 0 : slash + 1) + ".XXXXXX" + extension;
+  const int fd = ::mkstemps(temporary.data(), int(extension.size()));
+  if (fd < 0) return fail(error, size, "cannot create " + temporary + ": " + std::strerror(errno));
+  ::fchmod(fd, 0644);
+  ::close(fd);
+  std::string why;
+  if (!image.write(temporary, format)) why = image.geterror();
+  if (why.empty()) {
+    const int check = ::open(temporary.c_str(), O_RDONLY);
+    if (check < 0 || ::fsync(check) != 0) why = std::string("cannot flush it: ") + std::strerror(errno);
+    if (check >= 0) ::close(check);
+  }
+  if (why.empty()) {
+    OIIO::ImageBuf back(temporary);
+    if (!back.read(0, 0, true) || back.spec().width != image.spec().width || back.spec().height != image.spec().height)
+      why = "it does not read back whole (a full disk?)";
+  }
+  if (why.empty() && std::rename(temporary.c_str(), path) != 0) why = std::strerror(errno);
+  if (!why.empty()) {
+    ::unlink(temporary.c_str());
+    return fail(error, size, why);
+  }
+  return 0;
+}
+
 int write(const OIIO::ImageBuf& image, const char* path, char* error, std::size_t size) {
   OIIO::ImageBuf clamped = OIIO::ImageBufAlgo::clamp(image, 0.0f, 1.0f);
-  if (!clamped.write(path, OIIO::TypeDesc::UINT8)) return fail(error, size, clamped.geterror());
-  return 0;
+  return writeChecked(clamped, path, OIIO::TypeDesc::UINT8, error, size);
 }
 
 }  // namespace
@@ -35,7 +76,7 @@ extern "C" int phongcheck_write_float_exr(const char* path, int width, int heigh
                                           std::size_t errorSize) {
   OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
   OIIO::ImageBuf image(spec, const_cast<float*>(values));
-  if (!image.write(path, OIIO::TypeDesc::FLOAT)) return fail(error, errorSize, image.geterror());
+  if (writeChecked(image, path, OIIO::TypeDesc::FLOAT, error, errorSize) != 0) return 1;
   return 0;
 }
 

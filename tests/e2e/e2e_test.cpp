@@ -301,6 +301,40 @@ TEST(Reports, ControlCharactersAndNonUtf8InAPathStayOutOfEveryReport) {
   fs::remove_all(scratch);
 }
 
+// On a full disk the artifact PNGs were left empty or truncated and listed
+// as written. Now each is written whole or not at all: what could not be
+// written is a warning and is not listed. Needs a small tmpfs (root); skipped
+// where mounting one is not allowed.
+TEST(Artifacts, AFullDiskIsSaidAndNothingTruncatedIsListed) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-full-" + std::to_string(::getpid()));
+  const fs::path disk = scratch / "disk";
+  fs::create_directories(disk);
+  if (std::system(("mount -t tmpfs -o size=40k tmpfs " + quoted(disk.string()) + " 2>/dev/null").c_str()) != 0) {
+    fs::remove_all(scratch);
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  }
+  const fs::path cases = kCases / "one-minus-normal-fails-with-pixel";
+  const Outcome o = runInFolder(cases, {"check", "--step", "1-normals", "one-minus.vert", std::string(PHONGCHECK_SHADERS_DIR) + "/1-normals.frag",
+                                        "--artifacts", disk.string(), "--json", (scratch / "r.json").string()},
+                                scratch, nullptr);
+  EXPECT_EQ(o.exit, 1) << o.out << o.err;
+  EXPECT_NE(o.out.find("artifacts: "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("(a full disk?)"), std::string::npos) << o.out;
+  const auto json = nlohmann::json::parse(slurp(scratch / "r.json"));
+  int listed = 0;
+  for (const auto& scene : json["steps"][0]["scenes"]) {
+    for (const auto& file : scene.value("artifacts", nlohmann::json::array())) {
+      ++listed;
+      EXPECT_GT(fs::file_size(file.get<std::string>()), 100u) << file;  // whole PNGs only
+    }
+  }
+  EXPECT_GT(listed, 0);
+  EXPECT_LT(listed, 6);  // the disk holds some, not all
+  for (const auto& entry : fs::directory_iterator(disk)) EXPECT_NE(entry.path().filename().string()[0], '.') << "a temporary file was left";
+  (void)std::system(("umount " + quoted(disk.string())).c_str());
+  fs::remove_all(scratch);
+}
+
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
 // of std::filesystem (exit 3, "internal error"): now exit 2 at the line.
 TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {
