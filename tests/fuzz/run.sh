@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target for SECONDS each (default 20) from its seed
-# corpus in tests/fuzz/corpus/, new inputs going to a scratch folder (the
-# seeds are never written). A crash, leak, sanitizer report, hang (over 10 s
-# for one input) or 2 GB of memory fails the run; the input that did it is
-# left in the scratch folder, whose path is printed. Build first:
+# Runs every libFuzzer target for SECONDS each (default 20). Seeds: the
+# target's own corpus in tests/fuzz/corpus/NAME/ and the project's fixtures
+# (end-to-end cases, validation cases, the bundled shaders), read in place;
+# new inputs go to a scratch folder, so nothing in the tree is written. A
+# crash, leak, sanitizer report, hang (over 10 s for one input) or 2 GB of
+# memory fails the run; the input that did it is left in the scratch
+# folder, whose path is printed. Build first:
 #   CXX=clang++-14 cmake -S . -B build-fuzz -DPHONGCHECK_FUZZ=ON \
 #     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
 #   cmake --build build-fuzz --target fuzz
@@ -13,12 +15,15 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-20}
 build=${FUZZ_BUILD:-build-fuzz}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/phongcheck-fuzz.XXXXXX")
+fixtures=(tests/e2e/cases tests/validate/cases shaders)
 status=0
-for corpus in tests/fuzz/corpus/*/; do
-  name=$(basename "$corpus")
+for binary in "$build"/tests/fuzz/fuzz_*; do
+  name=${binary##*/fuzz_}
+  seeds=("${fixtures[@]}")
+  [ -d "tests/fuzz/corpus/$name" ] && seeds=("tests/fuzz/corpus/$name" "${seeds[@]}")
   mkdir -p "$scratch/$name"
   log="$scratch/$name.log"
-  if "$build/tests/fuzz/fuzz_$name" "$scratch/$name" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "$binary" "$scratch/$name" "${seeds[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="$scratch/$name-" -print_final_stats=1 >"$log" 2>&1; then
     runs=$(awk '/stat::number_of_executed_units/ {s += $2} END {print s + 0}' "$log")
     echo "fuzz $name: ${runs} executions in ${seconds} s, no crash"

@@ -1,9 +1,0 @@
-uniform mat4 u_MvpMatrix;
-uniform float u_gain;
-attribute vec4 a_Position;
-attribute vec4 a_Normal;
-varying vec4 v_Color;
-void main() {
-  gl_Position = u_MvpMatrix * a_Position;
-  v_Color = vec4(0.5 * (a_Normal.xyz + 1.0) * u_gain, 1.0);
-}
