@@ -1,6 +1,7 @@
 #include "harness/cli/command_support.h"
 
 #include "harness/bind/quantity.h"
+#include "harness/report/output_file.h"
 #include "harness/source/read_source.h"
 
 #include <algorithm>
@@ -43,6 +44,26 @@ StepResult decidedStep(const std::string& id, Status status, std::string reason,
   r.reason = std::move(reason);
   r.diagnostics = std::move(diagnostics);
   return r;
+}
+
+std::optional<int> prepareOutputs(const CommonOptions& common) {
+  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}});
+  for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
+  std::error_code ec;
+  if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
+      !std::filesystem::is_directory(common.artifactsDirectory, ec)) {
+    std::cerr << "phongcheck: error: --artifacts " << common.artifactsDirectory << ": not a folder\n";
+    return int(ExitCode::BadUsage);
+  }
+  if (!problems.empty()) return int(ExitCode::BadUsage);
+  if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile)) std::cout.rdbuf(std::cerr.rdbuf());
+  for (const auto* file : {&common.jsonFile, &common.junitFile}) {
+    if (auto error = removeStaleOutput(*file); !error.empty()) {
+      std::cerr << "phongcheck: error: " << error << "\n";
+      return int(ExitCode::BadUsage);
+    }
+  }
+  return std::nullopt;
 }
 
 PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {

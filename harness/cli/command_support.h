@@ -29,6 +29,13 @@ int usageError(const std::string& message);
                                      std::vector<Diagnostic> diagnostics = {});
 [[nodiscard]] PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs);
 
+// Output paths are looked at before any work: a run never ends with its
+// report lost to a path that could not have worked, and a previous run's
+// reports are removed (a killed run leaves none to be taken for its own).
+// A report written to standard output sends the terminal table to stderr.
+// The exit code when one cannot be used, after printing why.
+[[nodiscard]] std::optional<int> prepareOutputs(const CommonOptions& common);
+
 // Each worker process makes its own validator and GL context on first use.
 struct WorkerState {
   std::unique_ptr<Validator> validator;

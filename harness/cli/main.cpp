@@ -1,10 +1,9 @@
 // The `phongcheck` command: argument parsing only; the work is in commands.cpp.
+#include "harness/cli/command_support.h"
 #include "harness/cli/commands.h"
+#include "harness/core/clean_text.h"
 #include "harness/core/status.h"
 #include "harness/core/version.h"
-
-#include "harness/core/clean_text.h"
-#include "harness/report/output_file.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -14,7 +13,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <optional>
 #include <iostream>
 
@@ -49,30 +47,6 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)")
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
   app.add_option("--jobs", common.jobs, "worker processes (default: one per core)")->check(CLI::Range(1, 64));
-}
-
-// Output paths are looked at before any work: a run never ends with its
-// report lost to a path that could not have worked, and a previous run's
-// reports are removed (a killed run leaves none to be taken for its own).
-// A report written to standard output sends the terminal table to stderr.
-std::optional<int> refuseUnusableOutputs(const phongcheck::CommonOptions& common) {
-  const auto problems = phongcheck::checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}});
-  for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
-  std::error_code ec;
-  if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
-      !std::filesystem::is_directory(common.artifactsDirectory, ec)) {
-    std::cerr << "phongcheck: error: --artifacts " << common.artifactsDirectory << ": not a folder\n";
-    return int(phongcheck::ExitCode::BadUsage);
-  }
-  if (!problems.empty()) return int(phongcheck::ExitCode::BadUsage);
-  if (phongcheck::isStandardOutput(common.jsonFile) || phongcheck::isStandardOutput(common.junitFile)) std::cout.rdbuf(std::cerr.rdbuf());
-  for (const auto* file : {&common.jsonFile, &common.junitFile}) {
-    if (auto error = phongcheck::removeStaleOutput(*file); !error.empty()) {
-      std::cerr << "phongcheck: error: " << error << "\n";
-      return int(phongcheck::ExitCode::BadUsage);
-    }
-  }
-  return std::nullopt;
 }
 
 int dispatch(int argc, char** argv) {
@@ -152,7 +126,7 @@ int dispatch(int argc, char** argv) {
   const phongcheck::CommonOptions* common = *checkApp ? &check.common : *runApp ? &run.common : *stressApp ? &stress.common
                                             : *probeApp ? &probe.check.common : nullptr;
   if (common)
-    if (auto refused = refuseUnusableOutputs(*common)) return *refused;
+    if (auto refused = phongcheck::prepareOutputs(*common)) return *refused;
   try {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);

@@ -20,6 +20,7 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -55,8 +56,19 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-Outcome runInFolder(const fs::path& folder, const std::vector<std::string>& args, const fs::path& scratch,
+// Under AddressSanitizer everything runs several times slower: a step's
+// default 5 s would turn slow passes into timeouts. Commands about time set theirs.
+std::vector<std::string> withSanitizerTime(std::vector<std::string> args) {
+  const std::set<std::string> timed = {"check", "run", "stress", "probe", "init"};
+  if (phongcheck::kAddressSanitizer && !args.empty() && timed.count(args.front()) &&
+      std::find(args.begin(), args.end(), "--timeout") == args.end())
+    args.insert(args.end(), {"--timeout", "60"});
+  return args;
+}
+
+Outcome runInFolder(const fs::path& folder, const std::vector<std::string>& given, const fs::path& scratch,
                     const toml::table* env) {
+  const std::vector<std::string> args = withSanitizerTime(given);
   std::string command = "cd " + quoted(folder.string()) + " && env";
   if (env)
     for (const auto& [k, v] : *env) command += " " + quoted(std::string(k.str()) + "=" + v.value_or(std::string()));
@@ -150,12 +162,6 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
     if (arg.rfind("@out/", 0) == 0) arg = (scratch / arg.substr(5)).string();
     args.push_back(arg);
   }
-  // Under AddressSanitizer everything runs several times slower: a step's
-  // default 5 s would turn slow passes into timeouts. Cases about time set theirs.
-  const std::set<std::string> timed = {"check", "run", "stress", "probe", "init"};
-  if (phongcheck::kAddressSanitizer && !args.empty() && timed.count(args.front()) &&
-      std::find(args.begin(), args.end(), "--timeout") == args.end())
-    args.insert(args.end(), {"--timeout", "60"});
   const bool wantsReport = spec.contains("status");
   const fs::path report = scratch / "report.json";
   if (wantsReport) args.insert(args.end(), {"--json", report.string()});

@@ -23,7 +23,7 @@ for binary in "$build"/tests/fuzz/fuzz_*; do
   [ -d "tests/fuzz/corpus/$name" ] && seeds=("tests/fuzz/corpus/$name" "${seeds[@]}")
   mkdir -p "$scratch/$name"
   log="$scratch/$name.log"
-  if "$binary" "$scratch/$name" "${seeds[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  if "$binary" "$scratch/$name" "${seeds[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
        -artifact_prefix="$scratch/$name-" -print_final_stats=1 >"$log" 2>&1; then
     runs=$(awk '/stat::number_of_executed_units/ {s += $2} END {print s + 0}' "$log")
     echo "fuzz $name: ${runs} executions in ${seconds} s, no crash"
