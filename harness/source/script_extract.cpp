@@ -308,16 +308,23 @@ std::vector<FoundShader> findShadersInJavaScript(const std::string& file, const 
 
 std::vector<FoundShader> findShadersInHtml(const std::string& file, const std::string& text) {
   std::vector<FoundShader> found;
-  std::map<std::string, int> perType;
+  std::map<std::string, int> perType, perId;
   const auto lines = linesOf(text);
-  for (const auto& script : scriptsOf(text)) {
+  const auto scripts = scriptsOf(text);
+  for (const auto& script : scripts) ++perId[script.attribute("id")];
+  for (const auto& script : scripts) {
     const std::string type = shaderTypeOf(script);
     if (type.empty()) continue;
     const int n = ++perType[type];
-    const std::string id = script.attribute("id");
     auto extracted = scriptText(file, text, script, lines);
     if (!extracted.error.empty()) continue;
-    found.push_back({id.empty() ? type + "[" + std::to_string(n) + "]" : id, std::move(extracted.source), script.textLine});
+    // By id only where the id names this script alone: a repeated id, or one
+    // that reads as a type selector ("vertex", "fragment[2]"), would make
+    // extraction take another script. Otherwise by type and order.
+    const std::string id = script.attribute("id");
+    const auto asSelector = parseHtmlSelector(id);
+    const bool byId = !id.empty() && perId[id] == 1 && asSelector && asSelector->type.empty();
+    found.push_back({byId ? id : type + "[" + std::to_string(n) + "]", std::move(extracted.source), script.textLine});
   }
   return found;
 }

@@ -1,5 +1,5 @@
 // HTML extraction on any bytes: never a crash or a hang; every script found
-// by type can be extracted again by its selector, to the same text.
+// is extracted again by the selector discovery gave it, to the same text.
 #include "harness/source/script_extract.h"
 
 #include <cstdint>
@@ -10,8 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   for (const auto& found : phongcheck::findShadersInHtml("f.html", text)) {
     const auto again = phongcheck::extractFromHtml("f.html", text, found.selector);
-    // An id may repeat; by type and order it is unique.
-    if (found.selector.find('[') != std::string::npos && (!again.error.empty() || again.source.text != found.source.text)) std::abort();
+    if (!again.error.empty() || again.source.text != found.source.text) std::abort();
   }
   (void)phongcheck::extractFromHtml("f.html", text, "fs");
   (void)phongcheck::extractFromHtml("f.html", text, "vertex[2]");

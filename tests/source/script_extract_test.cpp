@@ -160,6 +160,23 @@ TEST(Html, CommentsAndScriptTextHoldNoElements) {
   EXPECT_EQ(found[0].selector, "fs");
 }
 
+TEST(Html, ARepeatedOrAmbiguousIdIsNotASelector) {
+  // Found by the fuzzer: an id that repeats, or reads as a type selector,
+  // made extraction by it take another script.
+  const std::string html =
+      "<script id=\"s\" type=\"x-shader/x-vertex\">A</script>\n"
+      "<script id=\"s\" type=\"x-shader/x-vertex\">B</script>\n"
+      "<script id=\"fragment\" type=\"x-shader/x-vertex\">C</script>\n"
+      "<script id=\"fs\" type=\"x-shader/x-fragment\">D</script>\n";
+  const auto found = phongcheck::findShadersInHtml("p.html", html);
+  ASSERT_EQ(found.size(), 4u);
+  EXPECT_EQ(found[0].selector, "vertex[1]");
+  EXPECT_EQ(found[1].selector, "vertex[2]");
+  EXPECT_EQ(found[2].selector, "vertex[3]");
+  EXPECT_EQ(found[3].selector, "fs");
+  for (const auto& f : found) EXPECT_EQ(extractFromHtml("p.html", html, f.selector).source.text, f.source.text) << f.selector;
+}
+
 TEST(Html, ATagThatNeverEndsIsReadInLinearTime) {
   const std::string html = "<script" + std::string(300000, ' ') + "id=a";
   EXPECT_FALSE(extractFromHtml("p.html", html, "a").error.empty());
