@@ -287,8 +287,10 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
     std::ostringstream why;
     if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
-      why << "nothing is drawn: all " << comparison.surfacePixels
-          << " pixels the sphere covers show the background (is gl_Position right? is every fragment discarded?); ";
+      // Measured: every covered pixel has the background's colour. That nothing
+      // was drawn is only the likeliest reading, so it is asked, not said.
+      why << "all " << comparison.surfacePixels
+          << " pixels the sphere covers show the background colour (nothing drawn? is gl_Position right? is every fragment discarded?); ";
     }
     const int offPixels = comparison.failingPixels - comparison.nanPixels - comparison.implausibleEdgePixels;
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels wrong: " << offPixels

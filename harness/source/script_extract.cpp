@@ -57,9 +57,12 @@ Located readValue(JsLexer& lex, std::string_view text, Builder& out) {
     }
     if (expectPiece) {
       if (t.kind == JsTokenKind::Unclosed) return {"this string is not closed on its line (a missing quote?)", t.line};
-      if (t.kind != JsTokenKind::Punctuator || lex.text(t) == "(") lex = ahead;
-      if (isPunctuator(lex, t, "(")) continue;
+      if (isPunctuator(lex, t, "(")) {
+        lex = ahead;
+        continue;
+      }
       if (t.kind == JsTokenKind::String || t.kind == JsTokenKind::Template) {
+        lex = ahead;
         int errorLine = t.line;
         const std::string e = decodeJsLiteral(text, t, [&](char c, int line, int column) { out.put(c, line, column); }, errorLine);
         if (!e.empty()) return {e, errorLine};
@@ -67,6 +70,7 @@ Located readValue(JsLexer& lex, std::string_view text, Builder& out) {
         continue;
       }
       if (t.kind == JsTokenKind::Identifier) {  // a tag (glsl`…`), or a variable we cannot evaluate
+        lex = ahead;
         if (lex.peek().kind == JsTokenKind::Template) continue;
         return {"the shader text uses '" + std::string(lex.text(t)) + "', which phongcheck cannot evaluate; make it string literals", t.line};
       }
