@@ -42,6 +42,8 @@ add_library(phongcheck_core STATIC
   suite/suite.cpp
   suite/toml_reader.cpp
   validate/character_set.cpp
+  validate/glsl_facts.cpp
+  validate/glsl_text.cpp
   validate/info_log.cpp
   validate/program_interface.cpp
   worker/worker_pool.cpp)
@@ -52,6 +54,7 @@ phongcheck_compile_options(phongcheck_core)
 
 # The glslang seam.
 add_library(phongcheck_glslang STATIC
+  validate/glslang_facts.cpp
   validate/glslang_loop_check.cpp
   validate/glslang_stage_io.cpp
   validate/glslang_validator.cpp)

@@ -6,7 +6,6 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 namespace phongcheck::glslang_detail {
-namespace {
 
 std::string typeName(const glslang::TType& type) {
   std::string name;
@@ -57,6 +56,8 @@ const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node) {
   }
   return nullptr;
 }
+
+namespace {
 
 class IoCollector : public glslang::TIntermTraverser {
  public:

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <glslang/Include/intermediate.h>
+
 namespace glslang {
 class TIntermediate;
 }
@@ -28,6 +30,14 @@ struct StageIo {
   std::map<std::string, StageVariable> uniforms;
   bool writesColour = false;  // a fragment shader assigns gl_FragColor, gl_FragData or an `out` somewhere
 };
+
+// GLSL's spelling of a type ("vec3", "mat4", "float[2]", a struct's name)
+// and of its precision ("highp", … or "").
+[[nodiscard]] std::string typeName(const glslang::TType& type);
+[[nodiscard]] std::string precisionName(const glslang::TType& type);
+[[nodiscard]] bool isAssignment(glslang::TOperator op);
+// The variable an l-value expression ends in: v, v.xy, v[i], s.member …
+[[nodiscard]] const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node);
 
 [[nodiscard]] StageIo collectStageIo(const glslang::TIntermediate& intermediate);
 

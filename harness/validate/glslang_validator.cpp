@@ -2,6 +2,7 @@
 // glslang enforces ES 1.00 Appendix A (loops with a constant bound, constant
 // indexing) only when the resource limits switch the general forms off.
 #include "harness/validate/character_set.h"
+#include "harness/validate/glslang_facts.h"
 #include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_stage_io.h"
 #include "harness/validate/info_log.h"
@@ -105,6 +106,8 @@ class GlslangValidator final : public Validator {
     const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate());
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
     result.writesColour = fragmentIo.writesColour;
+    result.vertexFacts = glslang_detail::collectFacts(*vertex.getIntermediate(), result.vertex.text);
+    result.fragmentFacts = glslang_detail::collectFacts(*fragment.getIntermediate(), result.fragment.text);
     auto interfaceErrors = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
     result.diagnostics.insert(result.diagnostics.end(), interfaceErrors.begin(), interfaceErrors.end());
     for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {

@@ -6,6 +6,7 @@
 
 #include "harness/core/diagnostic.h"
 #include "harness/core/glsl_type.h"
+#include "harness/validate/glsl_facts.h"
 #include "harness/source/shader_source.h"
 
 #include <memory>
@@ -34,6 +35,9 @@ struct ValidationResult {
   // False when the fragment shader assigns no colour output anywhere: the
   // canvas would show an undefined value (llvmpipe's differed run to run).
   bool writesColour = true;
+  // What each stage's text is made of (glsl_facts.h), in the prepared text's coordinates.
+  GlslFacts vertexFacts;
+  GlslFacts fragmentFacts;
   [[nodiscard]] bool ok() const { return !hasErrors(diagnostics); }
 };
 
