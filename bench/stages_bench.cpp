@@ -1,7 +1,8 @@
 // The cost of each stage of checking one step (1-normals, scene "front",
 // 256², 32×16 sphere): glslang validation, Mesa compile+link, the first draw
 // of a new program (LLVM JIT), later draws, float read-back, the CPU
-// reference, the comparison, and a whole step. Run:
+// reference, the comparison, a whole step, and the whole ladder with and
+// without the undefined-operation watch. Run:
 //   build/bench/phongcheck_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Mesa's disk shader cache is disabled here (MESA_SHADER_CACHE_DISABLE) so
 // "first draw" is the cold JIT a new student's shader pays; set
@@ -153,6 +154,27 @@ void WholeStep(benchmark::State& state, const std::string& id) {
     if (r.status != Status::Pass) state.SkipWithError("step did not pass");
   }
 }
+
+// The whole bundled ladder, every step a program Mesa has not seen, with
+// the undefined-operation watch on and off: its cost is the difference
+// (the watch adds no program and no draw, only wrappers in the one drawn).
+void WholeLadder(benchmark::State& state, bool watch) {
+  auto& f = fixture();
+  static const auto suite = loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml").suite;
+  long n = 9000 + (watch ? 0 : 500000);
+  for (auto _ : state) {
+    for (const auto& step : suite.steps) {
+      ShaderPair pair{readShaderFile(step.vertexShader).source, readShaderFile(step.fragmentShader).source};
+      pair.fragment.text = freshFragment(pair.fragment.text, ++n);
+      CheckOptions options;
+      options.sharedBindings = step.bundledBindings;
+      options.watchUndefined = watch;
+      if (checkStep(step, pair, options, *f.validator, *f.renderer).status != Status::Pass) state.SkipWithError("step did not pass");
+    }
+  }
+}
+BENCHMARK_CAPTURE(WholeLadder, watched, true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(WholeLadder, unwatched, false)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -92,7 +92,7 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
       if (std::isinf(rgba[0]) || std::isinf(rgba[1]) || std::isinf(rgba[2])) ++result.infPixels;
       if (!nan && std::any_of(rgba.begin(), rgba.begin() + 3, [](float v) { return v < 0.0f || v > 1.0f; })) ++result.outOfRangePixels;
       // Interpolating a constant 1 can give 0.99999994: count what a canvas would show.
-      if (!(std::abs(rgba[3] - 1.0f) <= 0.5f / 255.0f)) ++result.alphaNotOnePixels;
+      if (!(std::abs(rgba[3] - 1.0f) <= kAlphaOneTolerance)) ++result.alphaNotOnePixels;
       if (const auto cause = expected.undefinedAt(x, y); cause != reference::Undefined::None) {
         verdict = PixelVerdict::Undefined;  // no answer to compare with; a NaN here is the shader's right
         ++result.undefinedPixels;

@@ -18,6 +18,9 @@
 
 namespace phongcheck {
 
+// An alpha this close to 1 counts as 1 (half an 8-bit step): a canvas would not blend it.
+inline constexpr float kAlphaOneTolerance = 0.5f / 255.0f;
+
 struct CompareSettings {
   double tolerance = 1.0 / 255.0;  // per channel, absolute
   int allowedFailingPixels = 0;

@@ -1,6 +1,7 @@
 #include "harness/pipeline/check_step.h"
 
 #include "harness/bind/delivery.h"
+#include "harness/diagnose/undefined_ops.h"
 #include "harness/pipeline/arrival.h"
 #include "harness/probe/divergence.h"
 #include "harness/probe/first_use.h"
@@ -88,6 +89,28 @@ bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, St
 
 namespace {
 
+// The watched program, compiled and current, when both compilers take it
+// without a word; else the student's own program is compiled as it is (its
+// diagnostics are the ones to show) and the watch is dropped, saying so.
+bool watchedProgramCompiles(const WatchedProgram& watch, const ShaderPair& shaders, Validator& validator, Renderer& renderer,
+                            StepResult& result) {
+  const ValidationResult again = validator.validate({{shaders.vertex.file, watch.vertexText}, {shaders.fragment.file, watch.fragmentText}});
+  if (!again.ok()) {
+    result.warnings.push_back("phongcheck could not watch this program for undefined operations (its rewrite did not validate: " +
+                              (again.diagnostics.empty() ? std::string("?") : again.diagnostics.front().message) +
+                              "); they were not looked for");
+    return false;
+  }
+  const CompileResult compiled = renderer.compile(watch.vertexText, watch.fragmentText);
+  if (!compiled.ok) {
+    result.warnings.push_back("phongcheck could not watch this program for undefined operations (Mesa refused its rewrite); they were not looked for");
+    return false;
+  }
+  if (!compiled.vertexLog.empty() || !compiled.fragmentLog.empty() || !compiled.linkLog.empty()) return false;
+  result.timings.compileMs = compiled.compileMs;
+  return true;
+}
+
 // A naming convention can tie quantities together (one surface colour for
 // Ka and Kd, one light colour for Id and Is). Where a scene sets them apart,
 // the shader cannot express it: the scene is skipped, saying why.
@@ -124,22 +147,35 @@ std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const 
   return std::nullopt;
 }
 
-// Where a NaN came from, as a sentence; the original program is current again after.
-std::string nanSourceSentence(const SceneSpec& spec, const ShaderPair& shaders, const ValidationResult& validated,
+// The program the scenes are drawn with: the student's, watched for
+// undefined operations (diagnose/undefined_ops.h) where it can be.
+struct DrawnProgram {
+  std::string vertexText, fragmentText;
+  std::optional<WatchedProgram> watch;
+  // A probe compiles programs of its own: this one is made current again after.
+  void restore(Renderer& renderer) const { (void)renderer.compile(vertexText, fragmentText); }
+};
+
+std::string nanSentence(const NanSource& source) {
+  return "NaN or Inf first made at " + source.file + ":" + std::to_string(source.line) + " by " + source.operation + ": " + source.why +
+         " at " + std::to_string(source.pixels) + " pixels, first (" + std::to_string(source.x) + ", " + std::to_string(source.y) + ")";
+}
+
+// Where a NaN came from, as a sentence; the drawn program is current again after.
+std::string nanSourceSentence(const SceneSpec& spec, const ShaderPair& shaders, const DrawnProgram& program,
                               const BindingPlan& plan, const reference::Mesh& mesh, Validator& validator, Renderer& renderer,
                               int* pixels = nullptr) {
   const auto source = findNanSource(spec, shaders, plan, mesh, validator, renderer);
-  (void)renderer.compile(validated.vertex.text, validated.fragment.text);
+  program.restore(renderer);
   if (!source) return {};
   if (pixels) *pixels = source->pixels;
-  return "NaN or Inf first made at " + source->file + ":" + std::to_string(source->line) + " by " + source->operation + ": " +
-         source->why + " at " + std::to_string(source->pixels) + " pixels, first (" + std::to_string(source->x) + ", " +
-         std::to_string(source->y) + ")";
+  return nanSentence(*source);
 }
 
 struct SceneContext {
   const ShaderPair& shaders;
   const ValidationResult& validated;
+  const DrawnProgram& program;
   Validator& validator;
   // The NaN search compiles a program per candidate operation; the first
   // scene with NaN names the step's source, later ones do not search again.
@@ -203,6 +239,10 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     return result;
   }
 
+  // The watched program's alpha carries its flags: taken out before anything reads the image.
+  const std::vector<std::uint32_t> undefinedFlags =
+      context.program.watch ? takeUndefinedFlags(drawn.image) : std::vector<std::uint32_t>{};
+
   CompareSettings settings = spec.compare;
   if (options.strict) settings.tolerance = spec.strictTolerance;
   result.tolerance = settings.tolerance;
@@ -240,23 +280,43 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.infPixels) + " pixels hold ±Inf");
   }
   result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
+  // Undefined at a compared pixel fails the scene even where the image hides it.
+  std::string undefined;
+  std::vector<UndefinedUse> undefinedUsesShown;
+  if (context.program.watch) {
+    const auto uses = undefinedUses(undefinedFlags, comparison, drawn.image, context.program.watch->operations.size());
+    for (const auto& u : uses)
+      if (u.shown > 0) undefinedUsesShown.push_back(u);
+    if (!uses.empty()) {
+      undefined = undefinedSentence(*context.program.watch, uses, comparison.comparedPixels);
+      result.status = Status::Fail;
+    }
+  }
   if (options.explainHiddenNan) {
-    result.nanSource = nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer,
+    result.nanSource = nanSourceSentence(spec, context.shaders, context.program, plan, mesh, context.validator, renderer,
                                          &result.nanSourcePixels);
     // A passing scene can still be unstable: NaN made where the answer is
     // undefined, or hidden by max(NaN, 0). A hypothesis like any diagnosis.
     if (result.status == Status::Pass && !result.nanSource.empty()) result.diagnosis = "unstable: " + result.nanSource;
   }
-  if (result.status == Status::Fail) {
+  if (result.status == Status::Fail && comparison.passed(settings)) {
+    result.reason = undefined;  // the colours are right; the operation is what fails
+  } else if (result.status == Status::Fail) {
     result.variant.clear();
     result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
     // An input that never arrives explains more than any wrong model: say it first.
     std::string silent;
     for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, expected, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
-    if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
+    // The watch measured where an undefined value was made that shows: no search.
+    if (!undefinedUsesShown.empty()) {
+      const auto& u = undefinedUsesShown.front();
+      const auto& op = context.program.watch->operations[std::size_t(u.operation)];
+      silent = nanSentence({op.where.file, op.where.line, op.text, undefinedBecause(op.kind), u.x, u.y, u.pixels}) +
+               (silent.empty() ? "" : "; " + silent);
+    } else if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
       context.nanSearched = true;
       const std::string nan = !result.nanSource.empty() ? result.nanSource
-                              : nanSourceSentence(spec, context.shaders, context.validated, plan, mesh, context.validator, renderer);
+                              : nanSourceSentence(spec, context.shaders, context.program, plan, mesh, context.validator, renderer);
       if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
     }
     const auto probeAt = coveredProbePixel(comparison, expected);
@@ -266,7 +326,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       for (const auto& p : uploadsThatDidNotArrive(step.id, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
                                                    context.validator, renderer))
         context.selfCheckFailure += (context.selfCheckFailure.empty() ? "" : "; ") + p;
-      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
+      context.program.restore(renderer);
     }
     if (!context.selfCheckFailure.empty()) {
       result.status = Status::Error;
@@ -281,7 +341,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       for (const auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second,
                                             context.validator, renderer))
         firstUse += (firstUse.empty() ? "" : "; ") + p;
-      (void)renderer.compile(context.validated.vertex.text, context.validated.fragment.text);
+      context.program.restore(renderer);
       if (!firstUse.empty()) silent = firstUse + (silent.empty() ? "" : "; " + silent);
     }
     if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
@@ -306,7 +366,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     if (comparison.implausibleEdgePixels > 0) {
       why << "; " << comparison.implausibleEdgePixels << " at the edge, neither background nor surface";
     }
-    result.reason = why.str();
+    result.reason = undefined.empty() ? why.str() : undefined + "; " + why.str();
     if (!options.artifactsDirectory.empty()) {
       const auto written = writeSceneArtifacts(options.artifactsDirectory, step.id, spec.name, drawn.image, expected,
                                                comparison, settings.tolerance);
@@ -345,10 +405,16 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     return invalid(std::move(result), "the shaders' inputs cannot be bound");
   }
 
-  if (!compileInRenderer(validated, renderer, result)) {
+  DrawnProgram program{validated.vertex.text, validated.fragment.text,
+                       options.watchUndefined ? watchUndefinedOperations(validated) : std::nullopt};
+  if (program.watch && !watchedProgramCompiles(*program.watch, shaders, validator, renderer, result)) program.watch.reset();
+  if (program.watch) {
+    program.vertexText = program.watch->vertexText;
+    program.fragmentText = program.watch->fragmentText;
+  } else if (!compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
-  SceneContext context{shaders, validated, validator};
+  SceneContext context{shaders, validated, program, validator};
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
   if (result.status == Status::Fail) probeDivergence(result, step, plan, context, renderer);

@@ -26,6 +26,9 @@ struct CheckOptions {
   // not only failing scenes that show one. Costs a program per candidate
   // operation per scene: `stress` asks for it, `run` does not.
   bool explainHiddenNan = false;
+  // Draw the program with its undefined-prone operations watched
+  // (diagnose/undefined_ops.h): free, one draw; off only to measure it.
+  bool watchUndefined = true;
 };
 
 // What the binder needs for this step's pair: the options' names and

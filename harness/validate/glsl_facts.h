@@ -60,6 +60,7 @@ struct GlslOperation {
   int line = 0;                  // compiler line
   std::string resultType;        // "float", "vec3"
   std::vector<std::string> operandTypes;  // a call's argument types; a division's divisor type
+  std::string precision;         // of the result ("mediump"), or "" where none applies
   // A call: its name and its whole text; a division: the '/' (or '/=') and
   // the divisor. Not found when a macro makes it.
   TextSpan name;

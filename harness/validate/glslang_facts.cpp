@@ -222,6 +222,7 @@ class FactsCollector : public glslang::TIntermTraverser {
 
   void operation(UndefinedOpKind kind, glslang::TIntermOperator& node) {
     GlslOperation op{kind, function_, node.getLoc().line, typeName(node.getType())};
+    op.precision = precisionName(node.getType());
     op.hiddenBy = hiddenBy();
     const std::string name = undefinedOpName(kind);
     std::size_t open = kNoOffset;
@@ -251,6 +252,8 @@ class FactsCollector : public glslang::TIntermTraverser {
   void division(const glslang::TIntermBinary& node) {
     GlslOperation op{UndefinedOpKind::Division, function_, node.getLoc().line, typeName(node.getType()),
                      {typeName(node.getRight()->getType())}};
+    op.precision = precisionName(node.getRight()->getType());
+    if (op.precision.empty()) op.precision = precisionName(node.getType());
     op.compoundAssignment = node.getOp() == glslang::EOpDivAssign;
     op.hiddenBy = op.compoundAssignment ? std::string() : hiddenBy();
     const std::size_t slash = text::offsetAt(code_, node.getLoc().line, node.getLoc().column);
