@@ -7,6 +7,7 @@ add_library(phongcheck_core STATIC
   bind/delivery.cpp
   bind/quantity.cpp
   compare/compare.cpp
+  diagnose/finding.cpp
   diagnose/undefined_ops.cpp
   images/artifacts.cpp
   core/clean_text.cpp

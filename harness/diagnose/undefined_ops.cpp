@@ -250,6 +250,23 @@ std::string undefinedSentence(const WatchedProgram& program, const std::vector<U
   return out;
 }
 
+std::vector<Finding> undefinedFindings(const WatchedProgram& program, const std::vector<UndefinedUse>& uses, const std::string& scene) {
+  std::vector<Finding> out;
+  for (const auto& u : uses) {
+    const WatchedOperation& op = program.operations[std::size_t(u.operation)];
+    Finding f{finding_kind::kUndefinedOperation,
+              fmt::format("{} at {}:{}: {}; GLSL ES leaves the result undefined (a GPU may show NaN){}: {}", op.text, op.where.file,
+                          op.where.line, undefinedBecause(op.kind),
+                          u.shown > 0 ? "" : op.hiddenBy.empty() ? ", and the image does not show it" : ", and " + op.hiddenBy + "(…) hides it",
+                          undefinedFix(op.kind)),
+              op.text, Certainty::Proven, scene, op.where.file, op.where.line, u.pixels, u.pixels, {}};
+    f.values.push_back({"first_pixel", {double(u.x), double(u.y)}});
+    f.values.push_back({"pixels_shown", {double(u.shown)}});
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 std::string undefinedBecause(UndefinedOpKind kind) {
   switch (kind) {
     case UndefinedOpKind::Normalize: return "its argument has length zero";

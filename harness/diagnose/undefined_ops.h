@@ -17,6 +17,7 @@
 
 #include "harness/compare/compare.h"
 #include "harness/core/float_image.h"
+#include "harness/diagnose/finding.h"
 #include "harness/source/shader_source.h"
 #include "harness/validate/validator.h"
 
@@ -70,6 +71,10 @@ struct UndefinedUse {
 // "pow(dot(R, V), u_Shiny) at a.frag:22 has a negative base … at 14230 of 40213 pixels compared; …"
 [[nodiscard]] std::string undefinedSentence(const WatchedProgram& program, const std::vector<UndefinedUse>& uses,
                                             int comparedPixels);
+
+// One proven finding per operation (the flag is the render that isolates it).
+[[nodiscard]] std::vector<Finding> undefinedFindings(const WatchedProgram& program, const std::vector<UndefinedUse>& uses,
+                                                     const std::string& scene);
 
 // What an operation does wrong, and the fix, in the lecture's words.
 [[nodiscard]] std::string undefinedBecause(UndefinedOpKind kind);

@@ -37,10 +37,13 @@ std::optional<reference::Scene> nudge(reference::Scene scene, const Quantity& q)
   return scene;
 }
 
-bool sameImage(const FloatImage& a, const FloatImage& b) {
+// The colours the canvas would show (alpha may carry the watch's flags).
+bool sameColours(const FloatImage& a, const FloatImage& b) {
   if (a.rgba.size() != b.rgba.size()) return false;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
     if (!(std::abs(a.rgba[i] - b.rgba[i]) <= 1e-6f) && !(std::isnan(a.rgba[i]) && std::isnan(b.rgba[i]))) return false;
+  }
   return true;
 }
 
@@ -98,44 +101,52 @@ bool setByScene(const reference::Scene& scene, const Quantity& q) {
   }
 }
 
-bool mattersHere(const reference::Scene& scene, const Quantity& q, const StepSpec& step, const SceneSpec& spec,
+bool mattersHere(const reference::Scene& scene, const Quantity& q, const reference::ShadingModel& model, const SceneSpec& spec,
                  const reference::Mesh& mesh, const reference::ReferenceImage& expected) {
   if (!setByScene(scene, q)) return false;
   const auto changed = nudge(scene, q);
   if (!changed) return false;
-  const auto image = reference::renderReference(*changed, mesh, step.model, spec.edgeBandPixels);
+  const auto image = reference::renderReference(*changed, mesh, model, spec.edgeBandPixels);
   return image.ok() && compareImages(imageOf(image), expected, spec.compare).failingPixels > 0;
 }
 
 }  // namespace
 
-std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const SceneSpec& spec, const BindingPlan& plan,
-                                               const reference::Mesh& mesh, const reference::ReferenceImage& expected,
-                                               const FloatImage& drawn, Renderer& renderer) {
-  std::vector<std::string> silent;
+std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const reference::ShadingModel& model, const BindingPlan& plan,
+                                           const reference::Mesh& mesh, const reference::ReferenceImage& expected,
+                                           const FloatImage& drawn, Renderer& renderer) {
+  std::vector<Finding> silent;
   const reference::Scene scene = sceneAsDelivered(plan, spec.scene);
-  // What the scene uses but no input of the shaders carries at all.
+  // What the scene uses but no input of the shaders carries at all: a fact of
+  // the binding, but phongcheck may not know the name that carries it.
   for (int light = 0; light < int(scene.lights.size()); ++light) {
     for (const auto& c : carriersFor(light)) {
       if (infoOf(c.nudged.kind).perLight == false && light > 0) continue;
-      if (carried(plan, c) || !mattersHere(scene, c.nudged, step, spec, mesh, expected)) continue;
-      silent.push_back(std::string(c.lecture) + (infoOf(c.nudged.kind).perLight ? " of light " + std::to_string(light) : "") +
-                       " never reaches the shaders: no active input is bound to " + quantityName(c.nudged) +
-                       " (declared but unused, or named in a way phongcheck does not know?)");
+      if (carried(plan, c) || !mattersHere(scene, c.nudged, model, spec, mesh, expected)) continue;
+      Finding f{finding_kind::kDoesNotArrive,
+                std::string(c.lecture) + (infoOf(c.nudged.kind).perLight ? " of light " + std::to_string(light) : "") +
+                    " never reaches the shaders: no active input is bound to " + quantityName(c.nudged) +
+                    " (declared but unused, or named in a way phongcheck does not know?)",
+                quantityName(c.nudged), Certainty::Likely, spec.name};
+      silent.push_back(std::move(f));
     }
   }
   for (const auto& input : plan.inputs) {
     if (input.attribute || !input.quantity) continue;
     const auto changed = nudge(scene, *input.quantity);
-    // Does the input matter here? Only if the lecture's model says so.
-    if (!changed || !mattersHere(scene, *input.quantity, step, spec, mesh, expected)) continue;
+    // Does the input matter here? Only if the matched model says so.
+    if (!changed || !mattersHere(scene, *input.quantity, model, spec, mesh, expected)) continue;
     const Delivery inputs = deliver(plan, *changed, mesh);
     DrawRequest request{scene.width, scene.height,
                         {float(scene.background.r), float(scene.background.g), float(scene.background.b)},
                         &inputs, &mesh.indices};
     const DrawResult redrawn = renderer.draw(request);
-    if (redrawn.error.empty() && sameImage(redrawn.image, drawn)) {
-      silent.push_back(input.variable + " (" + quantityName(*input.quantity) + ") never reaches the colour: changing it changed no pixel");
+    if (redrawn.error.empty() && sameColours(redrawn.image, drawn)) {
+      // The render with it changed isolates it: proven.
+      Finding f{finding_kind::kDoesNotArrive,
+                input.variable + " (" + quantityName(*input.quantity) + ") never reaches the colour: changing it changed no pixel",
+                input.variable, Certainty::Proven, spec.name};
+      silent.push_back(std::move(f));
     }
   }
   return silent;

@@ -6,6 +6,7 @@
 
 #include "harness/bind/binding_plan.h"
 #include "harness/core/float_image.h"
+#include "harness/diagnose/finding.h"
 #include "harness/render/renderer.h"
 #include "harness/suite/suite.h"
 #include "reference/mesh.h"
@@ -16,10 +17,13 @@
 
 namespace phongcheck {
 
-// `expected` is the scene's reference as checkScene computed it (as delivered).
-[[nodiscard]] std::vector<std::string> inputsThatDoNotArrive(const StepSpec& step, const SceneSpec& scene,
-                                                             const BindingPlan& plan, const reference::Mesh& mesh,
-                                                             const reference::ReferenceImage& expected,
-                                                             const FloatImage& drawn, Renderer& renderer);
+// `expected` is the scene's reference as checkScene computed it (as
+// delivered), with `model`: the accepted variant closest to the image, so an
+// input counts only where that model says it shows. Findings of kind
+// does-not-arrive, for the scene named `spec.name`.
+[[nodiscard]] std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const reference::ShadingModel& model,
+                                                         const BindingPlan& plan, const reference::Mesh& mesh,
+                                                         const reference::ReferenceImage& expected, const FloatImage& drawn,
+                                                         Renderer& renderer);
 
 }  // namespace phongcheck

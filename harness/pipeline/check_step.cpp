@@ -35,8 +35,9 @@ std::string formatRgb(const std::array<double, 3>& c) {
 // better (in failing pixels) than the lecture's model, or passes outright.
 constexpr int kDiagnosisMargin = 10;
 
-std::string diagnose(const FloatImage& image, const reference::Scene& scene, const reference::Mesh& mesh,
-                     const StepSpec& step, const SceneSpec& spec, const CompareSettings& settings, int correctFailing) {
+std::optional<Finding> wrongModelFinding(const FloatImage& image, const reference::Scene& scene, const reference::Mesh& mesh,
+                                         const StepSpec& step, const SceneSpec& spec, const CompareSettings& settings,
+                                         int correctFailing) {
   const reference::StepTraits traits = step.traits();
   const reference::ModelChange* bestChange = nullptr;
   int bestFailing = correctFailing;
@@ -52,12 +53,17 @@ std::string diagnose(const FloatImage& image, const reference::Scene& scene, con
       bestChange = &change;
     }
   }
-  if (!bestChange) return {};
+  if (!bestChange) return std::nullopt;
   const bool matches = bestFailing <= settings.allowedFailingPixels;
-  if (!matches && bestFailing * kDiagnosisMargin > correctFailing) return {};
-  return "looks like: " + std::string(bestChange->lecture) + " (wrong model '" + std::string(bestChange->id) + "': " +
-         std::to_string(bestFailing) + " pixels off, against " + std::to_string(correctFailing) +
-         " for the lecture's model; a hypothesis, the verdict stands)";
+  if (!matches && bestFailing * kDiagnosisMargin > correctFailing) return std::nullopt;
+  Finding f{finding_kind::kWrongModel,
+            "looks like: " + std::string(bestChange->lecture) + " (wrong model '" + std::string(bestChange->id) + "': " +
+                std::to_string(bestFailing) + " pixels off, against " + std::to_string(correctFailing) +
+                " for the lecture's model; a hypothesis, the verdict stands)",
+            std::string(bestChange->id), Certainty::Likely, spec.name};
+  f.pixelsExplained = correctFailing - bestFailing;
+  f.pixelsFailing = correctFailing;
+  return f;
 }
 
 StepResult invalid(StepResult result, std::string reason) {
@@ -88,6 +94,13 @@ bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, St
 }
 
 namespace {
+
+// A finding already made in an earlier scene (same kind, same subject) is not repeated.
+void addFinding(StepResult& step, Finding f) {
+  for (const auto& g : step.findings)
+    if (g.kind == f.kind && g.subject == f.subject) return;
+  step.findings.push_back(std::move(f));
+}
 
 // The watched program, compiled and current, when both compilers take it
 // without a word; else the student's own program is compiled as it is (its
@@ -159,6 +172,14 @@ struct DrawnProgram {
 std::string nanSentence(const NanSource& source) {
   return "NaN or Inf first made at " + source.file + ":" + std::to_string(source.line) + " by " + source.operation + ": " + source.why +
          " at " + std::to_string(source.pixels) + " pixels, first (" + std::to_string(source.x) + ", " + std::to_string(source.y) + ")";
+}
+
+// An instrumented render found it: proven.
+Finding nanFinding(const NanSource& source, const std::string& scene) {
+  Finding f{finding_kind::kNanSource, nanSentence(source), source.operation, Certainty::Proven, scene, source.file, source.line,
+            source.pixels, source.pixels, {}};
+  f.values.push_back({"first_pixel", {double(source.x), double(source.y)}});
+  return f;
 }
 
 // Where a NaN came from, as a sentence; the drawn program is current again after.
@@ -252,6 +273,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   const reference::Scene delivered = sceneAsDelivered(plan, spec.scene);
   std::optional<Comparison> best;
   reference::ReferenceImage expected;
+  reference::ShadingModel matchedModel = step.model;
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
     auto image = reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
@@ -268,6 +290,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       best = std::move(c);
       expected = std::move(image);
       result.variant = candidate.name;
+      matchedModel = candidate.model;
     }
     if (best->passed(settings)) break;
   }
@@ -289,6 +312,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       if (u.shown > 0) undefinedUsesShown.push_back(u);
     if (!uses.empty()) {
       undefined = undefinedSentence(*context.program.watch, uses, comparison.comparedPixels);
+      for (auto& f : undefinedFindings(*context.program.watch, uses, spec.name)) addFinding(stepResult, std::move(f));
       result.status = Status::Fail;
     }
   }
@@ -303,21 +327,19 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     result.reason = undefined;  // the colours are right; the operation is what fails
   } else if (result.status == Status::Fail) {
     result.variant.clear();
-    result.diagnosis = diagnose(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels);
-    // An input that never arrives explains more than any wrong model: say it first.
-    std::string silent;
-    for (const auto& s : inputsThatDoNotArrive(step, spec, plan, mesh, expected, drawn.image, renderer)) silent += (silent.empty() ? "" : "; ") + s;
+    // This scene's findings, in the order they are said: where a NaN came
+    // from, then first use, then inputs that never arrive, then a wrong model.
+    std::vector<Finding> found;
     // The watch measured where an undefined value was made that shows: no search.
     if (!undefinedUsesShown.empty()) {
       const auto& u = undefinedUsesShown.front();
       const auto& op = context.program.watch->operations[std::size_t(u.operation)];
-      silent = nanSentence({op.where.file, op.where.line, op.text, undefinedBecause(op.kind), u.x, u.y, u.pixels}) +
-               (silent.empty() ? "" : "; " + silent);
+      found.push_back(nanFinding({op.where.file, op.where.line, op.text, undefinedBecause(op.kind), u.x, u.y, u.pixels}, spec.name));
     } else if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
       context.nanSearched = true;
-      const std::string nan = !result.nanSource.empty() ? result.nanSource
-                              : nanSourceSentence(spec, context.shaders, context.program, plan, mesh, context.validator, renderer);
-      if (!nan.empty()) silent = nan + (silent.empty() ? "" : "; " + silent);
+      const auto source = findNanSource(spec, context.shaders, plan, mesh, context.validator, renderer);
+      context.program.restore(renderer);
+      if (source) found.push_back(nanFinding(*source, spec.name));
     }
     const auto probeAt = coveredProbePixel(comparison, expected);
     if (!context.selfChecked && probeAt) {
@@ -337,14 +359,16 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     }
     if (!context.firstUseDone && probeAt) {
       context.firstUseDone = true;
-      std::string firstUse;
-      for (const auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second,
-                                            context.validator, renderer))
-        firstUse += (firstUse.empty() ? "" : "; ") + p;
+      for (auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second,
+                                      context.validator, renderer))
+        found.push_back({finding_kind::kFirstUse, p, p, Certainty::Likely, spec.name});
       context.program.restore(renderer);
-      if (!firstUse.empty()) silent = firstUse + (silent.empty() ? "" : "; " + silent);
     }
-    if (!silent.empty()) result.diagnosis = silent + (result.diagnosis.empty() ? "" : "; " + result.diagnosis);
+    // An input that never arrives explains more than any wrong model: said before it.
+    for (auto& f : inputsThatDoNotArrive(spec, matchedModel, plan, mesh, expected, drawn.image, renderer)) found.push_back(std::move(f));
+    if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels)) found.push_back(std::move(*f));
+    for (const auto& f : found) result.diagnosis += (result.diagnosis.empty() ? "" : "; ") + f.claim;
+    for (auto& f : found) addFinding(stepResult, std::move(f));
     std::ostringstream why;
     if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
       // Measured: every covered pixel has the background's colour. That nothing
@@ -418,6 +442,15 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
   if (result.status == Status::Fail) probeDivergence(result, step, plan, context, renderer);
+  for (const auto& scene : result.scenes) {
+    if (!scene.probes || scene.probes->variables.empty()) continue;
+    const auto* first = scene.probes->firstDiverging();
+    Finding f{finding_kind::kDivergence, scene.probes->sentence(), first ? first->name : "", Certainty::Likely, scene.name,
+              first ? first->file : "", first ? first->line : 0};
+    addFinding(result, std::move(f));
+  }
+  if (result.status == Status::Pass) result.findings.clear();  // a passing step carries no claim
+  orderFindings(result.findings);
   for (const auto& s : result.scenes) {
     if (!s.diagnosis.empty()) {
       result.diagnosis = "scene " + s.name + ": " + s.diagnosis;  // the first failing scene speaks for the step

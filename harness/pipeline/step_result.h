@@ -6,6 +6,7 @@
 #include "harness/core/diagnostic.h"
 #include "harness/core/float_image.h"
 #include "harness/core/status.h"
+#include "harness/diagnose/finding.h"
 
 #include <optional>
 #include <string>
@@ -69,6 +70,7 @@ struct StepResult {
   StepTimings timings;
   std::vector<SceneResult> scenes;
   std::string diagnosis;  // the first failing scene's, if any
+  std::vector<Finding> findings;  // every pass's, best first (diagnose/finding.h); none for a passing step
 };
 
 struct RunResult {

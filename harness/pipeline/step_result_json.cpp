@@ -68,6 +68,31 @@ void undefinedFrom(const json& a, Comparison& c) {
   }
 }
 
+ojson findingJson(const Finding& f) {
+  ojson j{{"kind", f.kind}, {"claim", f.claim}, {"certainty", certaintyName(f.certainty)}, {"scene", f.scene}};
+  if (!f.subject.empty()) j["subject"] = f.subject;
+  if (!f.file.empty()) j["file"] = f.file;
+  if (f.line > 0) j["line"] = f.line;
+  j["pixels_explained"] = f.pixelsExplained;
+  j["pixels_failing"] = f.pixelsFailing;
+  if (!f.values.empty()) {
+    ojson values = ojson::object();
+    for (const auto& [name, v] : f.values) values[name] = numbers(v);
+    j["values"] = std::move(values);
+  }
+  return j;
+}
+
+Finding findingFrom(const json& j) {
+  Finding f{j.at("kind").get<std::string>(), j.at("claim").get<std::string>(), j.value("subject", std::string()),
+            certaintyFrom(j.at("certainty").get<std::string>()),
+            j.value("scene", std::string()), j.value("file", std::string()), j.value("line", 0),
+            j.value("pixels_explained", 0), j.value("pixels_failing", 0), {}};
+  if (j.contains("values"))
+    for (const auto& [name, v] : j.at("values").items()) f.values.emplace_back(name, numbersFrom(v));
+  return f;
+}
+
 ojson sceneJson(const SceneResult& s) {
   ojson j{{"name", s.name}, {"status", statusName(s.status)}};
   if (!s.reason.empty()) j["reason"] = s.reason;
@@ -181,6 +206,10 @@ ojson stepToJson(const StepResult& step) {
   j["scenes"] = ojson::array();
   for (const auto& s : step.scenes) j["scenes"].push_back(sceneJson(s));
   if (!step.diagnosis.empty()) j["diagnosis"] = step.diagnosis;
+  if (!step.findings.empty()) {
+    j["findings"] = ojson::array();
+    for (const auto& f : step.findings) j["findings"].push_back(findingJson(f));
+  }
   int nanPixels = 0;  // over every scene, for a CI that wants one number
   for (const auto& s : step.scenes) nanPixels += s.comparison ? s.comparison->nanPixels : 0;
   j["nan_pixels"] = nanPixels;
@@ -202,6 +231,8 @@ StepResult stepFromJson(const json& j) {
   step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
   for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));
   step.diagnosis = j.value("diagnosis", std::string());
+  if (j.contains("findings"))
+    for (const auto& f : j.at("findings")) step.findings.push_back(findingFrom(f));
   return step;
 }
 

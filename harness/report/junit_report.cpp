@@ -19,7 +19,7 @@ std::string details(const StepResult& step) {
     if (s.status == Status::Pass) continue;
     out << "scene " << s.name << ": " << statusName(s.status) << (s.reason.empty() ? "" : ": " + s.reason) << "\n";
   }
-  if (!step.diagnosis.empty()) out << "diagnosis: " << step.diagnosis << "\n";  // as the terminal says it
+  for (const auto& f : step.findings) out << findingLine(f) << "\n";  // as the terminal says it, all of them
   return cleanText(out.str());
 }
 

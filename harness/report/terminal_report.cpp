@@ -68,10 +68,14 @@ void printStep(std::ostream& out, const StepResult& step) {
                        ms(scene.drawMs), ms(scene.referenceMs), ms(scene.compareMs));
     if (!scene.reason.empty()) out << "    " << scene.reason << "\n";
     if (!scene.variant.empty()) out << "    matched the accepted variant " << scene.variant << "\n";
-    if (scene.probes) out << "    " << scene.probes->sentence() << "\n";
   }
   if (!step.reason.empty()) out << "  " << step.reason << "\n";
-  if (!step.diagnosis.empty()) out << "  diagnosis: " << step.diagnosis << "\n";
+  // The best few findings; the JSON report has them all.
+  constexpr std::size_t kShown = 3;
+  for (std::size_t i = 0; i < step.findings.size() && i < kShown; ++i) {
+    out << "  " << findingLine(step.findings[i]) << "\n";
+  }
+  if (step.findings.size() > kShown) out << "  (" << step.findings.size() - kShown << " more findings in the JSON report)\n";
   for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
   for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
   out.flush();  // a long run shows each step as it finishes

@@ -64,6 +64,10 @@ RunResult handMadeRun() {
   offaxis.diagnosis = "looks like the specular term without max(0, R·V)";
   fail.scenes.push_back(offaxis);
   fail.diagnosis = "scene offaxis: looks like the specular term without max(0, R·V)";
+  fail.findings.push_back({"term-fit", "the specular term is 2× the lecture's: explains 405 of the 412 failing pixels", "specular[0]",
+                           phongcheck::Certainty::Likely, "offaxis", "", 0, 405, 412, {{"scale", {2.0}}}});
+  fail.findings.push_back({"undefined-operation", "pow(rDotV, u_Kshiny) at f.frag:25: its base is negative", "pow(rDotV, u_Kshiny)",
+                           phongcheck::Certainty::Proven, "offaxis", "f.frag", 25, 37, 37, {}});
   fail.warnings.push_back("u_Lamp1Pos: bound, but the scene has one light");
   run.steps.push_back(fail);
 

@@ -4,7 +4,8 @@
     <testcase classname="phongcheck" name="1-normals" time="0.0087500000000000008" />
     <testcase classname="phongcheck" name="3-specular" time="0.0094999999999999998">
       <failure message="fail: scene offaxis: fail: 412 of 9120 pixels wrong: 409 off by more than 0.00392157; worst at (140, 97)" type="fail">scene offaxis: fail: 412 of 9120 pixels wrong: 409 off by more than 0.00392157; worst at (140, 97)
-diagnosis: scene offaxis: looks like the specular term without max(0, R·V)
+finding (likely, scene offaxis): the specular term is 2× the lecture's: explains 405 of the 412 failing pixels
+finding (proven, scene offaxis): pow(rDotV, u_Kshiny) at f.frag:25: its base is negative
 </failure>
     </testcase>
     <testcase classname="phongcheck" name="4-phong-diffuse" time="0">

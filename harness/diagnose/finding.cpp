@@ -1,0 +1,27 @@
+#include "harness/diagnose/finding.h"
+
+#include <algorithm>
+
+namespace phongcheck {
+
+const char* certaintyName(Certainty c) { return c == Certainty::Proven ? "proven" : "likely"; }
+Certainty certaintyFrom(const std::string& name) { return name == "proven" ? Certainty::Proven : Certainty::Likely; }
+
+void orderFindings(std::vector<Finding>& findings) {
+  const auto share = [](const Finding& f) { return f.pixelsFailing > 0 ? double(f.pixelsExplained) / f.pixelsFailing : 0.0; };
+  std::stable_sort(findings.begin(), findings.end(), [&](const Finding& a, const Finding& b) {
+    if (a.certainty != b.certainty) return a.certainty == Certainty::Proven;
+    return share(a) > share(b);
+  });
+}
+
+std::string findingLine(const Finding& f) {
+  return std::string("finding (") + certaintyName(f.certainty) + (f.scene.empty() ? "" : ", scene " + f.scene) + "): " + f.claim;
+}
+
+std::string findingLocation(const Finding& f) {
+  if (f.file.empty()) return {};
+  return f.line > 0 ? f.file + ":" + std::to_string(f.line) : f.file;
+}
+
+}  // namespace phongcheck

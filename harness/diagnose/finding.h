@@ -1,0 +1,52 @@
+// A diagnosis is a claim about the student's code, apart from the verdict
+// (a measurement). Each finding says what it claims in the lecture's words,
+// the evidence (the pixels it explains, the values it saw), where in the
+// code when that is known, and how sure it is: proven when a render
+// isolates it, likely when it is the best reading of what was measured. A
+// claim without evidence is not made: right or silent.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace phongcheck {
+
+enum class Certainty { Proven, Likely };
+[[nodiscard]] const char* certaintyName(Certainty c);
+[[nodiscard]] Certainty certaintyFrom(const std::string& name);
+
+// The kinds, each made by one pass of the diagnose stage.
+namespace finding_kind {
+inline constexpr const char* kUndefinedOperation = "undefined-operation";  // diagnose/undefined_ops.h
+inline constexpr const char* kTermFit = "term-fit";                        // diagnose/term_fit.h
+inline constexpr const char* kWrongModel = "wrong-model";                  // a catalogued wrong model matches the image
+inline constexpr const char* kDoesNotArrive = "does-not-arrive";           // an input that changes nothing
+inline constexpr const char* kNanSource = "nan-source";                    // where a NaN the image shows was made
+inline constexpr const char* kFirstUse = "first-use";                      // an attribute not as sent where first transformed
+inline constexpr const char* kDivergence = "divergence";                   // the first probed variable unlike every reference quantity
+}  // namespace finding_kind
+
+struct Finding {
+  std::string kind;
+  std::string claim;  // one sentence
+  std::string subject;  // what it is about: a wrong model's id, an input, an operation (one finding per kind and subject)
+  Certainty certainty = Certainty::Likely;
+  std::string scene;  // the scene the evidence comes from
+  std::string file;   // where in the student's code, when known
+  int line = 0;
+  int pixelsExplained = 0;  // of the scene's failing pixels, the ones this accounts for
+  int pixelsFailing = 0;
+  std::vector<std::pair<std::string, std::vector<double>>> values;  // what was measured, by name
+};
+
+// Proven before likely; then the larger share of failing pixels explained; stable otherwise.
+void orderFindings(std::vector<Finding>& findings);
+
+// As the terminal and JUnit say it: "finding (proven, scene front): …".
+[[nodiscard]] std::string findingLine(const Finding& f);
+
+// "file:line" or "".
+[[nodiscard]] std::string findingLocation(const Finding& f);
+
+}  // namespace phongcheck
