@@ -8,6 +8,7 @@ add_library(phongcheck_core STATIC
   bind/quantity.cpp
   compare/compare.cpp
   diagnose/finding.cpp
+  diagnose/term_fit.cpp
   diagnose/undefined_ops.cpp
   images/artifacts.cpp
   core/clean_text.cpp

@@ -53,3 +53,12 @@ target_link_libraries(mutation_tests PRIVATE phongcheck_glslang phongcheck_rende
 target_compile_definitions(mutation_tests PRIVATE PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
 phongcheck_compile_options(mutation_tests)
 add_test(NAME mutation COMMAND mutation_tests)
+
+# The diagnosis measured on the cases of tests/diagnose/cases: `diagnosis_cases`
+# prints "diagnosed right: D of K; false claims: F in N cases".
+add_executable(diagnosis_cases diagnose/diagnosis_cases.cpp)
+target_link_libraries(diagnosis_cases PRIVATE phongcheck_glslang phongcheck_render tomlplusplus::tomlplusplus)
+target_compile_definitions(diagnosis_cases PRIVATE
+  PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+phongcheck_compile_options(diagnosis_cases)

@@ -1,6 +1,7 @@
 #include "harness/pipeline/check_step.h"
 
 #include "harness/bind/delivery.h"
+#include "harness/diagnose/term_fit.h"
 #include "harness/diagnose/undefined_ops.h"
 #include "harness/pipeline/arrival.h"
 #include "harness/probe/divergence.h"
@@ -367,6 +368,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     // An input that never arrives explains more than any wrong model: said before it.
     for (auto& f : inputsThatDoNotArrive(spec, matchedModel, plan, mesh, expected, drawn.image, renderer)) found.push_back(std::move(f));
     if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels)) found.push_back(std::move(*f));
+    if (auto f = fitTerms({&drawn.image, &delivered, &mesh, &matchedModel, &expected, spec.edgeBandPixels, settings,
+                           comparison.failingPixels, spec.name}))
+      found.push_back(std::move(*f));
     for (const auto& f : found) result.diagnosis += (result.diagnosis.empty() ? "" : "; ") + f.claim;
     for (auto& f : found) addFinding(stepResult, std::move(f));
     std::ostringstream why;

@@ -1,0 +1,243 @@
+#include "harness/diagnose/term_fit.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+
+namespace phongcheck {
+namespace {
+
+using Colours = std::vector<glm::dvec3>;
+
+enum class Term { Emissive, Ambient, Diffuse, Specular };
+constexpr std::array<const char*, 4> kTermNames{"emissive", "ambient", "diffuse", "specular"};
+
+// The scene with every term but one switched off: Ke, Ia·Ka, Id·Kd or Is·Ks
+// of light `light` (-1: every light). The neutral values do it: a zero
+// coefficient contributes nothing, whatever the geometry.
+reference::Scene alone(reference::Scene scene, Term term, int light) {
+  auto& m = scene.material;
+  if (term != Term::Emissive) m.emissive = glm::dvec3(0.0);
+  for (int i = 0; i < int(scene.lights.size()); ++i) {
+    auto& l = scene.lights[std::size_t(i)];
+    const bool keep = light < 0 || light == i;
+    if (term != Term::Ambient || !keep) l.ambient = glm::dvec3(0.0);
+    if (term != Term::Diffuse || !keep) l.diffuse = glm::dvec3(0.0);
+    if (term != Term::Specular || !keep) l.specular = glm::dvec3(0.0);
+  }
+  return scene;
+}
+
+bool nonZero(const Colours& c) {
+  return std::any_of(c.begin(), c.end(), [](const glm::dvec3& v) { return std::abs(v.r) + std::abs(v.g) + std::abs(v.b) > 1e-6; });
+}
+
+struct Hypothesis {
+  std::string subject;  // "missing:specular[0]"
+  std::string claim;    // without the share it explains
+  Colours colours;
+};
+
+class Fitter {
+ public:
+  explicit Fitter(const TermFitInput& in) : in_(in) {}
+
+  // One term's colour on the surface; 0 off it (the background is not a term).
+  std::optional<Colours> render(const reference::Scene& scene, const reference::ShadingModel& model) const {
+    auto image = reference::renderReference(scene, *in_.mesh, model, in_.edgeBandPixels);
+    if (!image.ok()) return std::nullopt;
+    for (std::size_t p = 0; p < image.colour.size(); ++p)
+      if (!surface(p)) image.colour[p] = glm::dvec3(0.0);
+    return std::move(image.colour);
+  }
+
+  [[nodiscard]] bool surface(std::size_t p) const { return in_.expected->raster.fragments[p].triangle >= 0; }
+
+  int failingWith(const Colours& colours) const {
+    reference::ReferenceImage hypothesis = *in_.expected;
+    hypothesis.colour = colours;
+    return compareImages(*in_.image, hypothesis, in_.settings).failingPixels;
+  }
+
+  // The scale k that best turns `base` + (k − 1)·term into the image, by least
+  // squares over covered pixels whose canvas value is not clamped.
+  double scaleOf(const Colours& term) const {
+    double num = 0.0, den = 0.0;
+    const auto& full = in_.expected->colour;
+    for (std::size_t p = 0; p < full.size(); ++p) {
+      if (in_.expected->raster.coverage[p] != reference::Coverage::Covered) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double a = in_.image->rgba[p * 4 + std::size_t(c)];
+        if (!(a > 0.002 && a < 0.998)) continue;
+        const double rest = full[p][c] - term[p][c];
+        num += (a - rest) * term[p][c];
+        den += term[p][c] * term[p][c];
+      }
+    }
+    return den > 0.0 ? num / den : 1.0;
+  }
+
+ private:
+  const TermFitInput& in_;
+};
+
+Colours combine(const Colours& a, const Colours& b, double kb) {
+  Colours out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + kb * b[i];
+  return out;
+}
+
+std::string lightSuffix(int light, int lights) { return lights > 1 ? fmt::format(" of light {}", light) : ""; }
+
+std::string simpleNumber(double k) {
+  if (std::abs(k - std::round(k)) < 1e-9) return fmt::format("{}", int(std::round(k)));
+  return fmt::format("{:g}", k);
+}
+
+}  // namespace
+
+std::optional<Finding> fitTerms(const TermFitInput& in) {
+  if (in.model->kind != reference::ModelKind::Lighting || in.failingPixels <= in.settings.allowedFailingPixels) return std::nullopt;
+  const Fitter fit(in);
+  const reference::Scene& scene = *in.scene;
+  const int lights = int(scene.lights.size());
+  const Colours& full = in.expected->colour;
+
+  std::vector<Hypothesis> hypotheses;
+  struct Part {
+    Term term;
+    int light;  // -1 for emissive
+    Colours colours;
+  };
+  std::vector<Part> parts;
+  if (auto e = fit.render(alone(scene, Term::Emissive, -1), *in.model); e && nonZero(*e)) parts.push_back({Term::Emissive, -1, std::move(*e)});
+  for (int i = 0; i < lights; ++i)
+    for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular})
+      if (auto c = fit.render(alone(scene, t, i), *in.model); c && nonZero(*c)) parts.push_back({t, i, std::move(*c)});
+
+  // A term missing or scaled.
+  for (const auto& part : parts) {
+    const std::string name = std::string("the ") + kTermNames[std::size_t(part.term)] + " term" +
+                             (part.light >= 0 ? lightSuffix(part.light, lights) : "");
+    const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
+    hypotheses.push_back({"missing:" + id, name + " is missing from the colour: the image is the lecture's sum without it",
+                          combine(full, part.colours, -1.0)});
+    const double k = std::round(fit.scaleOf(part.colours) * 20.0) / 20.0;
+    if (k > 0.04 && std::abs(k - 1.0) > 0.04)
+      hypotheses.push_back({"scaled:" + id, name + " is " + simpleNumber(k) + "× the lecture's", combine(full, part.colours, k - 1.0)});
+  }
+  // A light missing altogether.
+  if (lights > 1) {
+    for (int i = 0; i < lights; ++i) {
+      Colours without = full;
+      int terms = 0;
+      for (const auto& part : parts)
+        if (part.light == i) without = combine(without, part.colours, -1.0), ++terms;
+      if (terms > 1)
+        hypotheses.push_back({fmt::format("missing:light[{}]", i), fmt::format("light {} is missing: its ambient, diffuse and specular terms are all absent", i),
+                              std::move(without)});
+    }
+  }
+  // The channels in another order.
+  constexpr std::array<std::array<int, 3>, 5> kOrders{{{0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+  for (const auto& order : kOrders) {
+    Colours swapped(full.size());
+    for (std::size_t p = 0; p < full.size(); ++p)
+      swapped[p] = fit.surface(p) ? glm::dvec3(full[p][order[0]], full[p][order[1]], full[p][order[2]]) : full[p];
+    const char* rgb = "RGB";
+    const std::string named = fmt::format("{}, {}, {}", rgb[order[0]], rgb[order[1]], rgb[order[2]]);
+    hypotheses.push_back({"channels:" + named, "the channels come out in " + named + " order: the image is the lecture's colour with its channels swapped",
+                          std::move(swapped)});
+  }
+  // A gamma applied.
+  for (const double g : {1.0 / 2.2, 2.2}) {
+    Colours powered(full.size());
+    for (std::size_t p = 0; p < full.size(); ++p)
+      for (int c = 0; c < 3; ++c) powered[p][c] = fit.surface(p) ? std::pow(std::max(full[p][c], 0.0), g) : full[p][c];
+    hypotheses.push_back({fmt::format("gamma:{:g}", g),
+                          g < 1.0 ? "output ≈ colour^(1/2.2): gamma applied, which the canvas does not want"
+                                  : "output ≈ colour^2.2: the colour squared-ish (a gamma undone), which the lecture's sum does not ask for",
+                          std::move(powered)});
+  }
+  // Ambient only where N·L > 0: the diffuse terms mark where that holds.
+  {
+    Colours gated = full;
+    bool any = false;
+    for (const auto& a : parts) {
+      if (a.term != Term::Ambient) continue;
+      for (std::size_t p = 0; p < full.size(); ++p) {
+        double lit = 0.0;
+        for (const auto& d : parts)
+          if (d.term == Term::Diffuse && d.light == a.light) lit += d.colours[p].r + d.colours[p].g + d.colours[p].b;
+        if (!(lit > 0.0)) gated[p] -= a.colours[p], any = true;
+      }
+    }
+    if (any)
+      hypotheses.push_back({"ambient-gated", "the ambient term is added only where N·L > 0, so the side away from the light gets none: ambient belongs outside that test",
+                            std::move(gated)});
+  }
+  // Specular variants: Kd where Ks belongs, Is left out, another exponent; diffuse per vertex.
+  for (int i = 0; i < lights; ++i) {
+    const auto specular = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == Term::Specular && p.light == i; });
+    if (specular != parts.end()) {
+      const Colours base = combine(full, specular->colours, -1.0);
+      const std::string of = lightSuffix(i, lights);
+      auto kdScene = alone(scene, Term::Specular, i);
+      kdScene.material.specular = scene.material.diffuse;
+      if (auto c = fit.render(kdScene, *in.model))
+        hypotheses.push_back({fmt::format("specular-kd[{}]", i), "the specular term" + of + " uses Kd where Ks belongs", combine(base, *c, 1.0)});
+      auto noIs = alone(scene, Term::Specular, i);
+      noIs.lights[std::size_t(i)].specular = glm::dvec3(1.0);
+      if (auto c = fit.render(noIs, *in.model))
+        hypotheses.push_back({fmt::format("specular-no-is[{}]", i), "the specular term" + of + " leaves out Is, the light's specular colour", combine(base, *c, 1.0)});
+      const double se = scene.material.shininess;
+      for (const double other : {2.0 * se, se / 2.0, 1.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0, 128.0}) {
+        if (std::abs(other - se) < 1e-6) continue;
+        auto exponent = alone(scene, Term::Specular, i);
+        exponent.material.shininess = other;
+        if (auto c = fit.render(exponent, *in.model)) {
+          const std::string how = std::abs(other - 2.0 * se) < 1e-9 ? fmt::format("2× Se ({:g} where Se = {:g})", other, se)
+                                  : std::abs(other - se / 2.0) < 1e-9 ? fmt::format("Se / 2 ({:g} where Se = {:g})", other, se)
+                                                                      : fmt::format("{:g} where the material's Se is {:g}", other, se);
+          hypotheses.push_back({fmt::format("exponent:{:g}", other), "the specular exponent" + of + " is " + how, combine(base, *c, 1.0)});
+        }
+      }
+    }
+    const auto diffuse = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == Term::Diffuse && p.light == i; });
+    if (diffuse != parts.end() && in.model->evaluation == reference::Evaluation::PerPixel) {
+      reference::ShadingModel perVertex = *in.model;
+      perVertex.evaluation = reference::Evaluation::PerVertex;
+      if (auto c = fit.render(alone(scene, Term::Diffuse, i), perVertex))
+        hypotheses.push_back({fmt::format("diffuse-per-vertex[{}]", i),
+                              "the diffuse term" + lightSuffix(i, lights) +
+                                  " is evaluated per vertex (N·L interpolated from the vertex shader) where this step asks for it per pixel",
+                              combine(combine(full, diffuse->colours, -1.0), *c, 1.0)});
+    }
+  }
+
+  // The best, and whether it is alone in explaining the image.
+  const Hypothesis* best = nullptr;
+  int bestFailing = in.failingPixels;
+  int explainingOutright = 0;
+  for (const auto& h : hypotheses) {
+    const int failing = fit.failingWith(h.colours);
+    if (failing <= in.settings.allowedFailingPixels) ++explainingOutright;
+    if (failing < bestFailing) bestFailing = failing, best = &h;
+  }
+  if (!best) return std::nullopt;
+  const int explained = in.failingPixels - bestFailing;
+  const bool outright = bestFailing <= in.settings.allowedFailingPixels;
+  if (!outright && (explained * 10 < in.failingPixels * 9 || bestFailing * 10 > in.failingPixels)) return std::nullopt;
+  Finding f{finding_kind::kTermFit,
+            best->claim + (outright ? fmt::format(" (explains all {} failing pixels)", in.failingPixels)
+                                    : fmt::format(" (explains {} of the {} failing pixels)", explained, in.failingPixels)),
+            best->subject, outright && explainingOutright == 1 ? Certainty::Proven : Certainty::Likely, in.sceneName};
+  f.pixelsExplained = explained;
+  f.pixelsFailing = in.failingPixels;
+  return f;
+}
+
+}  // namespace phongcheck

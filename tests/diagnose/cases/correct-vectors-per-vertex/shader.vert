@@ -1,0 +1,20 @@
+// Per-pixel lighting: hand on the world-space position and normal.
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+varying vec3 v_L;
+varying vec3 v_V;
+uniform vec3 u_Lamp0Pos;
+uniform vec3 u_eyePosWorld;
+
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_Position = vec3(u_ModelMatrix * a_Position);
+  v_Normal = normalize(vec3(u_NormalMatrix * a_Normal));
+  v_L = normalize(u_Lamp0Pos - v_Position);
+  v_V = normalize(u_eyePosWorld - v_Position);
+}
