@@ -20,6 +20,9 @@ struct StepTraits {
   bool ambient = false;     // some scene has Ia·Ka ≠ 0
   bool emissive = false;
   bool severalLights = false;
+  bool inverseSquare = false;  // some light attenuates by 1/d²
+  bool openGlAttenuation = false;  // some light by min(1, 1/(c1 + c2·d + c3·d²))
+  bool blinnAccepted = false;  // the step accepts Blinn-Phong highlights (a choice carried on from step 4)
 };
 
 struct ModelChange {

@@ -7,14 +7,17 @@ namespace reference {
 namespace {
 
 template <typename T>
-T attenuationIn(const Light& light, T d) {
+T attenuationIn(const Light& light, T d, AttenuationChange change = AttenuationChange::None) {
   switch (light.attenuation) {
     case Attenuation::None: return T(1);
     case Attenuation::InverseDistance: return T(1) / d;
-    case Attenuation::InverseSquare: return T(1) / (d * d);
+    case Attenuation::InverseSquare: return change == AttenuationChange::InverseDistanceForSquare ? T(1) / d : T(1) / (d * d);
     case Attenuation::OpenGL: {
       const glm::dvec3& c = light.attenuationCoefficients;
-      return std::min(T(1), T(1) / (T(c.x) + T(c.y) * d + T(c.z) * d * d));
+      const T linear = T(change == AttenuationChange::LinearQuadraticSwapped ? c.z : c.y);
+      const T quadratic = T(change == AttenuationChange::LinearQuadraticSwapped ? c.y : c.z);
+      const T att = T(1) / (T(c.x) + linear * d + quadratic * d * d);
+      return change == AttenuationChange::WithoutMin ? att : std::min(T(1), att);
     }
   }
   return T(1);
@@ -38,22 +41,28 @@ Vec3<T> towardsLightIn(const glm::dvec3& positionEye, const EyeLight& light, con
 // The lecture's sum in precision T; one line per term.
 template <typename T>
 Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
-              const Material& m, const LightingOptions& o, LightingTerms* terms, std::vector<LightGeometry>* geometry) {
+              const Material& m, const LightingOptions& o, LightingTerms* terms, std::vector<LightGeometry>* geometry,
+              const InterpolatedDirections* directions = nullptr) {
   const Vec3<T> N = widen<T>(normalEye);
   const Vec3<T> P = o.pointNormalised ? glm::normalize(widen<T>(positionEye)) : widen<T>(positionEye);
   const T shininess = T(o.fixedShininess > 0.0 ? o.fixedShininess : m.shininess);
   Vec3<T> emissive(T(0)), ambient(T(0)), diffuse(T(0)), specular(T(0));
   if (!o.emissivePerLight) emissive = widen<T>(m.emissive);
-  for (const auto& eyeLight : lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const EyeLight& eyeLight = lights[i];
     const Light& light = eyeLight.light;
-    const Vec3<T> lightPos = widen<T>(o.lightPositionsInWorld ? light.positionWorld : eyeLight.positionEye);
+    const bool given = directions && i < directions->towardsLights.size();
+    const Vec3<T> lightPos = widen<T>(o.lightPositionsInWorld ? light.positionWorld
+                                      : o.lightMovedByModel  ? eyeLight.positionEyeMovedByModel
+                                                             : eyeLight.positionEye);
     const Vec3<T> toLight = lightPos - P;
-    const Vec3<T> L = glm::normalize(toLight);                   // unit vector towards the light
-    const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(-P);   // unit vector towards the eye
+    const Vec3<T> L = glm::normalize(given ? widen<T>(directions->towardsLights[i]) : toLight);  // unit, towards the light
+    const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(given ? widen<T>(directions->towardsEye) : -P);  // unit, towards the eye
     const T d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)
               : o.attenuationDistance == AttenuationDistance::ToEye   ? glm::length(P)
                                                                       : T(1);
-    const T att = attenuationIn(light, d);
+    const T att = attenuationIn(light, d, o.attenuationChange);
+    if (o.emissiveAttenuated && &eyeLight == &lights.front() && !o.emissivePerLight) emissive *= att;
     const T nDotL = glm::dot(N, L);
     LightGeometry g{double(glm::length(toLight)), double(att), double(nDotL), 0.0, double(glm::length(L + V)), false};
     if (o.emissivePerLight) emissive += widen<T>(m.emissive);   // the lecture's literal reading
@@ -65,7 +74,8 @@ Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const 
         const Vec3<T> R = o.reflectLAboutN ? glm::reflect(L, N) : glm::reflect(-L, N);  // 2(N·L)N − L
         cosine = glm::dot(R, V);
       } else {
-        const Vec3<T> H = o.halfVectorUnit ? glm::normalize(L + V) : L + V;            // halfway vector
+        const Vec3<T> sum = (o.halfFromUnnormalisedL ? toLight : L) + V;
+        const Vec3<T> H = o.halfVectorUnit ? glm::normalize(sum) : sum;                // halfway vector
         cosine = glm::dot(N, H);
       }
       const T base = o.clampSpecular ? std::max(T(0), cosine) : cosine;
@@ -108,9 +118,10 @@ glm::dvec3 towardsLight(const glm::dvec3& positionEye, const EyeLight& light, co
 }
 
 LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const std::vector<EyeLight>& lights,
-                         const Material& m, const LightingOptions& o, std::vector<LightGeometry>* geometry) {
+                         const Material& m, const LightingOptions& o, std::vector<LightGeometry>* geometry,
+                         const InterpolatedDirections* directions) {
   LightingTerms t;
-  (void)sumIn<double>(positionEye, normalEye, lights, m, o, &t, geometry);
+  (void)sumIn<double>(positionEye, normalEye, lights, m, o, &t, geometry, directions);
   return t;
 }
 

@@ -18,6 +18,13 @@ namespace reference {
 
 enum class Specular { None, Phong, BlinnPhong };
 enum class AttenuationDistance { ToLight, ToEye, OfUnitVector };
+// Wrong readings of the attenuation formula the scene's light asks for.
+enum class AttenuationChange {
+  None,
+  InverseDistanceForSquare,  // 1/d where 1/d² is asked
+  WithoutMin,                // OpenGL's 1/(c1 + c2·d + c3·d²) without min(1, ·)
+  LinearQuadraticSwapped,    // c1 + c3·d + c2·d²
+};
 
 struct LightingOptions {
   Specular specular = Specular::Phong;
@@ -35,6 +42,10 @@ struct LightingOptions {
   AttenuationDistance attenuationDistance = AttenuationDistance::ToLight;
   bool ambientAttenuated = false;
   bool lightAsViewer = false;          // V = L
+  AttenuationChange attenuationChange = AttenuationChange::None;
+  bool emissiveAttenuated = false;     // Ke multiplied by the (first) light's Att
+  bool halfFromUnnormalisedL = false;  // H = normalize((light − P) + V), L not normalised first
+  bool lightMovedByModel = false;      // the light position turned by the model matrix, as if part of the object
 };
 
 // One point light in eye space, with its world position kept for the
@@ -42,6 +53,7 @@ struct LightingOptions {
 struct EyeLight {
   Light light;
   glm::dvec3 positionEye{0.0};
+  glm::dvec3 positionEyeMovedByModel{0.0};  // eyeFromWorld · worldFromModel · position: the wrong model that moves it
 };
 
 struct LightingTerms {
@@ -60,12 +72,22 @@ struct LightGeometry {
   bool specularUsed = false; // the specular term was evaluated (not gated off, not None)
 };
 
+// L and V as a fragment shader gets them when the vertex shader computed
+// them (unit there) and they were interpolated: one towards each light, one
+// towards the eye, normalised again per pixel here. The distance for
+// attenuation still comes from P.
+struct InterpolatedDirections {
+  std::vector<glm::dvec3> towardsLights;
+  glm::dvec3 towardsEye{0.0};
+};
+
 // P and N in eye space; N need not be unit (a caller that forgets to
 // renormalise passes it as it is). `geometry`, when given, receives one
-// entry per light.
+// entry per light; `directions`, when given, replaces L and V.
 [[nodiscard]] LightingTerms lightPoint(const glm::dvec3& positionEye, const glm::dvec3& normalEye,
                                        const std::vector<EyeLight>& lights, const Material& material,
-                                       const LightingOptions& options, std::vector<LightGeometry>* geometry = nullptr);
+                                       const LightingOptions& options, std::vector<LightGeometry>* geometry = nullptr,
+                                       const InterpolatedDirections* directions = nullptr);
 
 // The same sum evaluated in long double, for testing the double reference
 // against a higher-precision evaluation of the same formula.

@@ -28,9 +28,22 @@ ShadingContext makeShadingContext(const Scene& scene) {
   c.scene = &scene;
   c.transforms = deriveTransforms(scene);
   for (const auto& light : scene.lights) {
-    c.lights.push_back({light, glm::dvec3(c.transforms.eyeFromWorld * glm::dvec4(light.positionWorld, 1.0))});
+    c.lights.push_back({light, glm::dvec3(c.transforms.eyeFromWorld * glm::dvec4(light.positionWorld, 1.0)),
+                        glm::dvec3(c.transforms.eyeFromModel * glm::dvec4(light.positionWorld, 1.0))});
   }
   return c;
+}
+
+InterpolatedDirections directionsAt(const std::array<glm::dvec3, 3>& p, const std::array<double, 3>& w, const ShadingContext& context,
+                                    const LightingOptions& options) {
+  InterpolatedDirections d;
+  for (const auto& light : context.lights) {
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 3; ++k) sum += w[std::size_t(k)] * glm::normalize(towardsLight(p[std::size_t(k)], light, options));
+    d.towardsLights.push_back(sum);
+  }
+  for (int k = 0; k < 3; ++k) d.towardsEye += w[std::size_t(k)] * glm::normalize(-p[std::size_t(k)]);
+  return d;
 }
 
 VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionModel, const glm::dvec3& normalModel,

@@ -9,6 +9,7 @@
 #include "reference/scene.h"
 #include "reference/transforms.h"
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -32,7 +33,9 @@ struct ShadingModel {
   bool normaliseAtVertex = true;      // N normalised in the vertex shader (per pixel: before interpolating)
   bool renormalisePerPixel = true;    // wrong model when false
   bool modelMatrixForNormals = false; // wrong model: N by the model-view matrix, not its inverse transpose
+  bool directionsPerVertex = false;   // per pixel: L and V made unit at the vertices and interpolated (accepted)
 };
+
 
 [[nodiscard]] std::optional<ModelKind> modelKindFromName(std::string_view name);
 
@@ -51,6 +54,12 @@ struct ShadingContext {
 };
 
 [[nodiscard]] ShadingContext makeShadingContext(const Scene& scene);
+
+// A per-pixel model's L and V at a pixel under directionsPerVertex: made
+// unit at the triangle's three vertices (eye space), blended with its weights.
+[[nodiscard]] InterpolatedDirections directionsAt(const std::array<glm::dvec3, 3>& vertexPositionsEye,
+                                                  const std::array<double, 3>& weights, const ShadingContext& context,
+                                                  const LightingOptions& options);
 
 [[nodiscard]] VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionModel,
                                        const glm::dvec3& normalModel, const ShadingContext& context);

@@ -86,6 +86,12 @@ ReferenceImage renderReference(const Scene& scene, const Mesh& mesh, const Shadi
       }
       const Conditioning pc = conditionAt(model, interpolated.positionEye, interpolated.normalEye, model.renormalisePerPixel, context);
       image.colour[i] = pc.colour ? *pc.colour : shadePixel(model, interpolated, context);  // the sum once per pixel
+      if (model.directionsPerVertex && model.kind == ModelKind::Lighting) {
+        // L and V from the vertices; the spread estimated at P's own directions is close enough for a tolerance.
+        const auto directions = directionsAt({a.positionEye, b.positionEye, c.positionEye}, frag.weights, context, model.lighting);
+        const glm::dvec3 N = model.renormalisePerPixel ? glm::normalize(interpolated.normalEye) : interpolated.normalEye;
+        image.colour[i] = lightPoint(interpolated.positionEye, N, context.lights, context.scene->material, model.lighting, nullptr, &directions).sum();
+      }
       image.spread[i] = pc.spread;
       image.undefined[i] = pc.undefined;
       if (pc.undefined == Undefined::None) {

@@ -62,3 +62,6 @@ target_compile_definitions(diagnosis_cases PRIVATE
   PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
 phongcheck_compile_options(diagnosis_cases)
+# Fails when D < 0.9·K or F > 0 (tests/diagnose/diagnosis_cases.cpp).
+add_test(NAME diagnosis COMMAND diagnosis_cases)
+set_tests_properties(diagnosis PROPERTIES TIMEOUT 1800)

@@ -99,8 +99,8 @@ std::string simpleNumber(double k) {
 
 }  // namespace
 
-std::optional<Finding> fitTerms(const TermFitInput& in) {
-  if (in.model->kind != reference::ModelKind::Lighting || in.failingPixels <= in.settings.allowedFailingPixels) return std::nullopt;
+std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, double>* shares) {
+  if (in.model->kind != reference::ModelKind::Lighting || in.failingPixels <= in.settings.allowedFailingPixels) return {};
   const Fitter fit(in);
   const reference::Scene& scene = *in.scene;
   const int lights = int(scene.lights.size());
@@ -126,7 +126,7 @@ std::optional<Finding> fitTerms(const TermFitInput& in) {
     hypotheses.push_back({"missing:" + id, name + " is missing from the colour: the image is the lecture's sum without it",
                           combine(full, part.colours, -1.0)});
     const double k = std::round(fit.scaleOf(part.colours) * 20.0) / 20.0;
-    if (k > 0.04 && std::abs(k - 1.0) > 0.04)
+    if (k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
       hypotheses.push_back({"scaled:" + id, name + " is " + simpleNumber(k) + "× the lecture's", combine(full, part.colours, k - 1.0)});
   }
   // A light missing altogether.
@@ -189,6 +189,10 @@ std::optional<Finding> fitTerms(const TermFitInput& in) {
       kdScene.material.specular = scene.material.diffuse;
       if (auto c = fit.render(kdScene, *in.model))
         hypotheses.push_back({fmt::format("specular-kd[{}]", i), "the specular term" + of + " uses Kd where Ks belongs", combine(base, *c, 1.0)});
+      auto noKs = alone(scene, Term::Specular, i);
+      noKs.material.specular = glm::dvec3(1.0);
+      if (auto c = fit.render(noKs, *in.model))
+        hypotheses.push_back({fmt::format("specular-no-ks[{}]", i), "the specular term" + of + " leaves out Ks, the material's specular colour", combine(base, *c, 1.0)});
       auto noIs = alone(scene, Term::Specular, i);
       noIs.lights[std::size_t(i)].specular = glm::dvec3(1.0);
       if (auto c = fit.render(noIs, *in.model))
@@ -218,26 +222,38 @@ std::optional<Finding> fitTerms(const TermFitInput& in) {
     }
   }
 
-  // The best, and whether it is alone in explaining the image.
-  const Hypothesis* best = nullptr;
-  int bestFailing = in.failingPixels;
-  int explainingOutright = 0;
-  for (const auto& h : hypotheses) {
-    const int failing = fit.failingWith(h.colours);
-    if (failing <= in.settings.allowedFailingPixels) ++explainingOutright;
-    if (failing < bestFailing) bestFailing = failing, best = &h;
+  // The best; every one that explains the image outright.
+  std::vector<int> failing(hypotheses.size());
+  for (std::size_t i = 0; i < hypotheses.size(); ++i) {
+    failing[i] = fit.failingWith(hypotheses[i].colours);
+    if (shares) (*shares)[hypotheses[i].subject] = double(in.failingPixels - failing[i]) / in.failingPixels;
   }
-  if (!best) return std::nullopt;
+  const auto bestAt = std::min_element(failing.begin(), failing.end());
+  if (bestAt == failing.end() || *bestAt >= in.failingPixels) return {};
+  const int bestFailing = *bestAt;
   const int explained = in.failingPixels - bestFailing;
   const bool outright = bestFailing <= in.settings.allowedFailingPixels;
-  if (!outright && (explained * 10 < in.failingPixels * 9 || bestFailing * 10 > in.failingPixels)) return std::nullopt;
-  Finding f{finding_kind::kTermFit,
-            best->claim + (outright ? fmt::format(" (explains all {} failing pixels)", in.failingPixels)
-                                    : fmt::format(" (explains {} of the {} failing pixels)", explained, in.failingPixels)),
-            best->subject, outright && explainingOutright == 1 ? Certainty::Proven : Certainty::Likely, in.sceneName};
-  f.pixelsExplained = explained;
-  f.pixelsFailing = in.failingPixels;
-  return f;
+  if (!outright && (explained * 10 < in.failingPixels * 9 || bestFailing * 10 > in.failingPixels)) return {};
+  std::vector<Finding> out;
+  const auto finding = [&](const Hypothesis& h, int remaining, Certainty certainty) {
+    Finding f{finding_kind::kTermFit,
+              h.claim + (remaining <= in.settings.allowedFailingPixels ? fmt::format(" (explains all {} failing pixels)", in.failingPixels)
+                                                                    : fmt::format(" (explains {} of the {} failing pixels)",
+                                                                                  in.failingPixels - remaining, in.failingPixels)),
+              h.subject, certainty, in.sceneName};
+    f.pixelsExplained = in.failingPixels - remaining;
+    f.pixelsFailing = in.failingPixels;
+    return f;
+  };
+  if (!outright) {
+    out.push_back(finding(hypotheses[std::size_t(bestAt - failing.begin())], bestFailing, Certainty::Likely));
+    return out;
+  }
+  const int explaining = int(std::count_if(failing.begin(), failing.end(), [&](int f) { return f <= in.settings.allowedFailingPixels; }));
+  for (std::size_t i = 0; i < hypotheses.size(); ++i)
+    if (failing[i] <= in.settings.allowedFailingPixels)
+      out.push_back(finding(hypotheses[i], failing[i], explaining == 1 ? Certainty::Proven : Certainty::Likely));
+  return out;
 }
 
 }  // namespace phongcheck

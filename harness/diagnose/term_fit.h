@@ -17,8 +17,9 @@
 #include "reference/reference_image.h"
 #include "reference/scene.h"
 
-#include <optional>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace phongcheck {
 
@@ -34,7 +35,12 @@ struct TermFitInput {
   std::string sceneName;
 };
 
-// The best explaining change as a finding (kind term-fit), or nothing.
-[[nodiscard]] std::optional<Finding> fitTerms(const TermFitInput& input);
+// The best explaining change as a finding (kind term-fit), or nothing; every
+// change that explains the image outright when several do (this scene cannot
+// tell them apart; another may).
+// `shares`, when given, gets every change tried, by subject, with the share
+// of the failing pixels it explains here: evidence for or against a reading
+// another scene suggests.
+[[nodiscard]] std::vector<Finding> fitTerms(const TermFitInput& input, std::map<std::string, double>* shares = nullptr);
 
 }  // namespace phongcheck

@@ -114,7 +114,7 @@ bool mattersHere(const reference::Scene& scene, const Quantity& q, const referen
 
 std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const reference::ShadingModel& model, const BindingPlan& plan,
                                            const reference::Mesh& mesh, const reference::ReferenceImage& expected,
-                                           const FloatImage& drawn, Renderer& renderer) {
+                                           const FloatImage& drawn, Renderer& renderer, std::vector<std::string>* arrived) {
   std::vector<Finding> silent;
   const reference::Scene scene = sceneAsDelivered(plan, spec.scene);
   // What the scene uses but no input of the shaders carries at all: a fact of
@@ -141,6 +141,7 @@ std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const referenc
                         {float(scene.background.r), float(scene.background.g), float(scene.background.b)},
                         &inputs, &mesh.indices};
     const DrawResult redrawn = renderer.draw(request);
+    if (redrawn.error.empty() && !sameColours(redrawn.image, drawn) && arrived) arrived->push_back(input.variable);
     if (redrawn.error.empty() && sameColours(redrawn.image, drawn)) {
       // The render with it changed isolates it: proven.
       Finding f{finding_kind::kDoesNotArrive,

@@ -20,10 +20,12 @@ namespace phongcheck {
 // `expected` is the scene's reference as checkScene computed it (as
 // delivered), with `model`: the accepted variant closest to the image, so an
 // input counts only where that model says it shows. Findings of kind
-// does-not-arrive, for the scene named `spec.name`.
+// does-not-arrive, for the scene named `spec.name`. `arrived` gets the
+// inputs that were tested and did change the image: evidence against a
+// claim another scene makes about them.
 [[nodiscard]] std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const reference::ShadingModel& model,
                                                          const BindingPlan& plan, const reference::Mesh& mesh,
                                                          const reference::ReferenceImage& expected, const FloatImage& drawn,
-                                                         Renderer& renderer);
+                                                         Renderer& renderer, std::vector<std::string>* arrived = nullptr);
 
 }  // namespace phongcheck

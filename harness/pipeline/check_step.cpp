@@ -14,7 +14,9 @@
 #include "reference/catalogue.h"
 #include "reference/reference_image.h"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -38,7 +40,7 @@ constexpr int kDiagnosisMargin = 10;
 
 std::optional<Finding> wrongModelFinding(const FloatImage& image, const reference::Scene& scene, const reference::Mesh& mesh,
                                          const StepSpec& step, const SceneSpec& spec, const CompareSettings& settings,
-                                         int correctFailing) {
+                                         int correctFailing, std::map<std::string, double>* shares) {
   const reference::StepTraits traits = step.traits();
   const reference::ModelChange* bestChange = nullptr;
   int bestFailing = correctFailing;
@@ -49,6 +51,7 @@ std::optional<Finding> wrongModelFinding(const FloatImage& image, const referenc
     const auto ref = reference::renderReference(scene, mesh, wrong, spec.edgeBandPixels);
     if (!ref.ok()) continue;
     const int failing = compareImages(image, ref, settings).failingPixels;
+    if (shares && correctFailing > 0) (*shares)[std::string(finding_kind::kWrongModel) + "/" + std::string(change.id)] = double(correctFailing - failing) / correctFailing;
     if (failing < bestFailing) {
       bestFailing = failing;
       bestChange = &change;
@@ -207,7 +210,47 @@ struct SceneContext {
   bool selfChecked = false;
   std::string selfCheckFailure;  // the harness's uploads did not arrive: every failing scene after is suspect
   bool firstUseDone = false;
+  std::vector<Finding> explanations;  // each failing scene's best (ties kept)
+  std::vector<std::map<std::string, double>> sceneShares;  // per failing scene: each reading tried, the share it explains
+  std::vector<std::string> arrived;  // inputs some scene saw change the image
 };
+
+// The explanation with the largest total share of failing pixels explained
+// over the scenes where it was the best: one reading for the whole step, not
+// a different one per scene. Readings the scenes cannot tell apart are said
+// together, as likely.
+// A reading another failing scene tried and found to explain less than half
+// of its failing pixels is refuted: the same code made every scene.
+std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const std::vector<std::map<std::string, double>>& sceneShares) {
+  std::map<std::string, double> score;
+  const auto key = [](const Finding& f) { return f.kind + "/" + f.subject; };
+  std::vector<Finding> explanations;
+  for (const auto& f : all) {
+    const bool refuted = std::any_of(sceneShares.begin(), sceneShares.end(), [&](const auto& shares) {
+      const auto it = shares.find(key(f));
+      return it != shares.end() && it->second < 0.5;
+    });
+    if (!refuted) explanations.push_back(f);
+  }
+  for (const auto& f : explanations) score[key(f)] += f.pixelsFailing > 0 ? double(f.pixelsExplained) / f.pixelsFailing : 0.0;
+  double top = -1.0;
+  for (const auto& [k, v] : score) top = std::max(top, v);
+  std::vector<const Finding*> tied;  // the first occurrence of each top reading
+  for (const auto& f : explanations)
+    if (std::abs(score[key(f)] - top) < 1e-9 && std::none_of(tied.begin(), tied.end(), [&](const Finding* g) { return key(*g) == key(f); }))
+      tied.push_back(&f);
+  if (tied.empty()) return std::nullopt;
+  Finding best = *tied.front();
+  for (std::size_t i = 1; i < tied.size(); ++i) {
+    best.claim += "; or " + tied[i]->claim;
+    best.subject += " | " + tied[i]->subject;
+  }
+  if (tied.size() > 1) {
+    best.claim += " (the scenes cannot tell these apart)";
+    best.certainty = Certainty::Likely;
+  }
+  return best;
+}
 
 // The divergence probe for a failed step, in one failing scene: preferably
 // one whose sphere is moved (on the unit sphere at the origin P = N in model
@@ -275,6 +318,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   std::optional<Comparison> best;
   reference::ReferenceImage expected;
   reference::ShadingModel matchedModel = step.model;
+  std::pair<reference::ReferenceImage, int> lecture;  // the lecture's model itself: its image and failing pixels
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
     auto image = reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
@@ -287,6 +331,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     const auto compareStart = Clock::now();
     Comparison c = compareImages(drawn.image, image, settings);
     result.compareMs += msSince(compareStart);
+    if (candidate.name.empty()) lecture = {image, c.failingPixels};  // the term fit's other base
     if (!best || c.failingPixels < best->failingPixels) {
       best = std::move(c);
       expected = std::move(image);
@@ -296,6 +341,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     if (best->passed(settings)) break;
   }
   Comparison comparison = std::move(*best);
+  const bool closestIsAVariant = !result.variant.empty();
   if (comparison.alphaNotOnePixels > 0) {
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.alphaNotOnePixels) +
                                   " pixels have alpha ≠ 1; on a web page the canvas would blend them");
@@ -366,12 +412,35 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       context.program.restore(renderer);
     }
     // An input that never arrives explains more than any wrong model: said before it.
-    for (auto& f : inputsThatDoNotArrive(spec, matchedModel, plan, mesh, expected, drawn.image, renderer)) found.push_back(std::move(f));
-    if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels)) found.push_back(std::move(*f));
-    if (auto f = fitTerms({&drawn.image, &delivered, &mesh, &matchedModel, &expected, spec.edgeBandPixels, settings,
-                           comparison.failingPixels, spec.name}))
-      found.push_back(std::move(*f));
-    for (const auto& f : found) result.diagnosis += (result.diagnosis.empty() ? "" : "; ") + f.claim;
+    for (auto& f : inputsThatDoNotArrive(spec, matchedModel, plan, mesh, expected, drawn.image, renderer, &context.arrived)) found.push_back(std::move(f));
+    // What the image is: a catalogued wrong model or a change of the sum's
+    // terms. The step names the one that explains its failing scenes best.
+    // On a tie the term fit, which names the part of the sum, comes first.
+    std::vector<Finding> explanations;
+    std::map<std::string, double> termShares, shares;
+    // Fitted on the closest accepted variant and, when that is another, on
+    // the lecture's model too: a mistake is a change of what the student
+    // meant to write, and the closest variant may only be closest by chance.
+    std::vector<Finding> fitted = fitTerms({&drawn.image, &delivered, &mesh, &matchedModel, &expected, spec.edgeBandPixels, settings,
+                                            comparison.failingPixels, spec.name},
+                                           &termShares);
+    if (closestIsAVariant) {
+      std::map<std::string, double> lectureShares;
+      auto onLecture = fitTerms({&drawn.image, &delivered, &mesh, &step.model, &lecture.first, spec.edgeBandPixels, settings,
+                                 lecture.second, spec.name},
+                                &lectureShares);
+      const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };
+      if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);
+    }
+    for (auto& f : fitted) explanations.push_back(std::move(f));
+    for (const auto& [subject, share] : termShares) shares[std::string(finding_kind::kTermFit) + "/" + subject] = share;
+    if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels, &shares))
+      explanations.push_back(std::move(*f));
+    context.sceneShares.push_back(std::move(shares));
+    int mostExplained = 0;
+    for (const auto& f : explanations) mostExplained = std::max(mostExplained, f.pixelsExplained);
+    for (auto& f : explanations)
+      if (f.pixelsExplained == mostExplained) context.explanations.push_back(std::move(f));
     for (auto& f : found) addFinding(stepResult, std::move(f));
     std::ostringstream why;
     if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
@@ -446,20 +515,30 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
   result.status = worstOf(result.scenes);
   if (result.status == Status::Fail) probeDivergence(result, step, plan, context, renderer);
+  if (auto best = bestExplanation(context.explanations, context.sceneShares)) addFinding(result, std::move(*best));
+  // An input one scene saw change nothing but another saw change the image does reach the colour.
+  std::erase_if(result.findings, [&](const Finding& f) {
+    return f.kind == finding_kind::kDoesNotArrive && std::find(context.arrived.begin(), context.arrived.end(), f.subject) != context.arrived.end();
+  });
+  // A probe compares values at one pixel; where an attribute is not what was
+  // sent, the pixel shows another point of the sphere and every value there
+  // differs: no divergence claim. Nor one without a variable that diverges.
+  const bool geometryWrong = std::any_of(result.findings.begin(), result.findings.end(),
+                                         [](const Finding& f) { return f.kind == finding_kind::kFirstUse; });
   for (const auto& scene : result.scenes) {
-    if (!scene.probes || scene.probes->variables.empty()) continue;
-    const auto* first = scene.probes->firstDiverging();
-    Finding f{finding_kind::kDivergence, scene.probes->sentence(), first ? first->name : "", Certainty::Likely, scene.name,
-              first ? first->file : "", first ? first->line : 0};
-    addFinding(result, std::move(f));
+    const auto* first = scene.probes ? scene.probes->firstDiverging() : nullptr;
+    if (!first || geometryWrong) continue;
+    addFinding(result, {finding_kind::kDivergence, scene.probes->sentence(), first->name, Certainty::Likely, scene.name, first->file, first->line});
   }
   if (result.status == Status::Pass) result.findings.clear();  // a passing step carries no claim
   orderFindings(result.findings);
-  for (const auto& s : result.scenes) {
-    if (!s.diagnosis.empty()) {
-      result.diagnosis = "scene " + s.name + ": " + s.diagnosis;  // the first failing scene speaks for the step
-      break;
-    }
+  // The one-line diagnosis (JSON "diagnosis", kept for its readers): the
+  // findings of the first failing scene that has any, best first.
+  for (auto& scene : result.scenes) {
+    if (scene.status == Status::Pass || scene.status == Status::Skipped) continue;
+    for (const auto& f : result.findings)
+      if (f.scene == scene.name) scene.diagnosis += (scene.diagnosis.empty() ? "" : "; ") + f.claim;
+    if (result.diagnosis.empty() && !scene.diagnosis.empty()) result.diagnosis = "scene " + scene.name + ": " + scene.diagnosis;
   }
   return result;
 }

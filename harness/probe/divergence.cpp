@@ -4,6 +4,7 @@
 #include "harness/probe/agreement.h"
 #include "harness/probe/instrument.h"
 #include "harness/probe/probe_draw.h"
+#include "reference/catalogue.h"
 #include "reference/intermediates.h"
 
 #include <fmt/format.h>
@@ -16,6 +17,12 @@ namespace {
 
 std::string label(const reference::NamedValue& v) { return v.name + (v.space.empty() ? "" : " (" + v.space + ")"); }
 
+bool isZero(const std::vector<double>& v) {
+  for (double c : v)
+    if (!(std::abs(c) <= kProbeAgreement)) return false;
+  return true;
+}
+
 }  // namespace
 
 std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
@@ -27,8 +34,15 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   const bool perVertex = step.model.evaluation == reference::Evaluation::PerVertex;
   const Stage stage = perVertex ? Stage::Vertex : Stage::Fragment;
   const ShaderSource& source = perVertex ? shaders.vertex : shaders.fragment;
-  const auto ref = reference::intermediatesAt(scene, mesh, step.model, x, y, spec.edgeBandPixels, perVertex);
-  if (!ref.error.empty() || !ref.covered) return std::nullopt;
+  // The quantities of every accepted variant: a value the student's accepted
+  // reading computes (N before renormalising, a gated highlight) is right.
+  reference::PixelIntermediates ref;
+  for (const auto& accepted : reference::acceptedModels(step.model, step.variants)) {
+    auto values = reference::intermediatesAt(scene, mesh, accepted.model, x, y, spec.edgeBandPixels, perVertex);
+    if (!values.error.empty() || !values.covered) return std::nullopt;
+    ref.covered = true;
+    for (auto& v : values.values) ref.values.push_back(std::move(v));
+  }
   static const std::regex declaration(R"(\b(float|vec2|vec3|vec4)\s+([A-Za-z_]\w*)\s*=)");
   const Delivery inputs = deliver(plan, spec.scene, mesh);
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
@@ -43,17 +57,32 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
     for (int i = 0; i < n; ++i) v.value.push_back(drawn->at(x, y)[std::size_t(i)]);
     double nearest = INFINITY;
+    // A vec4 with w = 1 is the point its xyz names, with w = 0 the direction (the course keeps P as a vec4).
+    const bool homogeneous = n == 4 && (std::abs(v.value[3] - 1.0) <= kProbeAgreement || std::abs(v.value[3]) <= kProbeAgreement);
+    const std::vector<double> xyz = homogeneous ? std::vector<double>(v.value.begin(), v.value.begin() + 3) : v.value;
+    const std::string w = !homogeneous ? "" : std::abs(v.value[3]) <= kProbeAgreement ? " with w = 0" : " with w = 1";
+    std::vector<double> negated = xyz;
+    for (double& c : negated) c = -c;
     for (const auto& q : ref.values) {
-      if (q.value.size() != v.value.size()) continue;
-      const double d = largestComponentDifference(v.value, q.value);
-      if (d <= kProbeAgreement && v.equals.empty()) v.equals = label(q);
+      if (q.value.size() != xyz.size()) continue;
+      const double d = largestComponentDifference(xyz, q.value);
+      if (d <= kProbeAgreement && v.equals.empty()) v.equals = label(q) + w;
+      // A vector equal to −Q is Q under the other sign convention (L from the light): consistent, not wrong.
+      // Only L and V have such a convention; a negated R is reflect(L, N), a mistake.
+      if ((q.name == "L" || q.name == "V") && !isZero(q.value) && v.equals.empty() && agrees(negated, q.value))
+        v.equals = "−" + label(q) + w + " (the opposite sign convention)";
       if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
     if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
     // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
     // the earlier one was only a step towards it (a copy renormalised later).
+    // Zeros and colours prove nothing: two accumulators still at 0, or a sum
+    // that is only its ambient part on the dark side, are no mix-up. Only
+    // geometric vectors (N, L, V, R, H, P: they have a space) make the claim.
     for (const auto& earlier : out.variables)
-      if (!v.equals.empty() && earlier.equals == v.equals && agrees(earlier.value, v.value)) v.sameAs = earlier.name;
+      if (!v.equals.empty() && !isZero(v.value) && v.equals.find(" (") != std::string::npos && earlier.equals == v.equals &&
+          agrees(earlier.value, v.value))
+        v.sameAs = earlier.name;
     out.variables.push_back(std::move(v));
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }

@@ -73,6 +73,13 @@ StepSpec readStep(Reader& r, const toml::table& t, const SceneSpec& defaults, co
       if (scene.name.empty()) r.error(st, "a scene needs a name");
       scene.purpose = r.string(st->get("purpose"), "");
       readSceneSettings(r, *st, materials, scene);
+      // The neutral values (DESIGN.md): a step without specular sends Ks = Is = 0
+      // whatever a preset material holds, so a shader with one colour for Id
+      // and Is, or a later shader of the family, shows no highlight here.
+      if (step.model.lighting.specular == reference::Specular::None) {
+        scene.scene.material.specular = glm::dvec3(0.0);
+        for (auto& light : scene.scene.lights) light.specular = glm::dvec3(0.0);
+      }
       step.scenes.push_back(std::move(scene));
     }
   }
@@ -96,9 +103,12 @@ reference::StepTraits StepSpec::traits() const {
     t.emissive = t.emissive || s.scene.material.emissive != glm::dvec3(0.0);
     for (const auto& l : s.scene.lights) {
       t.attenuated = t.attenuated || l.attenuation != reference::Attenuation::None;
+      t.inverseSquare = t.inverseSquare || l.attenuation == reference::Attenuation::InverseSquare;
+      t.openGlAttenuation = t.openGlAttenuation || l.attenuation == reference::Attenuation::OpenGL;
       t.ambient = t.ambient || l.ambient * s.scene.material.ambient != glm::dvec3(0.0);
     }
   }
+  t.blinnAccepted = std::find(variants.begin(), variants.end(), "blinn-phong-highlights") != variants.end();
   return t;
 }
 

@@ -112,14 +112,19 @@ int main(int argc, char** argv) {
       falseHere += int(result.findings.size());
     } else {
       ++mistakes;
-      const Pattern cause = patternFrom(*spec["cause"].as_table());
+      // One cause, or several diagnoses any of which names it.
+      std::vector<Pattern> causes;
+      if (const auto* one = spec["cause"].as_table()) causes.push_back(patternFrom(*one));
+      if (const auto* many = spec["cause"].as_array())
+        for (const auto& t : *many) causes.push_back(patternFrom(*t.as_table()));
+      const auto isCause = [&](const Finding& f) { return std::any_of(causes.begin(), causes.end(), [&](const Pattern& p) { return matches(f, p); }); };
       std::vector<Pattern> alsoTrue;
       if (const auto* a = spec["also_true"].as_array())
         for (const auto& t : *a) alsoTrue.push_back(patternFrom(*t.as_table()));
-      if (result.status != Status::Pass && !result.findings.empty() && matches(result.findings.front(), cause)) ++right;
+      if (result.status != Status::Pass && !result.findings.empty() && isCause(result.findings.front())) ++right;
       else verdict = result.status == Status::Pass ? " [passes: not detected]" : " [not named first]";
       for (const auto& f : result.findings) {
-        const bool truthful = matches(f, cause) || std::any_of(alsoTrue.begin(), alsoTrue.end(), [&](const Pattern& p) { return matches(f, p); });
+        const bool truthful = isCause(f) || std::any_of(alsoTrue.begin(), alsoTrue.end(), [&](const Pattern& p) { return matches(f, p); });
         falseHere += !truthful;
       }
     }
