@@ -17,6 +17,7 @@ add_executable(harness_tests
   validate/info_log_test.cpp
   validate/glsl_facts_test.cpp
   diagnose/undefined_ops_test.cpp
+  diagnose/term_fit_test.cpp
   source/script_extract_test.cpp
   core/clean_text_test.cpp
   report/output_file_test.cpp

@@ -136,8 +136,7 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
         ++result.stiffPixels;
         result.largestShareOfSpread = std::max(result.largestShareOfSpread, error / widest);
       }
-      const double worstExcess = result.worst ? result.worst->error - result.worst->allowed : -1e300;
-      if (!result.worst || error - allowed > worstExcess) result.worst = PixelDifference{x, y, want, shown, error, allowed};
+      if (!result.worst || excess > result.worst->excess) result.worst = PixelDifference{x, y, want, shown, error, allowed, excess};
     }
   }
   result.rmse = result.comparedPixels > 0 ? std::sqrt(sumSquares / (3.0 * result.comparedPixels)) : 0.0;

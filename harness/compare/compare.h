@@ -32,6 +32,10 @@ struct PixelDifference {
   std::array<double, 3> actual{};    // canvas RGB; NaN stays NaN
   double error = 0.0;                // largest channel difference
   double allowed = 0.0;              // the tolerance this pixel had (canvas tolerance + spread)
+  // How far beyond its allowance the pixel lies, in its worst channel (each
+  // channel against its own range); > 0 exactly when the pixel fails.
+  double excess = 0.0;
+  [[nodiscard]] bool fails() const { return excess > 0.0; }
 };
 
 enum class PixelVerdict : std::uint8_t { NotCompared, Ok, Fails, NotANumber, ImplausibleEdge, Undefined };
@@ -56,7 +60,7 @@ struct Comparison {
   double largestShareOfSpread = 0.0;
   int stiffPixels = 0;
   double rmse = 0.0;
-  std::optional<PixelDifference> worst;  // the pixel furthest beyond its tolerance, else the largest error
+  std::optional<PixelDifference> worst;  // the pixel furthest beyond its allowance, per channel (a passing stiff pixel never outranks a failing one)
   std::optional<PixelDifference> firstNan;
   std::vector<PixelVerdict> verdicts;    // image order: the error mask
   [[nodiscard]] bool passed(const CompareSettings& s) const { return failingPixels <= s.allowedFailingPixels; }

@@ -156,7 +156,7 @@ std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene) 
 // worst failing one if covered, else the first NaN, else any covered pixel.
 std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const reference::ReferenceImage& expected) {
   const auto covered = [&](int x, int y) { return expected.raster.at(x, y).triangle >= 0; };
-  if (c.worst && c.worst->error > c.worst->allowed && covered(c.worst->x, c.worst->y)) return std::pair{c.worst->x, c.worst->y};
+  if (c.worst && c.worst->fails() && covered(c.worst->x, c.worst->y)) return std::pair{c.worst->x, c.worst->y};
   if (c.firstNan && covered(c.firstNan->x, c.firstNan->y)) return std::pair{c.firstNan->x, c.firstNan->y};
   for (int y = expected.raster.height / 2; y < expected.raster.height; ++y)
     for (int x = 0; x < expected.raster.width; ++x)
@@ -264,7 +264,7 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
   std::size_t chosen = result.scenes.size();
   for (std::size_t i = 0; i < result.scenes.size(); ++i) {
     const auto& c = result.scenes[i].comparison;
-    if (result.scenes[i].status != Status::Fail || !c || !c->worst || !(c->worst->error > c->worst->allowed)) continue;
+    if (result.scenes[i].status != Status::Fail || !c || !c->worst || !c->worst->fails()) continue;
     if (chosen == result.scenes.size() || (moved(step.scenes[i]) && !moved(step.scenes[chosen]))) chosen = i;
   }
   if (chosen == result.scenes.size()) return;
@@ -453,7 +453,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels wrong: " << offPixels
         << " off by more than " << settings.tolerance;
     if (comparison.maxAllowed > settings.tolerance * 1.5) why << " (up to " << comparison.maxAllowed << " where the lighting is stiff)";
-    if (comparison.worst && comparison.worst->error > comparison.worst->allowed) {
+    if (comparison.worst && comparison.worst->fails()) {
       why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected "
           << formatRgb(comparison.worst->expected) << ", got " << formatRgb(comparison.worst->actual);
     }

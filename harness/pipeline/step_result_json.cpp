@@ -41,11 +41,12 @@ Severity severityFrom(const std::string& name) {
 
 ojson pixelJson(const PixelDifference& p) {
   return {{"x", p.x}, {"y", p.y}, {"expected", rgb(p.expected)}, {"actual", rgb(p.actual)}, {"error", number(p.error)},
-          {"allowed", number(p.allowed)}};
+          {"allowed", number(p.allowed)}, {"excess", number(p.excess)}};
 }
 PixelDifference pixelFrom(const json& j) {
   return {j.at("x").get<int>(), j.at("y").get<int>(), rgbFrom(j.at("expected")), rgbFrom(j.at("actual")),
-          j.contains("error") ? numberFrom(j.at("error")) : 0.0, j.contains("allowed") ? numberFrom(j.at("allowed")) : 0.0};
+          j.contains("error") ? numberFrom(j.at("error")) : 0.0, j.contains("allowed") ? numberFrom(j.at("allowed")) : 0.0,
+          j.contains("excess") ? numberFrom(j.at("excess")) : 0.0};
 }
 
 // Pixels with no defined answer, by cause, with the reason in words.

@@ -166,3 +166,25 @@ TEST(Compare, AnUndefinedPixelIsNotComparedAndItsNanIsNotAFailure) {
 }
 
 }  // namespace
+
+namespace {
+
+// A pixel fails in the channel whose allowance is narrow while another
+// channel is stiff: ranked per channel, it is the worst, not a passing
+// pixel whose single allowance happens to be tighter.
+TEST(Compare, TheWorstPixelIsRankedPerChannelBeyondItsAllowance) {
+  auto ref = makeReference();
+  ref.spread.assign(12, glm::dvec3(0.0));
+  ref.spread[0] = glm::dvec3(0.3, 0.0, 0.0);  // (0, 0): red stiff, green not
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 0.2f, 0.42f, 0.6f);   // green 0.02 off: fails (its allowance is 1/255)
+  set(img, 1, 0, 0.2f, 0.403f, 0.6f);  // 0.003 off: passes
+  const auto c = phongcheck::compareImages(img, ref, {});
+  EXPECT_EQ(c.failingPixels, 1);
+  ASSERT_TRUE(c.worst);
+  EXPECT_EQ(c.worst->x, 0);
+  EXPECT_TRUE(c.worst->fails());
+  EXPECT_NEAR(c.worst->excess, 0.02 - 1.0 / 255.0, 1e-6);
+}
+
+}  // namespace

@@ -1,7 +1,10 @@
-// What phongcheck reads of GLSL text itself, before glslang: the #version
-// line, the line map and the character-set check, on any bytes.
+// What phongcheck reads of GLSL text itself: before glslang, the #version
+// line, the line map and the character-set check; after it, the scans that
+// find an operation's extent around the point glslang records (glsl_text.h),
+// from every offset of any bytes.
 #include "harness/source/shader_source.h"
 #include "harness/validate/character_set.h"
+#include "harness/validate/glsl_text.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -17,5 +20,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (d.line < 1 || d.column < 1) std::abort();  // every error is located
   }
   (void)prepared.map(-5), (void)prepared.map(1 << 30), (void)prepared.userLine(7);
+
+  namespace text = phongcheck::glsl_text;
+  const std::string code = text::codeOnly(source.text);
+  if (code.size() != source.text.size()) std::abort();  // same offsets
+  for (std::size_t i = 0; i < code.size(); ++i)
+    if ((code[i] == '\n') != (source.text[i] == '\n')) std::abort();  // same lines
+  const auto within = [&](std::size_t at, std::size_t from) { return at == phongcheck::kNoOffset || (at >= from && at <= code.size()); };
+  // Each scan is linear: at most 256 starting offsets, spread over the input.
+  const std::size_t stride = code.size() / 256 + 1;
+  for (std::size_t at = 0; at < code.size(); at += stride) {
+    const std::size_t close = text::matchingClose(code, at);
+    if (close != phongcheck::kNoOffset && (close <= at || close >= code.size())) std::abort();
+    const std::size_t open = text::matchingOpen(code, at);
+    if (open != phongcheck::kNoOffset && open >= at) std::abort();
+    if (!within(text::unaryExpressionEnd(code, at), at) || !within(text::expressionEnd(code, at), at)) std::abort();
+    if (const auto call = text::enclosingCall(code, at, "pow"); call != phongcheck::kNoOffset && (call >= at || code[call] != '(')) std::abort();
+    const auto id = text::identifierBefore(code, at);
+    if (id.found() && id.end > at) std::abort();
+  }
+  (void)text::offsetAt(source.text, 3, 2), (void)text::offsetAt(source.text, 1 << 30, 1 << 30);
   return 0;
 }

@@ -57,7 +57,7 @@ RunResult handMadeRun() {
   Comparison c;
   c.comparedPixels = 9000, c.edgePixels = 120, c.failingPixels = 412, c.nanPixels = 3;
   c.maxError = 0.31, c.rmse = 0.02;
-  c.worst = PixelDifference{140, 97, {0.9, 0.8, 0.3}, {0.6, 0.5, 0.1}, 0.3, 1.0 / 255.0};
+  c.worst = PixelDifference{140, 97, {0.9, 0.8, 0.3}, {0.6, 0.5, 0.1}, 0.3, 1.0 / 255.0, 0.3 - 1.0 / 255.0};
   c.firstNan = PixelDifference{12, 40, {0.1, 0.2, 0.3}, {NAN, NAN, NAN}, NAN, 0.0};
   offaxis.comparison = c;
   offaxis.reason = "412 of 9120 pixels wrong: 409 off by more than 0.00392157; worst at (140, 97)";
