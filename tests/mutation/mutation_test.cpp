@@ -2,14 +2,17 @@
 // catalogue's real mistakes and generic ones (flipped signs, swapped
 // operands, dropped terms, wrong swizzles, a wrong matrix) — each run
 // through the whole pipeline (glslang, Mesa, llvmpipe, reference, compare).
-// Every mutant must be detected (not pass); a mutant made to be a catalogue
-// mistake should also be diagnosed as that mistake. Prints
+// Every mutant must be detected (fail or invalid: an error or a timeout is
+// not a detection); a mutant made to be a catalogue mistake must also be
+// diagnosed as that mistake, by one of the findings the terminal shows, unless it is listed in
+// kNotDiagnosed with the reason. Prints
 //   mutants: N, detected: D, diagnosed: G
 #include "harness/pipeline/check_step.h"
 #include "harness/source/read_source.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 namespace {
@@ -22,6 +25,20 @@ struct Mutant {
   const char* find;
   const char* replace;
   const char* wrongModel;  // the catalogue id it should be diagnosed as, or ""
+  // Another finding that names the same mistake in other words, when the
+  // step says it that way (a term fit is preferred to a wrong model on a tie).
+  const char* namedAs = "";
+};
+
+// Catalogue mutants no finding names yet, and why: data, not silence.
+struct NotDiagnosed {
+  const char* step;
+  const char* wrongModel;
+  const char* why;
+};
+const NotDiagnosed kNotDiagnosed[] = {
+    {"4-phong-diffuse", "point-normalised",
+     "the shader normalises the world-space P; the catalogue's model normalises the eye-space P, so no wrong model matches (the divergence names toLight's line)"},
 };
 
 // At least three per step; each `find` must occur in the bundled file.
@@ -39,13 +56,13 @@ const Mutant kMutants[] = {
     {"3-ambient", "vertex", "v_Color = vec4(ambient + diffuse, 1.0);", "v_Color = vec4(diffuse, 1.0);", ""},
     {"3-ambient", "vertex", "u_Lamp0Amb * u_Ka", "u_Lamp0Amb * u_Kd", ""},
     {"3-specular", "vertex", "reflect(-lightDirection, normal)", "reflect(lightDirection, normal)", "reflect-l-about-n"},
-    {"3-specular", "vertex", "pow(rDotV, u_Kshiny)", "pow(rDotV, 20.0)", "shininess-fixed-20"},
+    {"3-specular", "vertex", "pow(rDotV, u_Kshiny)", "pow(rDotV, 20.0)", "shininess-fixed-20", "the specular exponent is 20"},
     {"3-specular", "vertex", "normalize(u_eyePosWorld - positionWorld)", "lightDirection", "light-as-viewer"},
     {"3-specular", "vertex", "ambient + diffuse + specular", "ambient + specular", ""},
     {"4-phong-diffuse", "fragment", "vec3 normal = normalize(v_Normal);", "vec3 normal = v_Normal;", "normal-not-renormalised"},
     {"4-phong-diffuse", "fragment", "u_Lamp0Diff * u_Kd * nDotL", "u_Lamp0Diff * u_Kd", ""},
     {"4-phong-diffuse", "fragment", "u_Lamp0Pos - v_Position", "u_Lamp0Pos - normalize(v_Position)", "point-normalised"},
-    {"4-phong-specular", "fragment", "pow(rDotV, u_Kshiny)", "pow(rDotV, 20.0)", "shininess-fixed-20"},
+    {"4-phong-specular", "fragment", "pow(rDotV, u_Kshiny)", "pow(rDotV, 20.0)", "shininess-fixed-20", "the specular exponent is 20"},
     {"4-phong-specular", "fragment", "reflect(-lightDirection, normal)", "reflect(lightDirection, normal)", "reflect-l-about-n"},
     {"4-phong-specular", "fragment", "vec3 normal = normalize(v_Normal);", "vec3 normal = v_Normal;", "normal-not-renormalised"},
     {"4-phong-specular", "fragment", "max(dot(reflected, eyeDirection), 0.0)", "max(dot(reflected, -eyeDirection), 0.0)", ""},
@@ -58,11 +75,11 @@ const Mutant kMutants[] = {
     {"5-att-inverse-distance", "fragment", "float distance = length(toLight);", "float distance = length(u_eyePosWorld - v_Position);", "attenuation-distance-to-eye"},
     {"5-att-inverse-distance", "fragment", "float distance = length(toLight);", "float distance = length(lightDirection);", "attenuation-of-unit-vector"},
     {"5-att-inverse-distance", "fragment", "vec3 ambient = u_Lamp0Amb * u_Ka;", "vec3 ambient = u_Lamp0Amb * u_Ka * attenuation;", "ambient-attenuated"},
-    {"5-att-inverse-square", "fragment", "1.0 / (distance * distance)", "1.0 / distance", ""},
+    {"5-att-inverse-square", "fragment", "1.0 / (distance * distance)", "1.0 / distance", "attenuation-1-over-d-for-d-squared"},
     {"5-att-inverse-square", "fragment", "vec3 ambient = u_Lamp0Amb * u_Ka;", "vec3 ambient = u_Lamp0Amb * u_Ka * attenuation;", "ambient-attenuated"},
     {"5-att-inverse-square", "fragment", "float distance = length(toLight);", "float distance = length(u_eyePosWorld - v_Position);", "attenuation-distance-to-eye"},
     {"5-att-opengl", "fragment", "u_Lamp0Att.y * distance", "u_Lamp0Att.z * distance", ""},
-    {"5-att-opengl", "fragment", "min(1.0, 1.0 / (", "(1.0 / (", ""},
+    {"5-att-opengl", "fragment", "min(1.0, 1.0 / (", "(1.0 / (", "attenuation-without-min"},
     {"5-att-opengl", "fragment", "float distance = length(toLight);", "float distance = length(lightDirection);", "attenuation-of-unit-vector"},
     {"5-two-lights", "fragment", "  colour += lamp(u_Lamp1Pos, u_Lamp1Amb, u_Lamp1Diff, u_Lamp1Spec, normal, eyeDirection);\n", "", ""},
     {"5-two-lights", "fragment", "reflect(-lightDirection, normal)", "reflect(lightDirection, normal)", "reflect-l-about-n"},
@@ -88,13 +105,23 @@ TEST(Mutation, EveryMutantIsDetected) {
     options.sharedBindings = step->bundledBindings;
     const StepResult r = checkStep(*step, pair, options, *validator, *made.renderer);
     ++mutants;
-    const bool killed = r.status != Status::Pass && r.status != Status::Skipped;
+    const bool killed = r.status == Status::Fail || r.status == Status::Invalid;
     detected += killed;
     EXPECT_TRUE(killed) << m.step << " survived: '" << m.find << "' → '" << m.replace << "'";
     if (*m.wrongModel) {
       ++catalogued;
-      const bool named = r.diagnosis.find(std::string("'") + m.wrongModel + "'") != std::string::npos;
+      // Among the findings the terminal shows (the best three): a true symptom
+      // proven by a render (an input that changes nothing) may come first.
+      const auto shown = r.findings.begin() + std::ptrdiff_t(std::min<std::size_t>(3, r.findings.size()));
+      const bool named = std::any_of(r.findings.begin(), shown, [&](const Finding& f) {
+        return (f.kind == finding_kind::kWrongModel && f.subject == m.wrongModel) || (*m.namedAs && f.claim.find(m.namedAs) != std::string::npos);
+      });
       diagnosed += named;
+      const bool excepted = std::any_of(std::begin(kNotDiagnosed), std::end(kNotDiagnosed), [&](const NotDiagnosed& n) {
+        return std::string(n.step) == m.step && std::string(n.wrongModel) == m.wrongModel;
+      });
+      EXPECT_TRUE(named || excepted) << m.step << ": not diagnosed as " << m.wrongModel << " (" << r.diagnosis << ")";
+      EXPECT_FALSE(named && excepted) << m.step << " / " << m.wrongModel << " is diagnosed now: take it out of kNotDiagnosed";
       if (!named) std::cout << "  not diagnosed as " << m.wrongModel << ": " << m.step << " (" << r.diagnosis << ")\n";
     }
   }
