@@ -73,7 +73,7 @@ bool nonZeroConstant(TIntermNode* node) {
 // The earliest position any node of a subtree records: where an operand's text begins, or after it.
 class EarliestLoc : public glslang::TIntermTraverser {
  public:
-  glslang::TSourceLoc loc;
+  glslang::TSourceLoc loc{};  // TSourceLoc has no constructor: zero it (line 0 = none yet)
   void take(const glslang::TSourceLoc& l) {
     if (l.line <= 0) return;
     if (loc.line <= 0 || l.line < loc.line || (l.line == loc.line && l.column < loc.column)) loc = l;
