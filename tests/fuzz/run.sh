@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target for SECONDS each (default 20). Seeds: the
 # target's own corpus in tests/fuzz/corpus/NAME/ and the project's fixtures
-# (end-to-end cases, validation cases, the bundled shaders), read in place;
+# (end-to-end, validation and diagnosis cases, the bundled shaders), read in place;
 # new inputs go to a scratch folder, so nothing in the tree is written. A
 # crash, leak, sanitizer report, hang (over 10 s for one input) or 2 GB of
 # memory fails the run; the input that did it is left in the scratch
@@ -15,7 +15,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-20}
 build=${FUZZ_BUILD:-build-fuzz}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/phongcheck-fuzz.XXXXXX")
-fixtures=(tests/e2e/cases tests/validate/cases shaders)
+fixtures=(tests/e2e/cases tests/validate/cases tests/diagnose/cases shaders)
 status=0
 for binary in "$build"/tests/fuzz/fuzz_*; do
   name=${binary##*/fuzz_}
