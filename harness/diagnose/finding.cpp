@@ -19,9 +19,4 @@ std::string findingLine(const Finding& f) {
   return std::string("finding (") + certaintyName(f.certainty) + (f.scene.empty() ? "" : ", scene " + f.scene) + "): " + f.claim;
 }
 
-std::string findingLocation(const Finding& f) {
-  if (f.file.empty()) return {};
-  return f.line > 0 ? f.file + ":" + std::to_string(f.line) : f.file;
-}
-
 }  // namespace phongcheck

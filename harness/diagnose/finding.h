@@ -46,7 +46,4 @@ void orderFindings(std::vector<Finding>& findings);
 // As the terminal and JUnit say it: "finding (proven, scene front): …".
 [[nodiscard]] std::string findingLine(const Finding& f);
 
-// "file:line" or "".
-[[nodiscard]] std::string findingLocation(const Finding& f);
-
 }  // namespace phongcheck

@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace phongcheck {
 namespace {
@@ -33,6 +34,9 @@ std::string formatRgb(const std::array<double, 3>& c) {
   out << std::fixed << "(" << c[0] << ", " << c[1] << ", " << c[2] << ")";
   return out.str();
 }
+
+// What identifies a reading across scenes: its kind and subject ("term-fit/missing:specular[0]").
+std::string readingKey(std::string_view kind, std::string_view subject) { return std::string(kind) + "/" + std::string(subject); }
 
 // A wrong model is named when it explains the image at least this many times
 // better (in failing pixels) than the lecture's model, or passes outright.
@@ -51,7 +55,7 @@ std::optional<Finding> wrongModelFinding(const FloatImage& image, const referenc
     const auto ref = reference::renderReference(scene, mesh, wrong, spec.edgeBandPixels);
     if (!ref.ok()) continue;
     const int failing = compareImages(image, ref, settings).failingPixels;
-    if (shares && correctFailing > 0) (*shares)[std::string(finding_kind::kWrongModel) + "/" + std::string(change.id)] = double(correctFailing - failing) / correctFailing;
+    if (shares && correctFailing > 0) (*shares)[readingKey(finding_kind::kWrongModel, change.id)] = double(correctFailing - failing) / correctFailing;
     if (failing < bestFailing) {
       bestFailing = failing;
       bestChange = &change;
@@ -167,10 +171,12 @@ std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const 
 // The program the scenes are drawn with: the student's, watched for
 // undefined operations (diagnose/undefined_ops.h) where it can be.
 struct DrawnProgram {
-  std::string vertexText, fragmentText;
+  const ValidationResult& validated;
   std::optional<WatchedProgram> watch;
   // A probe compiles programs of its own: this one is made current again after.
-  void restore(Renderer& renderer) const { (void)renderer.compile(vertexText, fragmentText); }
+  void restore(Renderer& renderer) const {
+    (void)renderer.compile(watch ? watch->vertexText : validated.vertex.text, watch ? watch->fragmentText : validated.fragment.text);
+  }
 };
 
 std::string nanSentence(const NanSource& source) {
@@ -223,7 +229,7 @@ struct SceneContext {
 // of its failing pixels is refuted: the same code made every scene.
 std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const std::vector<std::map<std::string, double>>& sceneShares) {
   std::map<std::string, double> score;
-  const auto key = [](const Finding& f) { return f.kind + "/" + f.subject; };
+  const auto key = [](const Finding& f) { return readingKey(f.kind, f.subject); };
   std::vector<Finding> explanations;
   for (const auto& f : all) {
     const bool refuted = std::any_of(sceneShares.begin(), sceneShares.end(), [&](const auto& shares) {
@@ -318,7 +324,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   std::optional<Comparison> best;
   reference::ReferenceImage expected;
   reference::ShadingModel matchedModel = step.model;
-  std::pair<reference::ReferenceImage, int> lecture;  // the lecture's model itself: its image and failing pixels
+  std::pair<reference::ReferenceImage, int> lecture;  // the lecture's model's image and failing pixels, once a variant is closer
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
     auto image = reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
@@ -331,8 +337,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     const auto compareStart = Clock::now();
     Comparison c = compareImages(drawn.image, image, settings);
     result.compareMs += msSince(compareStart);
-    if (candidate.name.empty()) lecture = {image, c.failingPixels};  // the term fit's other base
     if (!best || c.failingPixels < best->failingPixels) {
+      // The lecture's own image stays at hand for the term fit when a variant displaces it.
+      if (best && result.variant.empty()) lecture = {std::move(expected), best->failingPixels};
       best = std::move(c);
       expected = std::move(image);
       result.variant = candidate.name;
@@ -433,7 +440,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
       if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);
     }
     for (auto& f : fitted) explanations.push_back(std::move(f));
-    for (const auto& [subject, share] : termShares) shares[std::string(finding_kind::kTermFit) + "/" + subject] = share;
+    for (const auto& [subject, share] : termShares) shares[readingKey(finding_kind::kTermFit, subject)] = share;
     if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels, &shares))
       explanations.push_back(std::move(*f));
     context.sceneShares.push_back(std::move(shares));
@@ -502,13 +509,9 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     return invalid(std::move(result), "the shaders' inputs cannot be bound");
   }
 
-  DrawnProgram program{validated.vertex.text, validated.fragment.text,
-                       options.watchUndefined ? watchUndefinedOperations(validated) : std::nullopt};
+  DrawnProgram program{validated, options.watchUndefined ? watchUndefinedOperations(validated) : std::nullopt};
   if (program.watch && !watchedProgramCompiles(*program.watch, shaders, validator, renderer, result)) program.watch.reset();
-  if (program.watch) {
-    program.vertexText = program.watch->vertexText;
-    program.fragmentText = program.watch->fragmentText;
-  } else if (!compileInRenderer(validated, renderer, result)) {
+  if (!program.watch && !compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
   SceneContext context{shaders, validated, program, validator};
