@@ -38,7 +38,10 @@ add_library(phongcheck_core STATIC
   source/read_source.cpp
   source/script_extract.cpp
   source/shader_source.cpp
-  submission/discover.cpp
+  init/discover.cpp
+  init/manifest_text.cpp
+  init/program_reading.cpp
+  init/step_mapping.cpp
   submission/manifest.cpp
   suite/scene_reader.cpp
   suite/stress.cpp

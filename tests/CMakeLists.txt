@@ -66,3 +66,15 @@ phongcheck_compile_options(diagnosis_cases)
 # Fails when D < 0.9·K or F > 0 (tests/diagnose/diagnosis_cases.cpp).
 add_test(NAME diagnosis COMMAND diagnosis_cases)
 set_tests_properties(diagnosis PROPERTIES TIMEOUT 1800)
+
+# init measured on the projects of tests/init/projects: `init_projects`
+# prints "programs found: X/Y; steps mapped right: A/B; steps offered: C/D;
+# manifest lines to edit: E" and fails below the floor it states.
+add_executable(init_projects init/init_projects.cpp)
+target_link_libraries(init_projects PRIVATE phongcheck_glslang phongcheck_render tomlplusplus::tomlplusplus)
+target_compile_definitions(init_projects PRIVATE
+  PHONGCHECK_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+phongcheck_compile_options(init_projects)
+add_test(NAME init-projects COMMAND init_projects)
+set_tests_properties(init-projects PROPERTIES TIMEOUT 600)

@@ -1,6 +1,7 @@
 #include "harness/bind/conventions.h"
 
 #include <array>
+#include <cctype>
 #include <regex>
 #include <string_view>
 
@@ -77,6 +78,112 @@ std::optional<std::string> patternQuantity(const std::string& name) {
   return std::nullopt;
 }
 
+// More names seen in course projects (../shared/REAL-CODE.md), compared in
+// lower case, as every name is on the second look.
+constexpr std::array kAliases{
+    Convention{"a_pos", "position"},
+    Convention{"a_norm", "normal"},
+    Convention{"position", "position"},
+    Convention{"normal", "normal"},
+    Convention{"a_colr", "color"},
+    Convention{"u_mvp", "clip_from_model"},
+    Convention{"u_modelmat", "world_from_model"},
+    Convention{"u_normalmat", "normal_world_from_model"},
+    Convention{"u_viewmat", "eye_from_world"},
+    Convention{"u_projectionmatrix", "clip_from_eye"},
+    Convention{"u_projview", "clip_from_world"},
+    Convention{"u_viewprojmatrix", "clip_from_world"},
+    Convention{"u_normalviewmatrix", "normal_eye_from_model"},
+    Convention{"u_lightposeye", "light[0].position_eye"},
+    Convention{"u_lightpos", "light[0].position_world"},
+    Convention{"u_diffuselight", "light[0].diffuse"},
+    Convention{"u_specularlight", "light[0].specular"},
+    // The eye position under its common names (u_eyeDirection holds a position too).
+    Convention{"u_eyepos", "eye_position_world"},
+    Convention{"u_eyeposition", "eye_position_world"},
+    Convention{"u_eyeworld", "eye_position_world"},
+    Convention{"u_eyedirection", "eye_position_world"},
+    Convention{"u_camerapos", "eye_position_world"},
+    Convention{"u_cameraposition", "eye_position_world"},
+    // Light on/off switches: 1 when the scene has that light.
+    Convention{"u_lighton", "light[0].enabled"},
+    Convention{"u_islighton", "light[0].enabled"},
+    Convention{"u_islit", "light[0].enabled"},
+    Convention{"ka", "material.ambient"},
+    Convention{"kd", "material.diffuse"},
+    Convention{"ks", "material.specular"},
+    Convention{"ke", "material.emissive"},
+    Convention{"shininessval", "material.shininess"},
+};
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::optional<std::string> lightFieldQuantity(std::string field) {
+  if (field.rfind("u_", 0) == 0) field.erase(0, 2);
+  if (field == "pos" || field == "position") return "position_world";
+  if (field == "ambi" || field == "amb" || field == "ambient" || field == "ia") return "ambient";
+  if (field == "diff" || field == "diffuse" || field == "id") return "diffuse";
+  if (field == "spec" || field == "specular" || field == "is") return "specular";
+  if (field == "color" || field == "colour") return "color";
+  if (field == "on" || field == "enabled" || field == "ison") return "enabled";
+  return std::nullopt;
+}
+
+std::optional<std::string> materialFieldQuantity(std::string field) {
+  if (field.rfind("u_", 0) == 0) field.erase(0, 2);
+  if (field == "emit" || field == "ke" || field == "emissive") return "emissive";
+  if (field == "ambi" || field == "ka" || field == "ambient") return "ambient";
+  if (field == "diff" || field == "kd" || field == "diffuse") return "diffuse";
+  if (field == "spec" || field == "ks" || field == "specular") return "specular";
+  if (field == "shiny" || field == "kshiny" || field == "se" || field == "shininess") return "shininess";
+  return std::nullopt;
+}
+
+// A struct's field, in lower case: u_lampset[1].diff, u_light0.id, u_lights[1].is,
+// u_matlset[0].shiny, u_material.kd. The light index is the array's or the
+// name's digit; a struct that is neither a lamp, light nor material is no convention.
+std::optional<std::string> structFieldQuantity(const std::string& name) {
+  const auto dot = name.rfind('.');
+  if (dot == std::string::npos) return std::nullopt;
+  std::string base = name.substr(0, dot);
+  const std::string field = name.substr(dot + 1);
+  std::string index = "0";
+  if (const auto open = base.find('['); open != std::string::npos) {
+    index = base.substr(open + 1, base.find(']') - open - 1);
+    base = base.substr(0, open);
+  } else if (!base.empty() && std::isdigit(static_cast<unsigned char>(base.back()))) {
+    index = base.substr(base.size() - 1);
+  }
+  if (index.size() != 1 || !std::isdigit(static_cast<unsigned char>(index[0])) || index[0] > '7') return std::nullopt;
+  if (base.find("lamp") != std::string::npos || base.find("light") != std::string::npos) {
+    if (const auto f = lightFieldQuantity(field)) return "light[" + index + "]." + *f;
+  } else if (base.find("mat") != std::string::npos && index == "0") {
+    if (const auto f = materialFieldQuantity(field)) return "material." + *f;
+  }
+  return std::nullopt;
+}
+
+// The second look: the name in lower case, the tables, the course's name
+// patterns and struct fields.
+std::optional<std::string> lowerCaseQuantity(const std::string& lowered) {
+  for (const auto& c : kConventions)
+    if (lower(std::string(c.variable)) == lowered) return std::string(c.quantity);
+  for (const auto& c : kAliases)
+    if (c.variable == lowered) return std::string(c.quantity);
+  static const std::regex flatLamp(R"(^u_lamp([0-7])(pos|amb|diff|spec)$)");
+  static const std::regex flatMaterial(R"(^u_(ke|ka|kd|ks|kshiny|se)$)");
+  std::smatch m;
+  if (std::regex_match(lowered, m, flatLamp)) {
+    const std::string f = m[2];
+    return "light[" + m[1].str() + "]." + (f == "pos" ? "position_world" : f == "amb" ? "ambient" : f == "diff" ? "diffuse" : "specular");
+  }
+  if (std::regex_match(lowered, m, flatMaterial)) return "material." + *materialFieldQuantity(m[1]);
+  return structFieldQuantity(lowered);
+}
+
 }  // namespace
 
 std::optional<Quantity> conventionalQuantity(const std::string& variableName) {
@@ -84,6 +191,16 @@ std::optional<Quantity> conventionalQuantity(const std::string& variableName) {
     if (c.variable == variableName) return parseQuantity(c.quantity);
   }
   if (const auto q = patternQuantity(variableName)) return parseQuantity(*q);
+  // Case aside (u_KD, a_position), then without a per-program digit suffix
+  // (a_Pos1, u_MvpMatrix1); names whose digit is a light's index
+  // (u_Lamp1Pos, u_light1.pos) are read before any digit is taken off.
+  if (variableName.size() > 64) return std::nullopt;
+  const std::string lowered = lower(variableName);
+  if (const auto q = lowerCaseQuantity(lowered)) return parseQuantity(*q);
+  std::string stripped = lowered;
+  while (!stripped.empty() && std::isdigit(static_cast<unsigned char>(stripped.back()))) stripped.pop_back();
+  if (stripped.size() < lowered.size() && stripped.size() >= 2 && std::isalpha(static_cast<unsigned char>(stripped.back())))
+    if (const auto q = lowerCaseQuantity(stripped)) return parseQuantity(*q);
   return std::nullopt;
 }
 

@@ -1,6 +1,8 @@
 // Names real course code gives its inputs, mapped to semantic quantities.
-// Used when a shader's variable has no explicit binding. (The submissions
-// issue grows this table; the rule stays: an exact name, never a guess.)
+// Used when a shader's variable has no explicit binding. An exact name
+// first; then the name in lower case and without a per-program digit
+// suffix, the course's struct field sets and the common eye and light
+// names. Never a guess from a name's likeness: each is a listed name.
 #pragma once
 
 #include "harness/bind/quantity.h"

@@ -77,8 +77,10 @@ PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {
 
 CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step, std::map<std::string, std::string> explicitBindings,
                         std::map<std::string, std::string> shared, std::map<std::string, std::vector<double>> constants) {
-  for (const auto& [name, quantity] : step.bundledBindings) shared.try_emplace(name, quantity);
-  return {std::move(explicitBindings), std::move(constants), common.strict, common.artifactsDirectory, std::move(shared)};
+  CheckOptions options = checkOptionsFor(step, std::move(explicitBindings), std::move(shared), std::move(constants));
+  options.strict = common.strict;
+  options.artifactsDirectory = common.artifactsDirectory;
+  return options;
 }
 
 PairCommand preparePairCommand(const CheckCommand& command) {

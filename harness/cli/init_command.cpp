@@ -4,11 +4,15 @@
 // that worker, never the parent.
 #include "harness/cli/command_support.h"
 #include "harness/report/output_file.h"
-#include "harness/submission/discover.h"
+#include "harness/init/discover.h"
+#include "harness/init/manifest_text.h"
+#include "harness/init/step_mapping.h"
+#include "harness/render/renderer.h"
 #include "harness/submission/manifest.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -19,24 +23,22 @@ namespace {
 // In the worker: what was found, as the terminal shows it, and the manifest's text.
 JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite) {
   injectFaultFor("init");
-  const Discovery found = discoverPrograms(target, folder);
-  std::ostringstream listing;
-  for (const auto& p : found.programs) {
-    listing << p.vertex.ref << " (line " << p.vertex.line << ") + " << p.fragment.ref << " (line " << p.fragment.line
-            << ")\n    looks like " << p.looksLike << "; steps:";
-    for (const auto& g : p.steps) listing << " " << g.step << (g.set.empty() ? "" : " " + g.set);
-    listing << "\n";
-  }
-  for (const auto& u : found.unpaired) listing << u << ": no partner stage found\n";
-  for (const auto& s : found.skipped) listing << s << "\n";
+  auto validator = makeGlslangValidator();
+  const Discovery found = discoverPrograms(target, folder, *validator);
+  // Drawing decides what each program serves; without a renderer every step is a guess.
+  auto made = makeRenderer({});
+  MappingRequest request;
+  request.found = &found;
+  request.suite = &suite;
+  const StepMapping mapping = mapSteps(request, *validator, made.renderer.get());
   JobResult r;
   r.step.id = "init";
   r.step.status = Status::Pass;  // read to the end: what was found is in `extra`
-  r.extra = {{"programs", found.programs.size()}, {"listing", listing.str()}};
-  if (!found.programs.empty()) {
-    auto validator = makeGlslangValidator();
-    r.extra["manifest"] = manifestFor(found, suite, *validator);
-  }
+  const auto verified = std::count_if(mapping.steps.begin(), mapping.steps.end(), [](const MappedStep& m) { return m.verified; });
+  r.extra = {{"programs", found.programs.size()}, {"stages", found.stages}, {"listing", initListing(found, mapping)},
+             {"verified", verified}, {"guessed", std::ptrdiff_t(mapping.steps.size()) - verified}};
+  if (!made.renderer) r.extra["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
+  if (!found.programs.empty()) r.extra["manifest"] = manifestText(found, mapping, suite, *validator);
   return r;
 }
 
@@ -73,15 +75,21 @@ int runInit(const InitCommand& command) {
   }
   const auto& e = result.extra;
   std::cout << e.value("listing", std::string());
+  if (e.contains("warning")) std::cerr << "phongcheck: warning: " << e.value("warning", std::string()) << "\n";
   if (e.value("programs", 0) == 0) {
-    return usageError("no shader program found in " + target +
-                      " (looked for .vert/.frag/.glsl files, shader strings in .js, x-shader script tags in .html)");
+    const int stages = e.value("stages", 0);
+    return usageError(stages == 0 ? "no shader found in " + target +
+                                        " (looked for .vert .frag .glsl .vs .fs .vsh .fsh files, shader strings in .js, x-shader script tags in .html)"
+                                  : std::to_string(stages) + " shader stages found in " + target +
+                                        ", but no vertex and fragment shader pair links (listed above, each with why)");
   }
   if (auto error = writeOutputFile(manifest, e.value("manifest", std::string())); !error.empty()) {
     std::cerr << "phongcheck: error: " << error << "\n";
     return int(ExitCode::InternalError);
   }
-  std::cout << "wrote " << manifest.string() << ": check its guesses, then `phongcheck run " << target << "`\n";
+  const int guessed = e.value("guessed", 0);
+  std::cout << "wrote " << manifest.string() << ": " << e.value("verified", 0) << " steps verified by rendering, " << guessed
+            << " guessed" << (guessed > 0 ? " (check those)" : "") << "; then `phongcheck run " << target << "`\n";
   return 0;
 }
 

@@ -135,9 +135,13 @@ bool watchedProgramCompiles(const WatchedProgram& watch, const ShaderPair& shade
 // A naming convention can tie quantities together (one surface colour for
 // Ka and Kd, one light colour for Id and Is). Where a scene sets them apart,
 // the shader cannot express it: the scene is skipped, saying why.
-std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene) {
+// An attribute Mesa's link dropped (a dead `0.0 * a_Color`) ties nothing.
+std::string tieConflict(const BindingPlan& plan, const reference::Scene& scene, const std::vector<std::string>& activeAttributes) {
   const auto& m = scene.material;
-  if (plan.boundTo(QuantityKind::Color)) {
+  const auto* surface = plan.boundTo(QuantityKind::Color);
+  const bool surfaceDropped = surface && !activeAttributes.empty() &&
+                              std::find(activeAttributes.begin(), activeAttributes.end(), surface->variable) == activeAttributes.end();
+  if (surface && !surfaceDropped) {
     for (const auto& l : scene.lights) {
       if (l.ambient != glm::dvec3(0.0) && m.ambient != m.diffuse) {
         return "the shader takes one surface colour (the color attribute) for Ka and Kd, which this scene sets apart";
@@ -173,9 +177,10 @@ std::optional<std::pair<int, int>> coveredProbePixel(const Comparison& c, const 
 struct DrawnProgram {
   const ValidationResult& validated;
   std::optional<WatchedProgram> watch;
+  std::vector<std::string> activeAttributes;  // as Mesa's link reports them; empty: not known
   // A probe compiles programs of its own: this one is made current again after.
-  void restore(Renderer& renderer) const {
-    (void)renderer.compile(watch ? watch->vertexText : validated.vertex.text, watch ? watch->fragmentText : validated.fragment.text);
+  CompileResult restore(Renderer& renderer) const {
+    return renderer.compile(watch ? watch->vertexText : validated.vertex.text, watch ? watch->fragmentText : validated.fragment.text);
   }
 };
 
@@ -285,7 +290,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
                        Renderer& renderer, StepResult& stepResult, SceneContext& context) {
   SceneResult result;
   result.name = spec.name;
-  if (auto conflict = tieConflict(plan, spec.scene); !conflict.empty()) {
+  if (auto conflict = tieConflict(plan, spec.scene, context.program.activeAttributes); !conflict.empty()) {
     result.status = Status::Skipped;
     result.reason = std::move(conflict);
     return result;
@@ -377,7 +382,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     // undefined, or hidden by max(NaN, 0). A hypothesis like any diagnosis.
     if (result.status == Status::Pass && !result.nanSource.empty()) result.diagnosis = "unstable: " + result.nanSource;
   }
-  if (result.status == Status::Fail && comparison.passed(settings)) {
+  if (result.status == Status::Fail && !options.diagnose) {
+    result.reason = undefined.empty() ? "the image differs from the reference" : undefined;
+  } else if (result.status == Status::Fail && comparison.passed(settings)) {
     result.reason = undefined;  // the colours are right; the operation is what fails
   } else if (result.status == Status::Fail) {
     result.variant.clear();
@@ -484,6 +491,16 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
 
 }  // namespace
 
+CheckOptions checkOptionsFor(const StepSpec& step, std::map<std::string, std::string> explicitBindings,
+                             std::map<std::string, std::string> shared, std::map<std::string, std::vector<double>> constants) {
+  for (const auto& [name, quantity] : step.bundledBindings) shared.try_emplace(name, quantity);
+  CheckOptions options;
+  options.bindings = std::move(explicitBindings);
+  options.constants = std::move(constants);
+  options.sharedBindings = std::move(shared);
+  return options;
+}
+
 StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options, Validator& validator,
                      Renderer& renderer) {
   StepResult result;
@@ -514,10 +531,14 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   if (!program.watch && !compileInRenderer(validated, renderer, result)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
+  program.activeAttributes = program.restore(renderer).activeAttributes;  // the program just linked: a renderer keeping it pays nothing
   SceneContext context{shaders, validated, program, validator};
-  for (const auto& scene : step.scenes) result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
+  for (const auto& scene : step.scenes) {
+    if (options.sceneLimit > 0 && result.scenes.size() == options.sceneLimit) break;
+    result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
+  }
   result.status = worstOf(result.scenes);
-  if (result.status == Status::Fail) probeDivergence(result, step, plan, context, renderer);
+  if (result.status == Status::Fail && options.diagnose) probeDivergence(result, step, plan, context, renderer);
   if (auto best = bestExplanation(context.explanations, context.sceneShares)) addFinding(result, std::move(*best));
   // An input one scene saw change nothing but another saw change the image does reach the colour.
   std::erase_if(result.findings, [&](const Finding& f) {

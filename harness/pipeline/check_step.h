@@ -29,7 +29,20 @@ struct CheckOptions {
   // Draw the program with its undefined-prone operations watched
   // (diagnose/undefined_ops.h): free, one draw; off only to measure it.
   bool watchUndefined = true;
+  // Only the step's first `sceneLimit` scenes (0: all of them); init's
+  // verification draws one.
+  std::size_t sceneLimit = 0;
+  // False: a failing scene gets its verdict and nothing more (no probes,
+  // no term fit): init asks only whether a program passes.
+  bool diagnose = true;
 };
+
+// A step's options from a submission: its explicit bindings, the shared
+// names (a manifest's [bind]) with the ladder's own names under them, and
+// constants. The one place `run` and `init` build them.
+[[nodiscard]] CheckOptions checkOptionsFor(const StepSpec& step, std::map<std::string, std::string> explicitBindings,
+                                           std::map<std::string, std::string> shared,
+                                           std::map<std::string, std::vector<double>> constants);
 
 // What the binder needs for this step's pair: the options' names and
 // constants, the step's required inputs, where messages point.

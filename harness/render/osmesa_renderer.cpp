@@ -98,7 +98,22 @@ class OsmesaRenderer final : public Renderer {
   std::string describe() const override { return description_; }
 
   CompileResult compile(const std::string& vertexText, const std::string& fragmentText) override {
-    releaseProgram();
+    // The same texts again (init tries a program at many steps, a probe
+    // restores the drawn one): the linked program is reused, its uniforms
+    // set back to 0 as a new link leaves them, and no JIT is paid twice.
+    for (auto it = linked_.begin(); it != linked_.end(); ++it) {
+      if (it->vertex != vertexText || it->fragment != fragmentText) continue;
+      Linked hit = std::move(*it);
+      linked_.erase(it);
+      program_ = hit.program;
+      zeroUniforms(program_);
+      drawnWithProgram_ = true;
+      CompileResult again = hit.result;
+      again.compileMs = 0.0;
+      linked_.push_back(std::move(hit));
+      return again;
+    }
+    program_ = 0;
     CompileResult result;
     const auto start = std::chrono::steady_clock::now();
     const GLuint vertex = compileStage(GL_VERTEX_SHADER, vertexText, result.vertexLog);
@@ -113,12 +128,22 @@ class OsmesaRenderer final : public Renderer {
       glLinkProgram(program_);
       glGetProgramiv(program_, GL_LINK_STATUS, &linked);
       result.linkLog = programLog(program_);
+      if (linked) result.activeAttributes = activeAttributes(program_);
     }
     glDeleteShader(vertex);
     glDeleteShader(fragment);
     result.compileMs = millisecondsSince(start);
     result.ok = vertexOk && fragmentOk && linked;
-    if (!result.ok) releaseProgram();
+    if (!result.ok) {
+      if (program_ != 0) glDeleteProgram(program_);
+      program_ = 0;
+    } else {
+      if (linked_.size() == kLinkedKept) {
+        glDeleteProgram(linked_.front().program);
+        linked_.erase(linked_.begin());
+      }
+      linked_.push_back({vertexText, fragmentText, program_, result});
+    }
     drawnWithProgram_ = false;
     return result;
   }
@@ -169,8 +194,56 @@ class OsmesaRenderer final : public Renderer {
   }
 
   void releaseProgram() {
-    if (program_ != 0) glDeleteProgram(program_);
+    for (const auto& l : linked_) glDeleteProgram(l.program);
+    linked_.clear();
     program_ = 0;
+  }
+
+  static std::vector<std::string> activeAttributes(GLuint program) {
+    std::vector<std::string> names;
+    GLint count = 0;
+    glGetProgramiv(program, GL_ACTIVE_ATTRIBUTES, &count);
+    for (GLint i = 0; i < count; ++i) {
+      char name[256];
+      GLint size = 0;
+      GLenum type = 0;
+      glGetActiveAttrib(program, GLuint(i), sizeof name, nullptr, &size, &type, name);
+      names.emplace_back(name);
+    }
+    return names;
+  }
+
+  // Every active uniform back to 0, as glLinkProgram leaves it.
+  static void zeroUniforms(GLuint program) {
+    glUseProgram(program);
+    GLint count = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    const std::vector<float> zeros(16 * 64, 0.0f);
+    const std::vector<int> izeros(4 * 64, 0);
+    for (GLint i = 0; i < count; ++i) {
+      char name[256];
+      GLint size = 0;
+      GLenum type = 0;
+      glGetActiveUniform(program, GLuint(i), sizeof name, nullptr, &size, &type, name);
+      const GLint location = glGetUniformLocation(program, name);
+      const GLsizei n = GLsizei(std::min(size, 64));
+      if (location < 0) continue;
+      switch (type) {
+        case GL_FLOAT: glUniform1fv(location, n, zeros.data()); break;
+        case GL_FLOAT_VEC2: glUniform2fv(location, n, zeros.data()); break;
+        case GL_FLOAT_VEC3: glUniform3fv(location, n, zeros.data()); break;
+        case GL_FLOAT_VEC4: glUniform4fv(location, n, zeros.data()); break;
+        case GL_FLOAT_MAT2: glUniformMatrix2fv(location, n, GL_FALSE, zeros.data()); break;
+        case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n, GL_FALSE, zeros.data()); break;
+        case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n, GL_FALSE, zeros.data()); break;
+        case GL_INT: case GL_BOOL: case GL_SAMPLER_2D: case GL_SAMPLER_CUBE: glUniform1iv(location, n, izeros.data()); break;
+        case GL_INT_VEC2: case GL_BOOL_VEC2: glUniform2iv(location, n, izeros.data()); break;
+        case GL_INT_VEC3: case GL_BOOL_VEC3: glUniform3iv(location, n, izeros.data()); break;
+        case GL_INT_VEC4: case GL_BOOL_VEC4: glUniform4iv(location, n, izeros.data()); break;
+        default: break;
+      }
+    }
+    drainGlErrors();
   }
 
   void bindTarget(int width, int height) {
@@ -269,6 +342,13 @@ class OsmesaRenderer final : public Renderer {
   std::string description_;
   std::map<std::pair<int, int>, Target> targets_;
   GLuint vertexArray_ = 0;
+  struct Linked {
+    std::string vertex, fragment;
+    GLuint program = 0;
+    CompileResult result;
+  };
+  static constexpr std::size_t kLinkedKept = 8;
+  std::vector<Linked> linked_;  // least recently used first; program_ is one of them
   GLuint program_ = 0;
   bool drawnWithProgram_ = false;
   unsigned char dummyPixel_[4] = {0, 0, 0, 0};

@@ -25,6 +25,7 @@ struct CompileResult {
   std::string fragmentLog;
   std::string linkLog;
   double compileMs = 0.0;  // compile + link
+  std::vector<std::string> activeAttributes;  // what Mesa's link kept (a dead `0.0 * a_Color` is not among them)
 };
 
 struct DrawRequest {

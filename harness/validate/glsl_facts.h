@@ -79,12 +79,25 @@ struct GlslMatrixProduct {
   int line = 0;
 };
 
+// A scalar uniform compared with a constant: `u_Mode == 2`, `u_isBlinn < 0.5`
+// (written either way round; kept with the uniform on the left). What
+// values a mode switch takes is written only here.
+struct GlslComparison {
+  std::string uniform;
+  std::string op;  // "==", "!=", "<", ">", "<=", ">="
+  double value = 0.0;
+  std::string function;
+  int line = 0;
+};
+
 struct GlslFacts {
   std::vector<GlslFunction> functions;  // in source order
   std::vector<GlslVariable> variables;  // one per variable, in order of first appearance
   std::vector<GlslAssignment> assignments;
   std::vector<GlslOperation> operations;  // in source order
   std::vector<GlslMatrixProduct> matrixProducts;
+  std::vector<GlslComparison> comparisons;
+  std::vector<std::string> builtInsCalled;  // of dot, reflect, length, distance, pow: each called, once, in order
   std::vector<std::size_t> mainReturns;  // offsets of each `return` keyword in main()
   std::string colourOutput;              // gl_FragColor, gl_FragData or the `out vec4` written; "" in a vertex shader
   [[nodiscard]] const GlslFunction* function(const std::string& name) const;

@@ -106,7 +106,10 @@ class FactsCollector : public glslang::TIntermTraverser {
         for (TIntermNode* child : node->getSequence())
           if (auto* s = child->getAsSymbolNode()) note(*s, VariableStorage::Parameter);
         return false;
-      case glslang::EOpPow: operation(UndefinedOpKind::Pow, *node); return true;
+      case glslang::EOpPow: operation(UndefinedOpKind::Pow, *node); called("pow"); return true;
+      case glslang::EOpDot: called("dot"); return true;
+      case glslang::EOpReflect: called("reflect"); return true;
+      case glslang::EOpDistance: called("distance"); return true;
       default: return true;
     }
   }
@@ -119,6 +122,7 @@ class FactsCollector : public glslang::TIntermTraverser {
       case glslang::EOpInverseSqrt: operation(UndefinedOpKind::InverseSqrt, *node); break;
       case glslang::EOpLog: operation(UndefinedOpKind::Log, *node); break;
       case glslang::EOpLog2: operation(UndefinedOpKind::Log2, *node); break;
+      case glslang::EOpLength: called("length"); break;
       default: break;
     }
     return true;
@@ -137,6 +141,7 @@ class FactsCollector : public glslang::TIntermTraverser {
         floatValued(node->getRight()->getType()) && !nonZeroConstant(node->getRight()))
       division(*node);
     if (op == glslang::EOpMatrixTimesVector) matrixProduct(*node);
+    comparison(*node);
     return true;
   }
 
@@ -149,6 +154,44 @@ class FactsCollector : public glslang::TIntermTraverser {
   }
 
  private:
+  void called(const char* name) {
+    if (std::find(facts_.builtInsCalled.begin(), facts_.builtInsCalled.end(), name) == facts_.builtInsCalled.end())
+      facts_.builtInsCalled.emplace_back(name);
+  }
+
+  // `u_Mode == 2` or `2 == u_Mode`: a scalar uniform against a constant.
+  void comparison(const glslang::TIntermBinary& node) {
+    const char* op = nullptr;
+    const char* flipped = nullptr;
+    switch (node.getOp()) {
+      case glslang::EOpEqual: op = flipped = "=="; break;
+      case glslang::EOpNotEqual: op = flipped = "!="; break;
+      case glslang::EOpLessThan: op = "<", flipped = ">"; break;
+      case glslang::EOpGreaterThan: op = ">", flipped = "<"; break;
+      case glslang::EOpLessThanEqual: op = "<=", flipped = ">="; break;
+      case glslang::EOpGreaterThanEqual: op = ">=", flipped = "<="; break;
+      default: return;
+    }
+    const auto* symbol = node.getLeft()->getAsSymbolNode();
+    const auto* constant = node.getRight()->getAsConstantUnion();
+    if (!symbol || !constant) {
+      symbol = node.getRight()->getAsSymbolNode();
+      constant = node.getLeft()->getAsConstantUnion();
+      op = flipped;
+    }
+    if (!symbol || !constant || symbol->getQualifier().storage != glslang::EvqUniform || !symbol->getType().isScalar()) return;
+    const auto& value = constant->getConstArray()[0];
+    double v = 0.0;
+    switch (value.getType()) {
+      case glslang::EbtInt: v = value.getIConst(); break;
+      case glslang::EbtUint: v = value.getUConst(); break;
+      case glslang::EbtBool: v = value.getBConst() ? 1.0 : 0.0; break;
+      case glslang::EbtFloat: case glslang::EbtDouble: v = value.getDConst(); break;
+      default: return;
+    }
+    facts_.comparisons.push_back({symbol->getName().c_str(), op, v, function_, node.getLoc().line});
+  }
+
   VariableStorage storageOf(const glslang::TIntermSymbol& symbol) const {
     const auto& q = symbol.getQualifier();
     if (symbol.getName().compare(0, 3, "gl_") == 0 || q.builtIn != glslang::EbvNone) return VariableStorage::BuiltIn;

@@ -393,12 +393,14 @@ TEST(Init, WritesAManifestThatRunPasses) {
   const Outcome init = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
   ASSERT_EQ(init.exit, 0) << init.out << init.err;
   EXPECT_NE(init.out.find("ProjC.js:VBObox2.VERT_SRC"), std::string::npos) << init.out;
-  EXPECT_NE(init.out.find("Phong / Blinn-Phong switch (u_isBlinn)"), std::string::npos) << init.out;
+  EXPECT_NE(init.out.find("switch u_isBlinn (0, 1)"), std::string::npos) << init.out;
+  EXPECT_NE(init.out.find("7 steps verified by rendering, 0 guessed"), std::string::npos) << init.out;
   const std::string manifest = slurp(scratch / "project" / "phongcheck.toml");
   for (const char* step : {"3-specular", "3-diffuse", "4-phong-specular", "4-blinn-phong", "5-emissive"}) {
     EXPECT_NE(manifest.find(std::string("[step.\"") + step + "\"]"), std::string::npos) << step << "\n" << manifest;
   }
   EXPECT_NE(manifest.find("set = { u_isBlinn = 1 }"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("# verified: passes 4-blinn-phong (front) with u_isBlinn = 1"), std::string::npos) << manifest;
   const Outcome run = runInFolder(scratch, {"run", "project"}, scratch, nullptr);
   EXPECT_EQ(run.exit, 0) << run.out << run.err;
   const Outcome again = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
@@ -413,7 +415,7 @@ TEST(Init, FolderWithoutShadersIsUsageError) {
   fs::create_directories(scratch / "empty");
   const Outcome o = runInFolder(scratch, {"init", "empty"}, scratch, nullptr);
   EXPECT_EQ(o.exit, 2);
-  EXPECT_NE(o.err.find("no shader program found"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("no shader found in empty"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(scratch / "empty" / "phongcheck.toml"));
   fs::remove_all(scratch);
 }

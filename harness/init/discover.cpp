@@ -1,0 +1,150 @@
+#include "harness/init/discover.h"
+
+#include "harness/source/read_source.h"
+#include "harness/source/script_extract.h"
+#include "harness/validate/validator.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+namespace phongcheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool isVertex(const std::string& text) { return text.find("gl_Position") != std::string::npos; }
+
+bool isShaderFile(const std::string& ext) {
+  static const std::set<std::string> kinds{".vert", ".frag", ".glsl", ".vs", ".fs", ".vsh", ".fsh"};
+  return kinds.count(ext) > 0;
+}
+
+// Folders that hold someone else's code or build output.
+bool skippedFolder(const std::string& name) {
+  static const std::set<std::string> names{"node_modules", "bower_components", "build", "dist"};
+  return name.empty() || name[0] == '.' || names.count(lower(name)) > 0;
+}
+
+// A bundle a tool wrote: one long line, or lines of thousands of characters.
+bool minified(const std::string& text) {
+  if (text.size() < 4096) return false;
+  const auto lines = std::count(text.begin(), text.end(), '\n') + 1;
+  return text.size() / std::size_t(lines) > 500;
+}
+
+// The name with its stage marks taken out: "LambertVS" and "LambertFS" → "lambert",
+// "VERT_SRC" and "FRAG_SRC" → "_src", "vert" and "frag" → "".
+std::string stem(std::string name) {
+  name = lower(std::move(name));
+  for (const char* mark : {"vertex", "fragment", "vshader", "fshader", "vert", "frag", "vsh", "fsh", "vs", "fs"}) {
+    if (const auto at = name.find(mark); at != std::string::npos) {
+      name.erase(at, std::string(mark).size());
+      break;
+    }
+  }
+  return name;
+}
+
+struct StageAt {
+  std::string group;  // which stages may pair: a folder, an owner, a file
+  std::string stem;
+  FoundStage found;
+};
+
+}  // namespace
+
+Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Validator& validator) {
+  Discovery out;
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) {
+    // Errors (a loop of links, a folder it may not read) end the walk with a note, never a throw.
+    auto it = fs::recursive_directory_iterator(target, fs::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      std::error_code kind;
+      if (it->is_directory(kind)) {
+        if (skippedFolder(name)) {
+          it.disable_recursion_pending();
+          if (name[0] != '.') out.skipped.push_back(fs::relative(it->path(), folder).generic_string() + "/: not read (not the student's code)");
+        }
+      } else if (it->is_regular_file(kind)) {
+        files.push_back(it->path());
+      }
+    }
+    if (ec) out.skipped.push_back(target.string() + ": the folder walk stopped: " + ec.message());
+  } else {
+    files.push_back(target);
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<StageAt> stages;
+  for (const auto& path : files) {
+    const std::string ext = lower(path.extension().string());
+    const std::string rel = fs::relative(path, folder).generic_string();
+    const bool script = ext == ".js" || ext == ".mjs", html = ext == ".html" || ext == ".htm";
+    const bool shader = isShaderFile(ext);
+    if (!script && !html && !shader) continue;
+    auto read = readShaderFile(path);
+    if (!read.error.empty()) {
+      out.skipped.push_back(rel + ": not read: " + (read.errorFile.empty() ? read.error.substr(read.error.find(": ") + 2) : read.error));
+      continue;
+    }
+    if (shader) {
+      read.source.file = rel;
+      const bool vertex = isVertex(read.source.text);
+      stages.push_back({fs::path(rel).parent_path().generic_string(), stem(path.stem().string()), {rel, 1, read.source, vertex}});
+      continue;
+    }
+    if (script && minified(read.source.text)) {
+      out.skipped.push_back(rel + ": a minified bundle, not read (point init at the sources it was built from)");
+      continue;
+    }
+    const auto found = script ? findShadersInJavaScript(rel, read.source.text) : findShadersInHtml(rel, read.source.text);
+    for (const auto& f : found) {
+      const std::string ref = rel + (script ? ":" : "#") + f.selector;
+      const auto dot = f.selector.find('.');
+      const std::string owner = script && dot != std::string::npos ? f.selector.substr(0, dot) : "";
+      const std::string name = owner.empty() ? f.selector : f.selector.substr(dot + 1);
+      stages.push_back({rel + "|" + owner, stem(name.substr(0, name.find('#'))), {ref, f.line, f.source, isVertex(f.source.text)}});
+    }
+  }
+  out.stages = int(stages.size());
+
+  std::vector<bool> used(stages.size(), false);
+  std::map<std::pair<std::string, std::string>, std::size_t> byTexts;  // (vertex, fragment) text → program
+  for (std::size_t v = 0; v < stages.size(); ++v) {
+    if (!stages[v].found.vertex) continue;
+    std::vector<std::size_t> partners;
+    for (std::size_t f = 0; f < stages.size(); ++f) {
+      if (stages[f].found.vertex || stages[f].group != stages[v].group) continue;
+      if (validator.validate({stages[v].found.source, stages[f].found.source}).ok()) partners.push_back(f);
+    }
+    const bool sameStem = std::any_of(partners.begin(), partners.end(), [&](std::size_t f) { return stages[f].stem == stages[v].stem; });
+    for (const std::size_t f : partners) {
+      if (sameStem && stages[f].stem != stages[v].stem) continue;
+      used[v] = used[f] = true;
+      const auto key = std::pair{stages[v].found.source.text, stages[f].found.source.text};
+      if (const auto copy = byTexts.find(key); copy != byTexts.end()) {
+        out.programs[copy->second].copies.push_back(stages[v].found.ref + " + " + stages[f].found.ref);
+        continue;
+      }
+      byTexts[key] = out.programs.size();
+      out.programs.push_back({stages[v].found, stages[f].found, {}});
+    }
+  }
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    if (used[i]) continue;
+    out.unpaired.push_back(stages[i].found.ref + (stages[i].found.vertex ? " (vertex): no fragment shader beside it links with it"
+                                                                         : " (fragment): no vertex shader beside it links with it"));
+  }
+  return out;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,151 @@
+#include "harness/init/program_reading.h"
+
+#include "harness/bind/conventions.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+namespace phongcheck {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool calls(const GlslFacts& facts, const char* name) {
+  return std::find(facts.builtInsCalled.begin(), facts.builtInsCalled.end(), name) != facts.builtInsCalled.end();
+}
+
+bool divides(const GlslFacts& facts) {
+  return std::any_of(facts.operations.begin(), facts.operations.end(), [](const GlslOperation& o) { return o.kind == UndefinedOpKind::Division; });
+}
+
+bool holds(const GlslComparison& c, double v) {
+  if (c.op == "==") return v == c.value;
+  if (c.op == "!=") return v != c.value;
+  if (c.op == "<") return v < c.value;
+  if (c.op == ">") return v > c.value;
+  if (c.op == "<=") return v <= c.value;
+  return v >= c.value;
+}
+
+// Distinct lights the uniforms name: the indices of light-like arrays
+// (u_LampSet[1].pos) and the digits of flat names (u_Lamp1Pos, u_light1).
+int lightsNamed(const ProgramInterface& interface) {
+  std::set<char> lights;
+  for (const auto& u : interface.uniforms) {
+    const std::string name = lower(u.name);
+    const auto at = std::min(name.find("lamp"), name.find("light"));
+    if (at == std::string::npos) continue;
+    char index = '0';
+    for (std::size_t i = at; i < name.size(); ++i)
+      if (std::isdigit(static_cast<unsigned char>(name[i]))) {
+        index = name[i];
+        break;
+      }
+    lights.insert(index);
+  }
+  return int(lights.size());
+}
+
+ModeSwitch switchOf(const std::string& name, const std::vector<GlslComparison>& tests) {
+  std::vector<double> candidates{0.0, 1.0};
+  for (const auto& t : tests) {
+    for (const double v : {t.value, t.value - 1.0, t.value + 1.0, std::floor(t.value), std::ceil(t.value)}) candidates.push_back(v);
+  }
+  ModeSwitch s{name, {}};
+  std::set<std::vector<bool>> outcomes;
+  for (const double v : candidates) {
+    std::vector<bool> outcome;
+    for (const auto& t : tests) outcome.push_back(holds(t, v));
+    if (outcomes.insert(outcome).second) s.values.push_back(v);
+  }
+  return s;
+}
+
+}  // namespace
+
+ProgramReading readProgram(const ValidationResult& validated) {
+  ProgramReading r;
+  const GlslFacts& vs = validated.vertexFacts;
+  const GlslFacts& fs = validated.fragmentFacts;
+  r.vertexLights = calls(vs, "dot");
+  r.pixelLights = calls(fs, "dot");
+  r.highlight = (r.vertexLights && calls(vs, "pow")) || (r.pixelLights && calls(fs, "pow"));
+  for (const GlslFacts* f : {&vs, &fs})
+    r.distance = r.distance || calls(*f, "length") || calls(*f, "distance") || divides(*f);
+  for (const auto& a : validated.interface.attributes) {
+    const auto q = conventionalQuantity(a.name);
+    if ((q && quantityName(*q) == "normal") || lower(a.name).find("norm") != std::string::npos) r.readsNormal = true;
+  }
+  r.lights = lightsNamed(validated.interface);
+  // Switches: the uniforms the source compares with constants, and bools.
+  std::map<std::string, std::vector<GlslComparison>> tests;
+  std::vector<std::string> order;
+  for (const GlslFacts* f : {&vs, &fs}) {
+    for (const auto& c : f->comparisons) {
+      if (!tests.count(c.uniform)) order.push_back(c.uniform);
+      tests[c.uniform].push_back(c);
+    }
+    for (const auto& v : f->variables) {
+      if (v.storage != VariableStorage::Uniform || v.type != "bool" || tests.count(v.name)) continue;
+      order.push_back(v.name);
+      tests[v.name].push_back({v.name, "==", 1.0, v.function, v.line});
+    }
+  }
+  for (const auto& name : order) r.switches.push_back(switchOf(name, tests[name]));
+  return r;
+}
+
+std::string ProgramReading::describe() const {
+  std::string d;
+  if (!lit()) d = readsNormal ? "no lighting (dot products): the normal shown as a colour?" : "unlit: no normal and no dot product";
+  else {
+    d = vertexLights && pixelLights ? "lighting per vertex and per pixel" : vertexLights ? "lighting per vertex (Gouraud)" : "lighting per pixel (Phong shading)";
+    if (highlight) d += ", with a highlight";
+    if (distance) d += ", a distance";
+    if (lights > 1) d += fmt::format(", {} lights", lights);
+  }
+  for (const auto& s : switches) {
+    std::string values;
+    for (const double v : s.values) values += (values.empty() ? "" : ", ") + fmt::format("{:g}", v);
+    d += "; switch " + s.name + " (" + values + ")";
+  }
+  return d;
+}
+
+bool mayServe(const ProgramReading& reading, const StepSpec& step) {
+  using reference::ModelKind;
+  const auto& m = step.model;
+  if (m.kind == ModelKind::NormalsAsColour) return reading.readsNormal && !reading.lit();
+  if (m.kind == ModelKind::NDotL) return reading.lit() && !reading.highlight;
+  const bool perPixel = m.evaluation == reference::Evaluation::PerPixel;
+  if (!(perPixel ? reading.pixelLights : reading.vertexLights)) return false;
+  if (m.lighting.specular != reference::Specular::None && !reading.highlight) return false;
+  if (step.scenes.empty()) return true;
+  const auto& lights = step.scenes.front().scene.lights;
+  if (lights.size() > 1 && reading.lights < int(lights.size())) return false;
+  const bool attenuated = std::any_of(lights.begin(), lights.end(), [](const reference::Light& l) { return l.attenuation != reference::Attenuation::None; });
+  return !attenuated || reading.distance;
+}
+
+std::vector<std::map<std::string, double>> switchSettings(const ProgramReading& reading, std::size_t limit) {
+  std::vector<std::map<std::string, double>> settings{{}};
+  for (const auto& s : reading.switches) {
+    std::vector<std::map<std::string, double>> next;
+    for (const double v : s.values)
+      for (auto setting : settings) {
+        if (next.size() >= limit) break;
+        setting[s.name] = v;
+        next.push_back(std::move(setting));
+      }
+    settings = std::move(next);
+  }
+  return settings;
+}
+
+}  // namespace phongcheck

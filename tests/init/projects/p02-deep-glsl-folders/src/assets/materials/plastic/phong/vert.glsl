@@ -1,0 +1,14 @@
+// Plastic: per-pixel lighting, world space.
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+varying vec3 v_WorldPos;
+varying vec3 v_WorldNormal;
+
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_WorldPos = (u_ModelMatrix * a_Position).xyz;
+  v_WorldNormal = (u_NormalMatrix * a_Normal).xyz;
+}
