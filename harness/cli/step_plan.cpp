@@ -8,6 +8,7 @@
 #include "harness/report/terminal_report.h"
 #include "harness/source/read_source.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -143,8 +144,12 @@ int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common
   if (!headerShown) printReportHeader(std::cout, run.renderer);
   else if (!rendererShown && !run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
   std::cout << summaryLine(run) << "\n";
+  // A CI gate must not go green on a run that judged nothing.
+  const bool nothingChecked = std::none_of(run.steps.begin(), run.steps.end(), [](const StepResult& s) { return s.status != Status::Skipped; });
+  if (nothingChecked) std::cout << "nothing was checked: " << (run.steps.empty() ? "no step to check" : "every step was skipped") << "\n";
   const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2));
-  return written ? int(exitCodeFor(run.status)) : int(ExitCode::InternalError);
+  if (!written) return int(ExitCode::InternalError);
+  return nothingChecked && run.status != Status::Error ? int(ExitCode::SomeDidNotPass) : int(exitCodeFor(run.status));
 }
 
 }  // namespace phongcheck

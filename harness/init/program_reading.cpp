@@ -97,7 +97,9 @@ ProgramReading readProgram(const ValidationResult& validated) {
       tests[v.name].push_back({v.name, "==", 1.0, v.function, v.line});
     }
   }
-  for (const auto& name : order) r.switches.push_back(switchOf(name, tests[name]));
+  // A uniform a convention binds (u_isLightOn → light[0].enabled) gets its value from the scene.
+  for (const auto& name : order)
+    if (!conventionalQuantity(name)) r.switches.push_back(switchOf(name, tests[name]));
   return r;
 }
 
