@@ -39,6 +39,7 @@ add_library(phongcheck_core STATIC
   source/script_extract.cpp
   source/shader_source.cpp
   init/discover.cpp
+  init/init_project.cpp
   init/manifest_text.cpp
   init/program_reading.cpp
   init/step_mapping.cpp
@@ -52,6 +53,7 @@ add_library(phongcheck_core STATIC
   validate/glsl_text.cpp
   validate/info_log.cpp
   validate/program_interface.cpp
+  validate/remembering_validator.cpp
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -1,5 +1,7 @@
 #include "harness/bind/conventions.h"
 
+#include "harness/core/ascii.h"
+
 #include <array>
 #include <cctype>
 #include <regex>
@@ -50,34 +52,6 @@ constexpr std::array kConventions{
     Convention{"u_shiny", "material.shininess"},
 };
 
-// Per-light names of the course starter code, for any light index i:
-// struct arrays u_LampSet[i].pos/ambi/diff/spec (world space), and the older
-// flat u_Lamp<i>Pos/Amb/Diff/Spec; materials u_MatlSet[0].emit/ambi/diff/
-// spec/shiny and the flat u_Ke/u_Ka/u_Kd/u_Ks/u_Kshiny.
-std::optional<std::string> patternQuantity(const std::string& name) {
-  static const std::regex lampSet(R"(^u_LampSet\[([0-7])\]\.(pos|ambi|diff|spec)$)");
-  static const std::regex flatLamp(R"(^u_Lamp([0-7])(Pos|Amb|Diff|Spec)$)");
-  static const std::regex material(R"(^u_MatlSet\[0\]\.(emit|ambi|diff|spec|shiny)$)");
-  static const std::regex flatMaterial(R"(^u_(Ke|Ka|Kd|Ks|Kshiny)$)");
-  std::smatch m;
-  auto lightField = [](const std::string& f) {
-    if (f == "pos" || f == "Pos") return std::string("position_world");
-    if (f == "ambi" || f == "Amb") return std::string("ambient");
-    if (f == "diff" || f == "Diff") return std::string("diffuse");
-    return std::string("specular");
-  };
-  auto materialField = [](const std::string& f) {
-    if (f == "emit" || f == "Ke") return std::string("emissive");
-    if (f == "ambi" || f == "Ka") return std::string("ambient");
-    if (f == "diff" || f == "Kd") return std::string("diffuse");
-    if (f == "spec" || f == "Ks") return std::string("specular");
-    return std::string("shininess");
-  };
-  if (std::regex_match(name, m, lampSet) || std::regex_match(name, m, flatLamp)) return "light[" + m[1].str() + "]." + lightField(m[2]);
-  if (std::regex_match(name, m, material) || std::regex_match(name, m, flatMaterial)) return "material." + materialField(m[1]);
-  return std::nullopt;
-}
-
 // More names seen in course projects (../shared/REAL-CODE.md), compared in
 // lower case, as every name is on the second look.
 constexpr std::array kAliases{
@@ -115,11 +89,6 @@ constexpr std::array kAliases{
     Convention{"ke", "material.emissive"},
     Convention{"shininessval", "material.shininess"},
 };
-
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::optional<std::string> lightFieldQuantity(std::string field) {
   if (field.rfind("u_", 0) == 0) field.erase(0, 2);
@@ -166,20 +135,18 @@ std::optional<std::string> structFieldQuantity(const std::string& name) {
   return std::nullopt;
 }
 
-// The second look: the name in lower case, the tables, the course's name
-// patterns and struct fields.
+// A name in lower case against the tables, the course starter's per-light
+// patterns (flat u_Lamp<i>Pos/Amb/Diff/Spec; u_LampSet[i].pos/… and
+// u_MatlSet[0].emit/… are struct fields) and the struct field sets.
 std::optional<std::string> lowerCaseQuantity(const std::string& lowered) {
   for (const auto& c : kConventions)
-    if (lower(std::string(c.variable)) == lowered) return std::string(c.quantity);
+    if (asciiLower(std::string(c.variable)) == lowered) return std::string(c.quantity);
   for (const auto& c : kAliases)
     if (c.variable == lowered) return std::string(c.quantity);
   static const std::regex flatLamp(R"(^u_lamp([0-7])(pos|amb|diff|spec)$)");
   static const std::regex flatMaterial(R"(^u_(ke|ka|kd|ks|kshiny|se)$)");
   std::smatch m;
-  if (std::regex_match(lowered, m, flatLamp)) {
-    const std::string f = m[2];
-    return "light[" + m[1].str() + "]." + (f == "pos" ? "position_world" : f == "amb" ? "ambient" : f == "diff" ? "diffuse" : "specular");
-  }
+  if (std::regex_match(lowered, m, flatLamp)) return "light[" + m[1].str() + "]." + *lightFieldQuantity(m[2]);
   if (std::regex_match(lowered, m, flatMaterial)) return "material." + *materialFieldQuantity(m[1]);
   return structFieldQuantity(lowered);
 }
@@ -187,15 +154,11 @@ std::optional<std::string> lowerCaseQuantity(const std::string& lowered) {
 }  // namespace
 
 std::optional<Quantity> conventionalQuantity(const std::string& variableName) {
-  for (const auto& c : kConventions) {
-    if (c.variable == variableName) return parseQuantity(c.quantity);
-  }
-  if (const auto q = patternQuantity(variableName)) return parseQuantity(*q);
-  // Case aside (u_KD, a_position), then without a per-program digit suffix
+  // In any case (u_KD, a_position), then without a per-program digit suffix
   // (a_Pos1, u_MvpMatrix1); names whose digit is a light's index
   // (u_Lamp1Pos, u_light1.pos) are read before any digit is taken off.
-  if (variableName.size() > 64) return std::nullopt;
-  const std::string lowered = lower(variableName);
+  if (variableName.size() > 64) return std::nullopt;  // no listed name is longer; a long one never reaches the regexes
+  const std::string lowered = asciiLower(variableName);
   if (const auto q = lowerCaseQuantity(lowered)) return parseQuantity(*q);
   std::string stripped = lowered;
   while (!stripped.empty() && std::isdigit(static_cast<unsigned char>(stripped.back()))) stripped.pop_back();

@@ -4,10 +4,7 @@
 // that worker, never the parent.
 #include "harness/cli/command_support.h"
 #include "harness/report/output_file.h"
-#include "harness/init/discover.h"
-#include "harness/init/manifest_text.h"
-#include "harness/init/step_mapping.h"
-#include "harness/render/renderer.h"
+#include "harness/init/init_project.h"
 #include "harness/submission/manifest.h"
 
 #include <fmt/format.h>
@@ -24,21 +21,21 @@ namespace {
 JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite) {
   injectFaultFor("init");
   auto validator = makeGlslangValidator();
-  const Discovery found = discoverPrograms(target, folder, *validator);
   // Drawing decides what each program serves; without a renderer every step is a guess.
-  auto made = makeRenderer({});
-  MappingRequest request;
-  request.found = &found;
-  request.suite = &suite;
-  const StepMapping mapping = mapSteps(request, *validator, made.renderer.get());
+  RendererOrError made;
+  const InitOutcome init = initProject(target, folder, suite, *validator, [&] {
+    made = makeRenderer({});
+    return made.renderer.get();
+  });
+  const auto& steps = init.mapping.steps;
+  const auto verified = std::count_if(steps.begin(), steps.end(), [](const MappedStep& m) { return m.verified; });
   JobResult r;
   r.step.id = "init";
   r.step.status = Status::Pass;  // read to the end: what was found is in `extra`
-  const auto verified = std::count_if(mapping.steps.begin(), mapping.steps.end(), [](const MappedStep& m) { return m.verified; });
-  r.extra = {{"programs", found.programs.size()}, {"stages", found.stages}, {"listing", initListing(found, mapping)},
-             {"verified", verified}, {"guessed", std::ptrdiff_t(mapping.steps.size()) - verified}};
-  if (!made.renderer) r.extra["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
-  if (!found.programs.empty()) r.extra["manifest"] = manifestText(found, mapping, suite, *validator);
+  r.extra = {{"programs", init.found.programs.size()}, {"stages", init.found.stages}, {"listing", init.listing},
+             {"verified", verified}, {"guessed", std::ptrdiff_t(steps.size()) - verified}};
+  if (!init.found.programs.empty() && !made.renderer) r.extra["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
+  if (!init.manifest.empty()) r.extra["manifest"] = init.manifest;
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "harness/init/discover.h"
 
+#include "harness/core/ascii.h"
 #include "harness/source/read_source.h"
 #include "harness/source/script_extract.h"
 #include "harness/validate/validator.h"
@@ -14,11 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool isVertex(const std::string& text) { return text.find("gl_Position") != std::string::npos; }
 
 bool isShaderFile(const std::string& ext) {
@@ -29,7 +25,7 @@ bool isShaderFile(const std::string& ext) {
 // Folders that hold someone else's code or build output.
 bool skippedFolder(const std::string& name) {
   static const std::set<std::string> names{"node_modules", "bower_components", "build", "dist"};
-  return name.empty() || name[0] == '.' || names.count(lower(name)) > 0;
+  return name.empty() || name[0] == '.' || names.count(asciiLower(name)) > 0;
 }
 
 // A bundle a tool wrote: one long line, or lines of thousands of characters.
@@ -42,7 +38,7 @@ bool minified(const std::string& text) {
 // The name with its stage marks taken out: "LambertVS" and "LambertFS" → "lambert",
 // "VERT_SRC" and "FRAG_SRC" → "_src", "vert" and "frag" → "".
 std::string stem(std::string name) {
-  name = lower(std::move(name));
+  name = asciiLower(std::move(name));
   for (const char* mark : {"vertex", "fragment", "vshader", "fshader", "vert", "frag", "vsh", "fsh", "vs", "fs"}) {
     if (const auto at = name.find(mark); at != std::string::npos) {
       name.erase(at, std::string(mark).size());
@@ -73,7 +69,8 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       if (it->is_directory(kind)) {
         if (skippedFolder(name)) {
           it.disable_recursion_pending();
-          if (name[0] != '.') out.skipped.push_back(fs::relative(it->path(), folder).generic_string() + "/: not read (not the student's code)");
+          if (name[0] != '.')
+            out.skipped.push_back(fs::relative(it->path(), folder).generic_string() + "/: not read (by its name, a library or build output folder)");
         }
       } else if (it->is_regular_file(kind)) {
         files.push_back(it->path());
@@ -86,7 +83,7 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
   std::sort(files.begin(), files.end());
   std::vector<StageAt> stages;
   for (const auto& path : files) {
-    const std::string ext = lower(path.extension().string());
+    const std::string ext = asciiLower(path.extension().string());
     const std::string rel = fs::relative(path, folder).generic_string();
     const bool script = ext == ".js" || ext == ".mjs", html = ext == ".html" || ext == ".htm";
     const bool shader = isShaderFile(ext);
@@ -103,7 +100,7 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       continue;
     }
     if (script && minified(read.source.text)) {
-      out.skipped.push_back(rel + ": a minified bundle, not read (point init at the sources it was built from)");
+      out.skipped.push_back(rel + ": not read: its lines average over 500 characters, as a minified bundle's do (point init at the sources it was built from)");
       continue;
     }
     const auto found = script ? findShadersInJavaScript(rel, read.source.text) : findShadersInHtml(rel, read.source.text);
@@ -132,7 +129,7 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       used[v] = used[f] = true;
       const auto key = std::pair{stages[v].found.source.text, stages[f].found.source.text};
       if (const auto copy = byTexts.find(key); copy != byTexts.end()) {
-        out.programs[copy->second].copies.push_back(stages[v].found.ref + " + " + stages[f].found.ref);
+        out.programs[copy->second].copies.push_back({stages[v].found.ref, stages[f].found.ref});
         continue;
       }
       byTexts[key] = out.programs.size();

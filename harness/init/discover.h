@@ -28,7 +28,10 @@ struct FoundStage {
 
 struct FoundProgram {
   FoundStage vertex, fragment;
-  std::vector<std::string> copies;  // other pairs with the same two texts ("a.js:B.VERT_SRC + a.js:B.FRAG_SRC")
+  struct Copy {
+    std::string vertex, fragment;  // refs, as FoundStage::ref
+  };
+  std::vector<Copy> copies;  // other pairs with the same two texts
 };
 
 struct Discovery {

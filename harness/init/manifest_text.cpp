@@ -51,7 +51,7 @@ std::string initListing(const Discovery& found, const StepMapping& mapping) {
   for (std::size_t i = 0; i < found.programs.size(); ++i) {
     const auto& p = found.programs[i];
     out << p.vertex.ref << " (line " << p.vertex.line << ") + " << p.fragment.ref << " (line " << p.fragment.line << ")\n";
-    out << "    computes: " << mapping.programs[i].reading.describe() << "\n";
+    out << "    read from its code: " << mapping.programs[i].reading.describe() << "\n";
     std::string steps;
     for (const auto& m : mapping.steps) {
       if (m.chosen.program != i) continue;
@@ -61,7 +61,7 @@ std::string initListing(const Discovery& found, const StepMapping& mapping) {
     out << "    serves:" << (steps.empty() ? " no step" : steps) << "\n";
     if (!mapping.programs[i].judged && !mapping.programs[i].whyNot.empty())
       out << "    not drawn: " << mapping.programs[i].whyNot << "\n";
-    for (const auto& c : p.copies) out << "    the same texts: " << c << "\n";
+    for (const auto& c : p.copies) out << "    the same texts: " << c.vertex << " + " << c.fragment << "\n";
   }
   for (const auto& u : found.unpaired) out << u << "\n";
   for (const auto& s : found.skipped) out << s << "\n";
@@ -72,10 +72,10 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
   std::ostringstream out;
   out << "# Written by `phongcheck init`. A step marked \"verified\" passed its first\n"
          "# scene when init drew it; one marked \"guessed\" could not be drawn and\n"
-         "# comes from what the code computes: check those. Then run\n"
+         "# comes only from what was read from its code: check those. Then run\n"
          "# `phongcheck run` on this folder. `phongcheck steps` lists the ladder.\n";
   for (std::size_t i = 0; i < found.programs.size(); ++i)
-    out << "#\n# " << pairName(found.programs[i]) << ":\n#   computes " << mapping.programs[i].reading.describe() << "\n";
+    out << "#\n# " << pairName(found.programs[i]) << ":\n#   read from its code: " << mapping.programs[i].reading.describe() << "\n";
   for (const auto& m : mapping.steps) {
     if (!suite.find(m.step)) continue;
     const auto& p = found.programs[m.chosen.program];
@@ -83,7 +83,7 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
     out << "\n";
     if (m.verified) out << "# verified: passes " << m.step << " (" << m.scene << ")" << (setting.empty() ? "" : " with " + setting) << "\n";
     else out << "# guessed: no render of this program could be judged (" << mapping.programs[m.chosen.program].whyNot
-             << "); what its code computes fits this step\n";
+             << "); what was read from its code allows this step, nothing more\n";
     out << "[step." << tomlString(m.step) << "]\n"
         << "vertex = " << tomlString(p.vertex.ref) << "\n"
         << "fragment = " << tomlString(p.fragment.ref) << "\n";

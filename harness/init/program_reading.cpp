@@ -1,5 +1,6 @@
 #include "harness/init/program_reading.h"
 
+#include "harness/core/ascii.h"
 #include "harness/bind/conventions.h"
 
 #include <algorithm>
@@ -10,11 +11,6 @@
 
 namespace phongcheck {
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool calls(const GlslFacts& facts, const char* name) {
   return std::find(facts.builtInsCalled.begin(), facts.builtInsCalled.end(), name) != facts.builtInsCalled.end();
@@ -38,7 +34,7 @@ bool holds(const GlslComparison& c, double v) {
 int lightsNamed(const ProgramInterface& interface) {
   std::set<char> lights;
   for (const auto& u : interface.uniforms) {
-    const std::string name = lower(u.name);
+    const std::string name = asciiLower(u.name);
     const auto at = std::min(name.find("lamp"), name.find("light"));
     if (at == std::string::npos) continue;
     char index = '0';
@@ -80,7 +76,7 @@ ProgramReading readProgram(const ValidationResult& validated) {
     r.distance = r.distance || calls(*f, "length") || calls(*f, "distance") || divides(*f);
   for (const auto& a : validated.interface.attributes) {
     const auto q = conventionalQuantity(a.name);
-    if ((q && quantityName(*q) == "normal") || lower(a.name).find("norm") != std::string::npos) r.readsNormal = true;
+    if ((q && quantityName(*q) == "normal") || asciiLower(a.name).find("norm") != std::string::npos) r.readsNormal = true;
   }
   r.lights = lightsNamed(validated.interface);
   // Switches: the uniforms the source compares with constants, and bools.
@@ -103,14 +99,15 @@ ProgramReading readProgram(const ValidationResult& validated) {
   return r;
 }
 
+// What was read, not what the program does: a render decides that.
 std::string ProgramReading::describe() const {
   std::string d;
-  if (!lit()) d = readsNormal ? "no lighting (dot products): the normal shown as a colour?" : "unlit: no normal and no dot product";
+  if (!lit()) d = readsNormal ? "no dot(); reads a normal attribute" : "no dot() and no attribute named as a normal";
   else {
-    d = vertexLights && pixelLights ? "lighting per vertex and per pixel" : vertexLights ? "lighting per vertex (Gouraud)" : "lighting per pixel (Phong shading)";
-    if (highlight) d += ", with a highlight";
-    if (distance) d += ", a distance";
-    if (lights > 1) d += fmt::format(", {} lights", lights);
+    d = vertexLights && pixelLights ? "dot() in both stages" : vertexLights ? "dot() in the vertex shader" : "dot() in the fragment shader";
+    if (highlight) d += ", pow() where it lights";
+    if (distance) d += ", length(), distance() or a division";
+    if (lights > 1) d += fmt::format(", uniforms naming {} lights", lights);
   }
   for (const auto& s : switches) {
     std::string values;

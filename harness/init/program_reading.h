@@ -31,7 +31,7 @@ struct ProgramReading {
   int lights = 0;             // distinct lights its uniforms name (0: none found)
   std::vector<ModeSwitch> switches;
   [[nodiscard]] bool lit() const { return vertexLights || pixelLights; }
-  [[nodiscard]] std::string describe() const;  // "per-pixel lighting with a highlight; switch u_Mode (0, 1, 2)"
+  [[nodiscard]] std::string describe() const;  // "dot() in the fragment shader, pow() where it lights; switch u_Mode (0, 1, 2)"
 };
 
 [[nodiscard]] ProgramReading readProgram(const ValidationResult& validated);

@@ -23,9 +23,9 @@ struct Trial {
 
 }  // namespace
 
-StepMapping mapSteps(const MappingRequest& request, Validator& validator, Renderer* renderer) {
+StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& validator, Renderer* renderer) {
   StepMapping out;
-  const auto& programs = request.found->programs;
+  const auto& programs = found.programs;
   std::map<std::string, std::vector<Trial>> passing;  // step → what passes it
   std::map<std::size_t, int> stepsPassed;             // program → steps it passes
   for (std::size_t i = 0; i < programs.size(); ++i) {
@@ -35,16 +35,16 @@ StepMapping mapSteps(const MappingRequest& request, Validator& validator, Render
     verdicts.reading = readProgram(validated);
     if (!validated.ok()) verdicts.whyNot = "glslang does not accept it";
     else if (!renderer) verdicts.whyNot = "no renderer to draw with";
-    for (const auto& setting : switchSettings(verdicts.reading, request.settingsPerProgram)) {
+    for (const auto& setting : switchSettings(verdicts.reading, kSettingsPerProgram)) {
       if (!validated.ok() || !renderer) break;
-      for (const auto& step : request.suite->steps) {
+      for (const auto& step : suite.steps) {
         if (!mayServe(verdicts.reading, step)) continue;
-        CheckOptions options = checkOptionsFor(step, {}, request.bindings, {});
+        // The options `run` will use: the manifest init writes binds nothing by hand.
+        CheckOptions options = checkOptionsFor(step, {}, {}, {});
         for (const auto& [name, value] : setting) options.constants[name] = {value};
         options.sceneLimit = 1;
         options.diagnose = false;
         const StepResult r = checkStep(step, pair, options, validator, *renderer);
-        ++out.renders;
         if (r.status == Status::Pass || r.status == Status::Fail) verdicts.judged = true;
         else if (verdicts.whyNot.empty()) verdicts.whyNot = r.reason;
         if (r.status != Status::Pass) continue;
@@ -56,7 +56,7 @@ StepMapping mapSteps(const MappingRequest& request, Validator& validator, Render
     }
     out.programs.push_back(std::move(verdicts));
   }
-  for (const auto& step : request.suite->steps) {
+  for (const auto& step : suite.steps) {
     auto found = passing.find(step.id);
     if (found != passing.end()) {
       auto trials = found->second;
@@ -67,8 +67,12 @@ StepMapping mapSteps(const MappingRequest& request, Validator& validator, Render
         return stepsPassed[a.serves.program] < stepsPassed[b.serves.program];
       });
       MappedStep m{step.id, trials.front().serves, true, trials.front().scene, {}};
-      for (std::size_t k = 1; k < trials.size(); ++k)
-        if (trials[k].serves.program != m.chosen.program) m.alsoPassing.push_back(trials[k].serves);
+      for (std::size_t k = 1; k < trials.size(); ++k) {
+        const std::size_t p = trials[k].serves.program;
+        const bool listed = p == m.chosen.program || std::any_of(m.alsoPassing.begin(), m.alsoPassing.end(),
+                                                                  [&](const ProgramServes& s) { return s.program == p; });
+        if (!listed) m.alsoPassing.push_back(trials[k].serves);
+      }
       out.steps.push_back(std::move(m));
       continue;
     }

@@ -45,16 +45,11 @@ struct ProgramVerdicts {
 struct StepMapping {
   std::vector<MappedStep> steps;          // in the ladder's order
   std::vector<ProgramVerdicts> programs;  // one per Discovery::programs
-  int renders = 0;                        // scenes drawn to decide
 };
 
-struct MappingRequest {
-  const Discovery* found = nullptr;
-  const Suite* suite = nullptr;
-  std::map<std::string, std::string> bindings;  // the manifest's [bind]
-  std::size_t settingsPerProgram = 8;
-};
+// Settings tried per program: the switches' combinations beyond it are not drawn.
+inline constexpr std::size_t kSettingsPerProgram = 8;
 
-[[nodiscard]] StepMapping mapSteps(const MappingRequest& request, Validator& validator, Renderer* renderer);
+[[nodiscard]] StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& validator, Renderer* renderer);
 
 }  // namespace phongcheck

@@ -87,9 +87,11 @@ BindingRequest bindingRequestFor(const StepSpec& step, const ShaderPair& shaders
 }
 
 // Mesa's compile of what glslang accepted: report only what Mesa adds.
-bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result) {
+bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result,
+                       std::vector<std::string>* activeAttributes) {
   const CompileResult compiled = renderer.compile(validated.vertex.text, validated.fragment.text);
   result.timings.compileMs = compiled.compileMs;
+  if (activeAttributes) *activeAttributes = compiled.activeAttributes;
   std::vector<Diagnostic> mesa = parseMesaLog(compiled.vertexLog, validated.vertex);
   for (auto& d : parseMesaLog(compiled.fragmentLog, validated.fragment)) mesa.push_back(std::move(d));
   for (auto& d : parseMesaLog(compiled.linkLog, validated.fragment)) mesa.push_back(std::move(d));
@@ -114,7 +116,7 @@ void addFinding(StepResult& step, Finding f) {
 // without a word; else the student's own program is compiled as it is (its
 // diagnostics are the ones to show) and the watch is dropped, saying so.
 bool watchedProgramCompiles(const WatchedProgram& watch, const ShaderPair& shaders, Validator& validator, Renderer& renderer,
-                            StepResult& result) {
+                            StepResult& result, std::vector<std::string>& activeAttributes) {
   const ValidationResult again = validator.validate({{shaders.vertex.file, watch.vertexText}, {shaders.fragment.file, watch.fragmentText}});
   if (!again.ok()) {
     result.warnings.push_back("phongcheck could not watch this program for undefined operations (its rewrite did not validate: " +
@@ -129,6 +131,7 @@ bool watchedProgramCompiles(const WatchedProgram& watch, const ShaderPair& shade
   }
   if (!compiled.vertexLog.empty() || !compiled.fragmentLog.empty() || !compiled.linkLog.empty()) return false;
   result.timings.compileMs = compiled.compileMs;
+  activeAttributes = compiled.activeAttributes;
   return true;
 }
 
@@ -179,8 +182,8 @@ struct DrawnProgram {
   std::optional<WatchedProgram> watch;
   std::vector<std::string> activeAttributes;  // as Mesa's link reports them; empty: not known
   // A probe compiles programs of its own: this one is made current again after.
-  CompileResult restore(Renderer& renderer) const {
-    return renderer.compile(watch ? watch->vertexText : validated.vertex.text, watch ? watch->fragmentText : validated.fragment.text);
+  void restore(Renderer& renderer) const {
+    (void)renderer.compile(watch ? watch->vertexText : validated.vertex.text, watch ? watch->fragmentText : validated.fragment.text);
   }
 };
 
@@ -527,11 +530,11 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   }
 
   DrawnProgram program{validated, options.watchUndefined ? watchUndefinedOperations(validated) : std::nullopt};
-  if (program.watch && !watchedProgramCompiles(*program.watch, shaders, validator, renderer, result)) program.watch.reset();
-  if (!program.watch && !compileInRenderer(validated, renderer, result)) {
+  if (program.watch && !watchedProgramCompiles(*program.watch, shaders, validator, renderer, result, program.activeAttributes))
+    program.watch.reset();
+  if (!program.watch && !compileInRenderer(validated, renderer, result, &program.activeAttributes)) {
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
-  program.activeAttributes = program.restore(renderer).activeAttributes;  // the program just linked: a renderer keeping it pays nothing
   SceneContext context{shaders, validated, program, validator};
   for (const auto& scene : step.scenes) {
     if (options.sceneLimit > 0 && result.scenes.size() == options.sceneLimit) break;

@@ -50,7 +50,9 @@ struct CheckOptions {
 
 // Compiles what the validator accepted in the renderer; Mesa's own
 // diagnostics land in result (at the user's lines). False if it refused.
-[[nodiscard]] bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result);
+// `activeAttributes`, when given, receives what Mesa's link kept.
+[[nodiscard]] bool compileInRenderer(const ValidationResult& validated, Renderer& renderer, StepResult& result,
+                                     std::vector<std::string>* activeAttributes = nullptr);
 
 [[nodiscard]] StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options,
                                    Validator& validator, Renderer& renderer);

@@ -10,9 +10,7 @@
 // serves, those mapped at all; E: one line for each step mapped wrong, each
 // step not offered, and each step mapped right that does not pass whole
 // (a binding or setting to write). `--verbose` says what went wrong where.
-#include "harness/init/discover.h"
-#include "harness/init/manifest_text.h"
-#include "harness/init/step_mapping.h"
+#include "harness/init/init_project.h"
 #include "harness/pipeline/check_step.h"
 #include "harness/render/renderer.h"
 #include "harness/source/read_source.h"
@@ -77,11 +75,7 @@ struct ExpectedStep {
 
 bool programIs(const ExpectedProgram& e, const FoundProgram& p) {
   if (e.is(p.vertex.ref, p.fragment.ref)) return true;
-  for (const auto& c : p.copies) {
-    const auto plus = c.find(" + ");
-    if (e.is(c.substr(0, plus), c.substr(plus + 3))) return true;
-  }
-  return false;
+  return std::any_of(p.copies.begin(), p.copies.end(), [&](const FoundProgram::Copy& c) { return e.is(c.vertex, c.fragment); });
 }
 
 void copyTree(const fs::path& from, const fs::path& to) {
@@ -130,14 +124,11 @@ int main(int argc, char** argv) {
     fs::remove_all(scratch);
     copyTree(project, scratch);
     fs::remove(scratch / "expected.toml");
-    const Discovery discovery = discoverPrograms(scratch, scratch, *validator);
-    MappingRequest request;
-    request.found = &discovery;
-    request.suite = &suite;
-    const StepMapping mapping = mapSteps(request, *validator, made.renderer.get());
-    const std::string manifest = manifestText(discovery, mapping, suite, *validator);
-    std::ofstream(scratch / kManifestName) << manifest;
-    if (verbose) std::cout << "== " << name << "\n" << initListing(discovery, mapping);
+    const InitOutcome init = initProject(scratch, scratch, suite, *validator, [&] { return made.renderer.get(); });
+    const Discovery& discovery = init.found;
+    const StepMapping& mapping = init.mapping;
+    std::ofstream(scratch / kManifestName) << init.manifest;
+    if (verbose) std::cout << "== " << name << "\n" << init.listing;
 
     for (const auto& [key, e] : programs) {
       if (!e.lighting) continue;
