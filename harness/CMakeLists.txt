@@ -35,6 +35,8 @@ add_library(phongcheck_core STATIC
   report/terminal_report.cpp
   source/html_scan.cpp
   source/js_lexer.cpp
+  source/js_scan.cpp
+  source/js_strings.cpp
   source/read_source.cpp
   source/script_extract.cpp
   source/shader_source.cpp

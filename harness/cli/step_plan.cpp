@@ -39,7 +39,7 @@ std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, co
                               "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec->id +
                                   "\"] to " + manifest->file.string());
     } else {
-      p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment}
+      p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment, mapped->defines}
                          : PairSource{plainSourceRef(spec->vertexShader), plainSourceRef(spec->fragmentShader)};
       p.options = manifest ? optionsFor(common, *spec, {}, manifest->bindings, mapped->constants) : optionsFor(common, *spec, {}, {}, {});
     }
@@ -65,7 +65,7 @@ std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sourc
       problems.push_back(read.diagnostic());
       continue;
     }
-    *out = std::move(read.source);
+    *out = withDefines(read.source, sources.defines);
   }
   if (problems.empty()) return std::nullopt;
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));

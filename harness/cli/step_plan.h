@@ -20,6 +20,7 @@ namespace phongcheck {
 // checks them: nothing parses submission text in the parent process.
 struct PairSource {
   SourceRef vertex, fragment;
+  std::vector<Define> defines;  // the manifest's, put into both stages
 };
 
 // A stage from a file given as is (the bundled shaders, check's arguments).

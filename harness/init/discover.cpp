@@ -48,6 +48,51 @@ std::string stem(std::string name) {
   return name;
 }
 
+// How often `word` occurs in `text` as a whole identifier.
+std::size_t wordCount(std::string_view text, std::string_view word) {
+  std::size_t n = 0;
+  auto identifierChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '$'; };
+  for (std::size_t at = text.find(word); at != std::string_view::npos; at = text.find(word, at + 1)) {
+    const bool startsWord = at == 0 || !identifierChar(text[at - 1]);
+    const bool endsWord = at + word.size() == text.size() || !identifierChar(text[at + word.size()]);
+    n += startsWord && endsWord;
+  }
+  return n;
+}
+
+// A name written the way macros are: upper case, digits and _, at least one
+// letter, and none of the compiler's own (GL_…, __…).
+bool macroStyle(const std::string& name) {
+  if (name.size() < 2 || name.starts_with("GL_") || name.starts_with("__")) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) { return std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'; }) &&
+         std::any_of(name.begin(), name.end(), [](char c) { return std::isupper(static_cast<unsigned char>(c)); });
+}
+
+// The identifiers the compiler calls undeclared: "'NUM_POINT_LIGHTS' : undeclared identifier".
+std::set<std::string> undeclared(const std::vector<Diagnostic>& diagnostics) {
+  std::set<std::string> names;
+  for (const auto& d : diagnostics) {
+    if (d.severity != Severity::Error || d.message.find("undeclared identifier") == std::string::npos) continue;
+    const auto open = d.message.find('\''), close = d.message.find('\'', open + 1);
+    if (open != std::string::npos && close != std::string::npos) names.insert(d.message.substr(open + 1, close - open - 1));
+  }
+  return names;
+}
+
+// The scripts of the project, and how often each name occurs in them
+// outside the shader texts taken out of them: the page's own code.
+struct Pages {
+  struct Script {
+    std::string file, text, shaderTexts;
+  };
+  std::vector<Script> scripts;
+  [[nodiscard]] std::string mentioning(const std::string& name) const {
+    for (const auto& s : scripts)
+      if (wordCount(s.text, name) > wordCount(s.shaderTexts, name)) return s.file;
+    return {};
+  }
+};
+
 struct StageAt {
   std::string group;  // which stages may pair: a folder, an owner, a file
   std::string stem;
@@ -56,8 +101,9 @@ struct StageAt {
 
 }  // namespace
 
-Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Validator& validator) {
+Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Validator& validator, const std::string& macroValue) {
   Discovery out;
+  Pages pages;
   std::vector<fs::path> files;
   std::error_code ec;
   if (fs::is_directory(target, ec)) {
@@ -104,12 +150,16 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       continue;
     }
     const auto found = script ? findShadersInJavaScript(rel, read.source.text) : findShadersInHtml(rel, read.source.text);
+    Pages::Script page{rel, read.source.text, {}};
+    for (const auto& f : found) page.shaderTexts += f.source.text + "\n";
+    pages.scripts.push_back(std::move(page));
     for (const auto& f : found) {
       const std::string ref = rel + (script ? ":" : "#") + f.selector;
-      const auto dot = f.selector.find('.');
-      const std::string owner = script && dot != std::string::npos ? f.selector.substr(0, dot) : "";
-      const std::string name = owner.empty() ? f.selector : f.selector.substr(dot + 1);
-      stages.push_back({rel + "|" + owner, stem(name.substr(0, name.find('#'))), {ref, f.line, f.source, isVertex(f.source.text)}});
+      // The name that says the stage: the variable, or the function that returns it.
+      std::string name = f.selector.substr(0, f.selector.find('#'));
+      if (name.ends_with(".return")) name.resize(name.size() - 7);
+      else if (const auto dot = name.find('.'); dot != std::string::npos) name = name.substr(dot + 1);
+      stages.push_back({rel + "|" + f.owner, stem(name), {ref, f.line, f.source, isVertex(f.source.text)}});
     }
   }
   out.stages = int(stages.size());
@@ -118,13 +168,27 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
   std::map<std::pair<std::string, std::string>, std::size_t> byTexts;  // (vertex, fragment) text → program
   for (std::size_t v = 0; v < stages.size(); ++v) {
     if (!stages[v].found.vertex) continue;
-    std::vector<std::size_t> partners;
+    std::vector<std::pair<std::size_t, std::vector<PageMacro>>> partners;
     for (std::size_t f = 0; f < stages.size(); ++f) {
       if (stages[f].found.vertex || stages[f].group != stages[v].group) continue;
-      if (validator.validate({stages[v].found.source, stages[f].found.source}).ok()) partners.push_back(f);
+      const auto linked = validator.validate({stages[v].found.source, stages[f].found.source});
+      if (linked.ok()) {
+        partners.push_back({f, {}});
+        continue;
+      }
+      // Undeclared names the page's JavaScript mentions: defined, the pair may link.
+      std::vector<PageMacro> macros;
+      for (const auto& name : undeclared(linked.diagnostics))
+        if (const std::string page = macroStyle(name) ? pages.mentioning(name) : ""; !page.empty())
+          macros.push_back({{name, macroValue}, page});
+      if (macros.empty()) continue;
+      std::vector<Define> defines;
+      for (const auto& m : macros) defines.push_back(m.define);
+      if (validator.validate({withDefines(stages[v].found.source, defines), withDefines(stages[f].found.source, defines)}).ok())
+        partners.push_back({f, std::move(macros)});
     }
-    const bool sameStem = std::any_of(partners.begin(), partners.end(), [&](std::size_t f) { return stages[f].stem == stages[v].stem; });
-    for (const std::size_t f : partners) {
+    const bool sameStem = std::any_of(partners.begin(), partners.end(), [&](const auto& p) { return stages[p.first].stem == stages[v].stem; });
+    for (auto& [f, macros] : partners) {
       if (sameStem && stages[f].stem != stages[v].stem) continue;
       used[v] = used[f] = true;
       const auto key = std::pair{stages[v].found.source.text, stages[f].found.source.text};
@@ -133,7 +197,12 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
         continue;
       }
       byTexts[key] = out.programs.size();
-      out.programs.push_back({stages[v].found, stages[f].found, {}});
+      FoundProgram program{stages[v].found, stages[f].found, std::move(macros), {}};
+      std::vector<Define> defines;
+      for (const auto& m : program.macros) defines.push_back(m.define);
+      program.vertex.source = withDefines(program.vertex.source, defines);
+      program.fragment.source = withDefines(program.fragment.source, defines);
+      out.programs.push_back(std::move(program));
     }
   }
   for (std::size_t i = 0; i < stages.size(); ++i) {

@@ -6,7 +6,8 @@
 // VBObox2) or file (JS at top level, HTML) when the two link (glslang).
 // Where a vertex shader has a linking partner with the same stem once the
 // stage marks are taken out (vert.glsl + frag.glsl, LambertVS + LambertFS),
-// only those pair.
+// only those pair. A pair that links once its page macros are defined is
+// a program with those defines.
 #pragma once
 
 #include "harness/source/shader_source.h"
@@ -26,8 +27,17 @@ struct FoundStage {
   bool vertex = false;
 };
 
+// A macro the page's JavaScript puts into a shader before compiling: a
+// token the compiler calls undeclared, upper case, that a script of the
+// project names outside any shader text.
+struct PageMacro {
+  Define define;          // with the value init chose
+  std::string mentionedIn;  // the script that names it
+};
+
 struct FoundProgram {
-  FoundStage vertex, fragment;
+  FoundStage vertex, fragment;  // sources with `macros` defined in them
+  std::vector<PageMacro> macros;
   struct Copy {
     std::string vertex, fragment;  // refs, as FoundStage::ref
   };
@@ -41,7 +51,8 @@ struct Discovery {
   int stages = 0;                     // stages found
 };
 
+// `macroValue`: what a page macro is defined as (init says so in the manifest).
 [[nodiscard]] Discovery discoverPrograms(const std::filesystem::path& folderOrFile, const std::filesystem::path& folder,
-                                         Validator& validator);
+                                         Validator& validator, const std::string& macroValue);
 
 }  // namespace phongcheck

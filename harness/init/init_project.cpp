@@ -3,13 +3,28 @@
 #include "harness/init/manifest_text.h"
 #include "harness/validate/remembering_validator.h"
 
+#include <algorithm>
+#include <string>
+
 namespace phongcheck {
+namespace {
+
+// What init defines a page macro as (NUM_POINT_LIGHTS): the most lights a
+// scene of the ladder has, so that no scene has a light the shader lacks.
+std::size_t mostLights(const Suite& suite) {
+  std::size_t most = 1;
+  for (const auto& step : suite.steps)
+    for (const auto& scene : step.scenes) most = std::max(most, scene.scene.lights.size());
+  return most;
+}
+
+}  // namespace
 
 InitOutcome initProject(const std::filesystem::path& folderOrFile, const std::filesystem::path& folder, const Suite& suite,
                         Validator& validator, const RendererWhenNeeded& renderer) {
   RememberingValidator remembered(validator);
   InitOutcome out;
-  out.found = discoverPrograms(folderOrFile, folder, remembered);
+  out.found = discoverPrograms(folderOrFile, folder, remembered, std::to_string(mostLights(suite)));
   out.mapping = mapSteps(out.found, suite, remembered, out.found.programs.empty() ? nullptr : renderer());
   out.listing = initListing(out.found, out.mapping);
   if (!out.found.programs.empty()) out.manifest = manifestText(out.found, out.mapping, suite, remembered);

@@ -37,6 +37,19 @@ std::string tomlSetting(const SwitchSetting& setting) {
   return "{ " + out + " }";
 }
 
+std::string tomlDefines(const std::vector<PageMacro>& macros) {
+  std::string out;
+  for (const auto& m : macros) out += (out.empty() ? "" : ", ") + tomlKey(m.define.name) + " = " + m.define.value;
+  return "{ " + out + " }";
+}
+
+// Where each macro's evidence is, and that the value is init's choice.
+std::string macrosNote(const std::vector<PageMacro>& macros) {
+  std::string names;
+  for (const auto& m : macros) names += (names.empty() ? "" : ", ") + m.define.name + " (named in " + m.mentionedIn + ")";
+  return "put in by the page's JavaScript: " + names + "; the value is init's choice, the most lights a ladder scene has";
+}
+
 std::string pairName(const FoundProgram& p) { return p.vertex.ref + " + " + p.fragment.ref; }
 
 std::string servesText(const Discovery& found, const ProgramServes& s) {
@@ -52,6 +65,7 @@ std::string initListing(const Discovery& found, const StepMapping& mapping) {
     const auto& p = found.programs[i];
     out << p.vertex.ref << " (line " << p.vertex.line << ") + " << p.fragment.ref << " (line " << p.fragment.line << ")\n";
     out << "    read from its code: " << mapping.programs[i].reading.describe() << "\n";
+    if (!p.macros.empty()) out << "    defines " << tomlDefines(p.macros) << ": " << macrosNote(p.macros) << "\n";
     std::string steps;
     for (const auto& m : mapping.steps) {
       if (m.chosen.program != i) continue;
@@ -88,6 +102,7 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
         << "vertex = " << tomlString(p.vertex.ref) << "\n"
         << "fragment = " << tomlString(p.fragment.ref) << "\n";
     if (!m.chosen.setting.empty()) out << "set = " << tomlSetting(m.chosen.setting) << "\n";
+    if (!p.macros.empty()) out << "defines = " << tomlDefines(p.macros) << "   # " << macrosNote(p.macros) << "\n";
     for (const auto& also : m.alsoPassing) out << "# also passes: " << servesText(found, also) << "\n";
   }
   std::set<std::string> switches;

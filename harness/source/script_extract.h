@@ -36,16 +36,17 @@ struct ExtractResult {
 // empty: the manifest checks this before anything is read.
 [[nodiscard]] std::string selectorProblem(const std::string& path, const std::string& selector);
 
-// `selector`: NAME, OWNER.NAME, or either with #N for the N-th occurrence (1-based).
+// `selector`: NAME, OWNER.NAME, OWNER.return or CALLEE(), with #N for the N-th (js_scan.h).
 [[nodiscard]] ExtractResult extractFromJavaScript(const std::string& file, const std::string& text, const std::string& selector);
 // `selector`: an id, or vertex/fragment (the script type), optionally [N].
 [[nodiscard]] ExtractResult extractFromHtml(const std::string& file, const std::string& text, const std::string& selector);
 
 // Every string value in a script that holds a shader (a `void main`), with
 // the selector that names it: OWNER.NAME inside a function or class, NAME
-// otherwise, with #N where the same selector recurs.
+// otherwise, OWNER.return, CALLEE()#N; #N where the same selector recurs.
 struct FoundShader {
   std::string selector;
+  std::string owner;    // the function or class whose stages it pairs with; empty: the file's top level
   ShaderSource source;  // extracted, with its line origins
   int line = 0;
 };

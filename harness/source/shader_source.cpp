@@ -1,5 +1,6 @@
 #include "harness/source/shader_source.h"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -88,6 +89,32 @@ PreparedSource prepareForCompile(const ShaderSource& source) {
   const std::size_t lines = std::max<std::size_t>(prepared.userLines->size(), 1);
   for (std::size_t i = 1; i <= lines + 1; ++i) prepared.origin.push_back({source.file, int(i)});
   return prepared;
+}
+
+ShaderSource withDefines(const ShaderSource& source, const std::vector<Define>& defines) {
+  if (defines.empty()) return source;
+  ShaderSource out = source;
+  if (out.lineOrigins.empty()) {  // a plain file: its lines get origins, so that inserted ones can have theirs
+    auto lines = std::make_shared<const std::vector<std::string>>(splitLines(source.text));
+    for (std::size_t i = 0; i < std::max<std::size_t>(lines->size(), 1); ++i) out.lineOrigins.push_back({source.file, int(i) + 1});
+    out.fileLines = std::move(lines);
+  }
+  std::size_t at = 0, line = 0;  // where the defines go: a byte offset, and the line index there
+  if (std::size_t directiveAt = 0; firstDirective(source.text, directiveAt) == "version") {
+    const std::size_t eol = source.text.find('\n', directiveAt);
+    at = eol == std::string::npos ? source.text.size() : eol + 1;
+    line = std::size_t(std::count(source.text.begin(), source.text.begin() + std::ptrdiff_t(at), '\n'));
+  }
+  std::string inserted;
+  if (at == source.text.size() && at > 0 && source.text.back() != '\n') {  // the #version line ends the text
+    inserted += '\n';
+    ++line;
+  }
+  for (const auto& d : defines) inserted += "#define " + d.name + " " + d.value + "\n";
+  out.text.insert(at, inserted);
+  const SourceLine owner = out.lineOrigins[std::min(line > 0 ? line - 1 : 0, out.lineOrigins.size() - 1)];
+  out.lineOrigins.insert(out.lineOrigins.begin() + std::ptrdiff_t(std::min(line, out.lineOrigins.size())), defines.size(), owner);
+  return out;
 }
 
 }  // namespace phongcheck

@@ -48,4 +48,15 @@ struct PreparedSource {
 
 [[nodiscard]] PreparedSource prepareForCompile(const ShaderSource& source);
 
+// A macro the page's JavaScript puts into the shader before compiling
+// (`NUM_POINT_LIGHTS` replaced by a number): the manifest's `defines`.
+struct Define {
+  std::string name, value;
+};
+
+// `source` with one `#define NAME VALUE` line per define after its
+// `#version` line (or first, where it has none). The inserted lines belong
+// to the line they follow (or line 1), so every other line keeps its place.
+[[nodiscard]] ShaderSource withDefines(const ShaderSource& source, const std::vector<Define>& defines);
+
 }  // namespace phongcheck

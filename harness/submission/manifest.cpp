@@ -5,7 +5,11 @@
 #include "harness/source/script_extract.h"
 #include "harness/suite/toml_reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cctype>
+#include <optional>
 
 namespace phongcheck {
 namespace {
@@ -87,6 +91,49 @@ std::map<std::string, std::vector<double>> readConstants(Reader& r, const toml::
   return out;
 }
 
+bool macroName(std::string_view name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// A value as GLSL reads it: 2, 2.0 (a TOML float keeps its point), true, or a string's text.
+std::optional<std::string> macroValue(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* f = node.as_floating_point()) {
+    std::string text = fmt::format("{}", f->get());
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    if (text.find_first_of("ni") != std::string::npos) return std::nullopt;  // nan, inf: no GLSL literal
+    return text;
+  }
+  if (const auto* b = node.as_boolean()) return std::string(b->get() ? "true" : "false");
+  if (const auto* t = node.as_string()) {
+    const std::string& text = t->get();
+    if (text.empty() || text.size() > 200 || text.find_first_of("\r\n\\") != std::string::npos) return std::nullopt;
+    return text;
+  }
+  return std::nullopt;
+}
+
+// `defines` over `base`: a name given again takes the new value.
+std::vector<Define> readDefines(Reader& r, const toml::node* node, std::vector<Define> base) {
+  const auto* table = node ? node->as_table() : nullptr;
+  if (node && !table) r.error(node, "defines is a table of NAME = value (a number, true/false, or a string of one line)");
+  static const toml::table kNone;  // iterated in place: a copy would lose the source lines (see the steps below)
+  for (const auto& [key, value] : table ? *table : kNone) {
+    const std::string name(key.str());
+    const auto text = macroValue(value);
+    if (!macroName(name)) {
+      r.error(&value, "defines: '" + name + "' is not a macro name (letters, digits and _)");
+    } else if (!text) {
+      r.error(&value, "defines " + name + ": a number, true/false, or a string of one line");
+    } else {
+      std::erase_if(base, [&](const Define& d) { return d.name == name; });
+      base.push_back({name, *text});
+    }
+  }
+  return base;
+}
+
 }  // namespace
 
 const ManifestStep* Manifest::find(const std::string& id) const {
@@ -113,7 +160,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
     out.errors = r.errors();
     return out;
   }
-  r.allowOnly(*root, {"step", "bind", "set"});
+  r.allowOnly(*root, {"step", "bind", "set", "defines"});
   if (const auto* bind = root->get("bind")) {
     if (const auto* t = bind->as_table()) {
       for (const auto& [name, node] : *t) {
@@ -130,6 +177,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
     }
   }
   if (const auto* set = root->get_as<toml::table>("set")) m.constants = readConstants(r, *set);
+  m.defines = readDefines(r, root->get("defines"), {});
   if (const auto* steps = root->get("step")) {
     const auto* t = steps->as_table();
     if (!t) r.error(steps, "write each step as [step.\"ID\"]");
@@ -148,7 +196,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
                            (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)") + "; `phongcheck steps` lists them");
         continue;
       }
-      r.allowOnly(*st, {"vertex", "fragment", "set"});
+      r.allowOnly(*st, {"vertex", "fragment", "set", "defines"});
       ManifestStep step;
       step.id = std::string(id.str());
       if (!st->get("vertex") || !st->get("fragment")) r.error(&node, "step '" + step.id + "' needs both vertex and fragment");
@@ -158,6 +206,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
       if (const auto* set = st->get_as<toml::table>("set")) {
         for (auto& [name, values] : readConstants(r, *set)) step.constants[name] = values;
       }
+      step.defines = readDefines(r, st->get("defines"), m.defines);
       m.steps.push_back(std::move(step));
     }
   }

@@ -1,11 +1,13 @@
 // A submission's phongcheck.toml (DESIGN.md "The submission manifest"):
 // which shader files serve which step, the student's names for semantic
-// quantities ([bind]) and constant uniforms ([set], and `set` per step).
+// quantities ([bind]), constant uniforms ([set], and `set` per step) and
+// macros the page defines ([defines], and `defines` per step).
 // A manifest that cannot be used at all is an error list (exit 2); a
 // problem inside one step's sources is left for that step (invalid).
 #pragma once
 
 #include "harness/core/diagnostic.h"
+#include "harness/source/shader_source.h"
 #include "harness/suite/suite.h"
 
 #include <filesystem>
@@ -27,6 +29,7 @@ struct ManifestStep {
   SourceRef vertex;
   SourceRef fragment;
   std::map<std::string, std::vector<double>> constants;  // this step's `set`, over [set]
+  std::vector<Define> defines;                           // [defines], with this step's `defines` over them
 };
 
 struct Manifest {
@@ -35,6 +38,7 @@ struct Manifest {
   std::vector<ManifestStep> steps;
   std::map<std::string, std::string> bindings;
   std::map<std::string, std::vector<double>> constants;
+  std::vector<Define> defines;  // macros the page's JavaScript puts in (`[defines]`), for every step
   [[nodiscard]] const ManifestStep* find(const std::string& id) const;
 };
 

@@ -9,7 +9,8 @@
 // to the expected program and setting; C/D: of the steps the project
 // serves, those mapped at all; E: one line for each step mapped wrong, each
 // step not offered, and each step mapped right that does not pass whole
-// (a binding or setting to write). `--verbose` says what went wrong where.
+// (a binding or setting to write). It fails below 100 % on any of them.
+// `--verbose` says what went wrong where.
 #include "harness/init/init_project.h"
 #include "harness/pipeline/check_step.h"
 #include "harness/render/renderer.h"
@@ -33,12 +34,6 @@ namespace fs = std::filesystem;
 using namespace phongcheck;
 
 namespace {
-
-// A step mapped wrong always fails the test (right or silent). Programs
-// found and steps offered must not fall below what the code reached when
-// the figures last rose; issue 12 asks for all of them (p10's call
-// arguments and JS macro are not read yet).
-constexpr int kFloorFound = 20, kFloorOffered = 44;
 
 std::vector<std::string> strings(const toml::node* node) {
   std::vector<std::string> out;
@@ -172,7 +167,7 @@ int main(int argc, char** argv) {
         auto v = readShaderRef(ms->vertex.file, ms->vertex.selector, ms->vertex.shownFile);
         auto f = readShaderRef(ms->fragment.file, ms->fragment.selector, ms->fragment.shownFile);
         if (v.error.empty() && f.error.empty()) {
-          pair = {v.source, f.source};
+          pair = {withDefines(v.source, ms->defines), withDefines(f.source, ms->defines)};
           const auto* spec = suite.find(m.step);
           const auto r = checkStep(*spec, pair, checkOptionsFor(*spec, {}, loadedManifest.manifest.bindings, ms->constants), *validator,
                                    *made.renderer);
@@ -193,6 +188,8 @@ int main(int argc, char** argv) {
   std::cout << "programs found: " << found << "/" << lightingPrograms << "; steps mapped right: " << mappedRight << "/" << mapped
             << "; steps offered: " << offered << "/" << served << "; manifest lines to edit: " << toEdit << " (" << projects.size()
             << " projects)\n";
-  const bool ok = found >= kFloorFound && mappedRight == mapped && offered >= kFloorOffered;
+  // Anything below all of them fails: a step mapped wrong, a program not
+  // found, a step not offered, a line to write by hand.
+  const bool ok = found == lightingPrograms && mappedRight == mapped && offered == served && toEdit == 0;
   return ok ? 0 : 1;
 }

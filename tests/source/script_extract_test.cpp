@@ -208,3 +208,79 @@ TEST(Html, EmptyOrOpenScriptIsAnError) {
 }
 
 }  // namespace
+
+TEST(JavaScript, AnArrayOfLinesJoined) {
+  const std::string js =
+      "var VS = [\n"
+      "  'attribute vec4 a;',\n"
+      "  \"void main() {\",\n"
+      "  '}'\n"
+      "].join('\\n');\n"
+      "var C = ['a', 'b'].join();\n"
+      "var E = ['a', 'b'].join('');\n";
+  const auto r = extractFromJavaScript("p.js", js, "VS");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.source.text, "attribute vec4 a;\nvoid main() {\n}");
+  ASSERT_EQ(r.source.lineOrigins.size(), 3u);
+  EXPECT_EQ(r.source.lineOrigins[0].line, 2);  // each element is its own line in the file
+  EXPECT_EQ(r.source.lineOrigins[1].line, 3);
+  EXPECT_EQ(r.source.lineOrigins[2].line, 4);
+  EXPECT_EQ(r.source.lineOrigins[1].columnOffset, 3);
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "C").source.text, "a,b");  // JavaScript's default separator
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "E").source.text, "ab");
+}
+
+TEST(JavaScript, AnArrayThatIsNotStringLiteralsIsAnErrorAtItsLine) {
+  const auto variable = extractFromJavaScript("p.js", "var S = [\n  'a',\n  PIECE\n].join('\\n');\n", "S");
+  EXPECT_EQ(variable.errorLine, 3);
+  EXPECT_NE(variable.error.find("other than string literals"), std::string::npos);
+  const auto notJoined = extractFromJavaScript("p.js", "var S = ['a', 'b'];\n", "S");
+  EXPECT_NE(notJoined.error.find(".join"), std::string::npos);
+}
+
+TEST(JavaScript, WhatAFunctionReturns) {
+  const std::string js =
+      "function phongFS() {\n  if (x) return 'first';\n  return `second`;\n}\n"
+      "function other() { return 'third'; }\n";
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "phongFS.return").source.text, "first");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "phongFS.return#2").source.text, "second");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "other.return").source.text, "third");
+  EXPECT_NE(extractFromJavaScript("p.js", js, "other.return#2").error.find("no return number 2"), std::string::npos);
+  EXPECT_NE(phongcheck::selectorProblem("p.js", "return"), "");  // a return is named by its function
+}
+
+TEST(JavaScript, AStringPassedToACall) {
+  const std::string js =
+      "function add(id, type, text) { document.head.appendChild(document.createTextNode(text)); }\n"
+      "add('vs', 'x-shader/x-vertex', `void main() { gl_Position = vec4(0.0); }`);\n"
+      "gl.shaderSource(fs, FS_TEXT);\n"  // no string argument: not counted
+      "add('fs', 'x-shader/x-fragment', ['void main() {', '}'].join('\\n'));\n"
+      "if ('x' == y) {}\n";  // if (…) is no call
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "add()#1").source.text, "void main() { gl_Position = vec4(0.0); }");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "add()").source.text, "void main() { gl_Position = vec4(0.0); }");
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "add()#2").source.text, "void main() {\n}");  // the longest argument
+  EXPECT_NE(extractFromJavaScript("p.js", js, "shaderSource()").error.find("no call number 1"), std::string::npos);
+  EXPECT_NE(extractFromJavaScript("p.js", js, "if()").error, "");
+  const auto found = phongcheck::findShadersInJavaScript("p.js", js);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0].selector, "add()#1");
+  EXPECT_EQ(found[1].selector, "add()#2");
+}
+
+TEST(JavaScript, AnOwnerIsTheFunctionWhoseBodyHoldsTheValue) {
+  // After a function's body closes, a value is the file's again.
+  const std::string js =
+      "function helper() { var unused = 1; }\n"
+      "var VS = 'void main() { gl_Position = vec4(0.0); }';\n"
+      "class Box { constructor() { this.FRAG = 'void main() {}'; } }\n"
+      "function fs() { return 'void main() { }'; }\n";
+  const auto found = phongcheck::findShadersInJavaScript("p.js", js);
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found[0].selector, "VS");
+  EXPECT_EQ(found[0].owner, "");
+  EXPECT_EQ(found[1].selector, "Box.FRAG");
+  EXPECT_EQ(found[1].owner, "Box");
+  EXPECT_EQ(found[2].selector, "fs.return");
+  EXPECT_EQ(found[2].owner, "");  // a returned stage pairs at the file's level
+  for (const auto& f : found) EXPECT_EQ(extractFromJavaScript("p.js", js, f.selector).source.text, f.source.text) << f.selector;
+}

@@ -23,6 +23,22 @@ TEST(SourcePreparation, KeepsAVersionLineAfterComments) {
   EXPECT_EQ(prepared.map(3).line, 3);
 }
 
+TEST(SourcePreparation, DefinesGoAfterTheVersionLineAndMoveNoOtherLine) {
+  const phongcheck::ShaderSource plain{"d.frag", "#version 100\nprecision mediump float;\nfloat a[N];\n"};
+  const auto defined = phongcheck::withDefines(plain, {{"N", "2"}, {"M", "1.5"}});
+  EXPECT_EQ(defined.text, "#version 100\n#define N 2\n#define M 1.5\nprecision mediump float;\nfloat a[N];\n");
+  const auto prepared = prepareForCompile(defined);
+  EXPECT_FALSE(prepared.versionInserted);
+  EXPECT_EQ(prepared.map(2).line, 1);  // an inserted line belongs to the #version line
+  EXPECT_EQ(prepared.map(5).line, 3);  // the user's line 3 is still line 3 in messages
+  // No #version: the defines come first, and #version 100 goes before them.
+  const auto bare = prepareForCompile(phongcheck::withDefines({"e.frag", "float a[N];"}, {{"N", "2"}}));
+  EXPECT_EQ(bare.text, "#version 100\n#define N 2\nfloat a[N];");
+  EXPECT_EQ(bare.map(3).line, 1);
+  // A #version line that ends the text gets its line break.
+  EXPECT_EQ(phongcheck::withDefines({"f.frag", "#version 100"}, {{"N", "2"}}).text, "#version 100\n#define N 2\n");
+}
+
 TEST(MesaLog, ErrorsMapToTheUsersLineWithMesasColumn) {
   const auto prepared = prepareForCompile({"b.vert", "void main() {\n  x = 1;\n}\n"});
   // Mesa counts the inserted #version line: its line 3 is the user's line 2.
