@@ -3,6 +3,10 @@
 #include "harness/bind/conventions.h"
 
 #include <algorithm>
+#include <cctype>
+#include <map>
+#include <optional>
+#include <set>
 
 namespace phongcheck {
 namespace {
@@ -19,7 +23,98 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-void bindOne(const ActiveVariable& variable, bool attribute, const BindingRequest& request, BindingPlan& plan) {
+// A light's colour declared float: the intensity of a white or grey light.
+bool greyLight(QuantityKind kind, GlslType type) {
+  const bool lightColour = kind == QuantityKind::LightAmbient || kind == QuantityKind::LightDiffuse || kind == QuantityKind::LightSpecular ||
+                           kind == QuantityKind::LightColor || kind == QuantityKind::AmbientGlobal;
+  return lightColour && type == GlslType::Float;
+}
+
+// How the user binds NAME to a quantity where they give bindings.
+std::string bindAdvice(const BindingRequest& request, const std::string& name, const std::string& quantity) {
+  if (request.manifestName.empty()) return "bind it with --bind " + name + "=" + quantity;
+  return "bind it under [bind] in " + request.manifestName + ": \"" + name + "\" = \"" + quantity + "\"";
+}
+
+// An input nothing places, kept until all are known: elements of one array
+// share a warning.
+struct Unbound {
+  ActiveVariable variable;
+  bool attribute = false;
+};
+
+// "u_LampSet[8].pos" → {"u_LampSet", 8, ".pos"}; no index: nullopt.
+struct Element {
+  std::string array;
+  int index = 0;
+  std::string member;
+};
+std::optional<Element> elementOf(const std::string& name) {
+  const auto open = name.find('['), close = name.find(']');
+  if (open == std::string::npos || close == std::string::npos || close < open + 2 || close - open > 6) return std::nullopt;
+  int index = 0;
+  for (std::size_t i = open + 1; i < close; ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return std::nullopt;
+    index = index * 10 + (name[i] - '0');
+  }
+  return Element{name.substr(0, open), index, name.substr(close + 1)};
+}
+
+std::string indexRanges(const std::set<int>& indices) {
+  std::string out;
+  for (auto it = indices.begin(); it != indices.end();) {
+    const int first = *it;
+    int last = first;
+    while (++it != indices.end() && *it == last + 1) last = *it;
+    out += (out.empty() ? "" : ",") + std::to_string(first) + (last > first ? ".." + std::to_string(last) : "");
+  }
+  return out;
+}
+
+// One warning per unbound input, except that the elements of an array
+// share one ("u_LampSet[8..15].pos/ambi/diff/spec"): 60 lines for the
+// unused slots of a 16-light array said nothing one line does not.
+std::vector<std::string> unboundWarnings(const std::vector<Unbound>& unbound, const std::vector<InputBinding>& inputs,
+                                         const BindingRequest& request) {
+  std::vector<std::string> warnings;
+  std::map<std::string, std::pair<std::set<int>, std::vector<std::string>>> arrays;  // array → indices, members in order
+  std::vector<std::string> arrayOrder;
+  for (const auto& u : unbound) {
+    const auto element = u.attribute ? std::nullopt : elementOf(u.variable.name);
+    if (!element) {
+      const auto guesses = closestNames(u.variable.name, placeableNames());
+      warnings.push_back(std::string(u.attribute ? "attribute " : "uniform ") + u.variable.name + " (" +
+                         std::string(glslTypeName(u.variable.type)) + ") is not bound to anything and stays 0" +
+                         (guesses.empty() ? "" : "; closest known names: " + joined(guesses)) + "; " +
+                         bindAdvice(request, u.variable.name, "QUANTITY"));
+      continue;
+    }
+    auto [it, added] = arrays.try_emplace(element->array);
+    if (added) arrayOrder.push_back(element->array);
+    it->second.first.insert(element->index);
+    auto& members = it->second.second;
+    if (std::find(members.begin(), members.end(), element->member) == members.end()) members.push_back(element->member);
+  }
+  for (const auto& array : arrayOrder) {
+    const auto& [indices, members] = arrays[array];
+    std::string memberText;
+    for (const auto& m : members) memberText += (memberText.empty() ? "" : "/") + (m.empty() ? std::string() : m.substr(m.front() == '.' ? 1 : 0));
+    const std::string name = array + "[" + indexRanges(indices) + "]" + (members.size() == 1 && members.front().empty() ? "" : "." + memberText);
+    const std::size_t count = indices.size() * members.size();
+    // Other elements of the array bound: these are slots past the lights the scenes have.
+    const bool slotsPastTheScenes = std::any_of(inputs.begin(), inputs.end(), [&](const InputBinding& b) {
+      const auto e = elementOf(b.variable);
+      return b.quantity && e && e->array == array;
+    });
+    warnings.push_back("uniform " + name + (count > 1 ? " are" : " is") + " not bound to anything and stay" + (count > 1 ? "" : "s") +
+                       " 0" + (slotsPastTheScenes ? " (the array holds more lights than any scene has)" : "; " +
+                       bindAdvice(request, array + "[" + std::to_string(*indices.begin()) + "]" + members.front(), "QUANTITY")));
+  }
+  return warnings;
+}
+
+void bindOne(const ActiveVariable& variable, bool attribute, const BindingRequest& request, BindingPlan& plan,
+             std::vector<Unbound>& unbound) {
   InputBinding binding{variable.name, variable.type, attribute, std::nullopt, {}};
   // The user's own words first (--bind, then --set/[set]), then shared tables, then conventions.
   if (auto it = request.explicitBindings.find(variable.name); it != request.explicitBindings.end()) {
@@ -39,6 +134,8 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
                                   variable.name + " is " + (attribute ? "an attribute" : "a uniform") + " but " + what +
                                       " is " + (info.attribute ? "a per-vertex attribute" : "a uniform") + " quantity",
                                   "phongcheck"});
+    } else if (greyLight(binding.quantity->kind, variable.type)) {
+      binding.grey = true;
     } else if (!accepts(info.shape, variable.type)) {
       plan.diagnostics.push_back({request.fileForMessages, 0, 0, Severity::Error,
                                   variable.name + " is declared " + std::string(glslTypeName(variable.type)) + ", but " +
@@ -46,11 +143,7 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
                                   "phongcheck"});
     }
   } else if (binding.constant.empty()) {
-    const auto guesses = closestNames(variable.name, placeableNames());
-    plan.warnings.push_back(std::string(attribute ? "attribute " : "uniform ") + variable.name + " (" +
-                            std::string(glslTypeName(variable.type)) + ") is not bound to anything and stays 0" +
-                            (guesses.empty() ? "" : "; closest known names: " + joined(guesses)) +
-                            "; bind it with --bind " + variable.name + "=QUANTITY");
+    unbound.push_back({variable, attribute});
   }
   plan.inputs.push_back(std::move(binding));
 }
@@ -64,8 +157,10 @@ const InputBinding* BindingPlan::boundTo(QuantityKind kind) const {
 
 BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest& request) {
   BindingPlan plan;
-  for (const auto& a : interface.attributes) bindOne(a, true, request, plan);
-  for (const auto& u : interface.uniforms) bindOne(u, false, request, plan);
+  std::vector<Unbound> unbound;
+  for (const auto& a : interface.attributes) bindOne(a, true, request, plan, unbound);
+  for (const auto& u : interface.uniforms) bindOne(u, false, request, plan, unbound);
+  plan.warnings = unboundWarnings(unbound, plan.inputs, request);
 
   for (const auto& [variable, quantity] : request.explicitBindings) {
     if (!interface.findAttribute(variable) && !interface.findUniform(variable)) {
@@ -83,7 +178,7 @@ BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest
         {request.fileForMessages, 0, 0, Severity::Error,
          "this step needs " + quantityName(q) + " (" + std::string(info.meaning) + "), but no active " +
              (info.attribute ? "attribute" : "uniform") +
-             " of the shaders is bound to it; declare and use one, or bind yours with --bind NAME=" + quantityName(q),
+             " of the shaders is bound to it; declare and use one, or " + bindAdvice(request, "NAME", quantityName(q)),
          "phongcheck"});
   }
   return plan;

@@ -24,6 +24,9 @@ struct BindingRequest {
   // after explicitBindings; they hold names other steps use, so a name no
   // shader here has is not worth a warning (an explicit --bind's is).
   std::map<std::string, std::string> sharedBindings;
+  // The manifest whose [bind] the user edits ("phongcheck.toml"); empty:
+  // names are bound on the command line (--bind). Advice names the one in use.
+  std::string manifestName;
 };
 
 struct InputBinding {
@@ -32,6 +35,10 @@ struct InputBinding {
   bool attribute = false;
   std::optional<Quantity> quantity;   // empty for constants and unbound inputs
   std::vector<double> constant;       // for `set`
+  // A float holding a light colour (white or grey lights, as one course
+  // writes them): it receives the grey of a grey light, and a scene with a
+  // coloured one cannot be expressed (delivery.h: undeliverable).
+  bool grey = false;
 };
 
 struct BindingPlan {

@@ -1,5 +1,7 @@
 #include "harness/bind/delivery.h"
 
+#include <fmt/format.h>
+
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -75,6 +77,7 @@ void appendAs(GlslType type, double v, UniformValue& u) {
 // Lay a natural value out for the declared type.
 UniformValue shapedUniform(const InputBinding& b, std::vector<double> value, Shape shape, const reference::SceneTransforms& t) {
   UniformValue u{b.variable, b.type, {}, {}};
+  if (b.grey && value.size() == 3) value.resize(1);  // a grey light's one intensity (undeliverable() keeps coloured ones out)
   if (shape == Shape::NormalMatrix && b.type == GlslType::Mat3) {
     const glm::dmat3 n = b.quantity->kind == QuantityKind::NormalWorldFromModel ? t.normalWorldFromModel : t.normalEyeFromModel;
     const double* p = glm::value_ptr(n);
@@ -109,6 +112,18 @@ AttributeStream attributeStream(const InputBinding& b, const Scene& scene, const
 }
 
 }  // namespace
+
+std::string undeliverable(const BindingPlan& plan, const Scene& scene) {
+  const auto transforms = reference::deriveTransforms(scene);
+  for (const auto& b : plan.inputs) {
+    if (!b.grey) continue;
+    const auto v = valueOf(*b.quantity, scene, transforms, b.type);
+    if (v.size() == 3 && (v[0] != v[1] || v[1] != v[2]))
+      return fmt::format("{} is a float, which holds a white or grey light, and this scene's {} is coloured ({:g}, {:g}, {:g})", b.variable,
+                         quantityName(*b.quantity), v[0], v[1], v[2]);
+  }
+  return {};
+}
 
 Delivery deliver(const BindingPlan& plan, const Scene& scene, const reference::Mesh& mesh) {
   const auto transforms = reference::deriveTransforms(scene);

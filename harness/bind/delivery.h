@@ -19,5 +19,8 @@ using Delivery = ProgramInputs;
 
 [[nodiscard]] Delivery deliver(const BindingPlan& plan, const reference::Scene& scene, const reference::Mesh& mesh);
 [[nodiscard]] reference::Scene sceneAsDelivered(const BindingPlan& plan, reference::Scene scene);
+// Why the shader's inputs cannot carry this scene (a float light intensity
+// and a coloured light), or empty.
+[[nodiscard]] std::string undeliverable(const BindingPlan& plan, const reference::Scene& scene);
 
 }  // namespace phongcheck

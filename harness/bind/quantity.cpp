@@ -122,6 +122,15 @@ std::vector<std::string> allQuantityNames() {
   return names;
 }
 
+std::vector<std::string> quantityNamesFor(GlslType type, bool attribute) {
+  std::vector<std::string> names;
+  for (const auto& q : kQuantities) {
+    if (q.attribute != attribute || !accepts(q.shape, type)) continue;
+    names.push_back(q.perLight ? "light[0]." + std::string(q.name) : std::string(q.name));
+  }
+  return names;
+}
+
 std::vector<std::string> closestNames(std::string_view name, const std::vector<std::string>& candidates, std::size_t n) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& c : candidates) scored.emplace_back(editDistance(name, c), c);

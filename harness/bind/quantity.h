@@ -60,6 +60,8 @@ struct Quantity {
 // Every quantity's name, per-light ones as light[0]. …: the candidates for
 // "did you mean" suggestions.
 [[nodiscard]] std::vector<std::string> allQuantityNames();
+// Those an input of this type and kind can hold: a mat4 uniform, matrices.
+[[nodiscard]] std::vector<std::string> quantityNamesFor(GlslType type, bool attribute);
 
 // Closest names (edit distance) among `candidates`, best first, at most `n`.
 [[nodiscard]] std::vector<std::string> closestNames(std::string_view name, const std::vector<std::string>& candidates,

@@ -80,6 +80,11 @@ int runInit(const InitCommand& command) {
                                   : std::to_string(stages) + " shader stages found in " + target +
                                         ", but no vertex and fragment shader pair links (listed above, each with why)");
   }
+  // A manifest that maps no step would only make `run` fail: nothing is written.
+  if (e.value("verified", 0) + e.value("guessed", 0) == 0) {
+    return usageError(std::to_string(e.value("programs", 0)) + " program(s) found in " + target +
+                      ", but none serves a step of the ladder (listed above, each with what was read from its code); no manifest written");
+  }
   if (auto error = writeOutputFile(manifest, e.value("manifest", std::string())); !error.empty()) {
     std::cerr << "phongcheck: error: " << error << "\n";
     return int(ExitCode::InternalError);

@@ -42,6 +42,7 @@ std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, co
       p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment, mapped->defines}
                          : PairSource{plainSourceRef(spec->vertexShader), plainSourceRef(spec->fragmentShader)};
       p.options = manifest ? optionsFor(common, *spec, {}, manifest->bindings, mapped->constants) : optionsFor(common, *spec, {}, {}, {});
+      if (manifest) p.options.manifestName = manifest->file.filename().string();
     }
     planned.push_back(std::move(p));
   }
@@ -86,8 +87,14 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
   for (std::size_t i = 0; i < planned.size(); ++i)
     if (planned[i].decided) ready[i] = std::pair{*planned[i].decided, std::string()};
   handOn();
+  // Each result says which sources it checked (the report prints them).
+  auto stamped = [&](StepResult step, std::size_t row) {
+    step.vertexSource = planned[row].sources.vertex.shown;
+    step.fragmentSource = planned[row].sources.fragment.shown;
+    return step;
+  };
   const JobDone onJob = [&](std::size_t index, const JobResult& r) {
-    ready[jobRows[index]] = std::pair{r.step, r.renderer};
+    ready[jobRows[index]] = std::pair{stamped(r.step, jobRows[index]), r.renderer};
     handOn();
   };
 
@@ -108,7 +115,7 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
 
   RunResult run;
   for (std::size_t i = 0; i < jobRows.size(); ++i) {
-    planned[jobRows[i]].decided = std::move(results[i].step);
+    planned[jobRows[i]].decided = stamped(std::move(results[i].step), jobRows[i]);
     if (run.renderer.empty()) run.renderer = results[i].renderer;
   }
   for (auto& p : planned) run.steps.push_back(std::move(*p.decided));
@@ -134,11 +141,12 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
 
 int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common) {
   bool headerShown = false, rendererShown = false;
+  std::set<std::string> warningsShown;
   const StepDone show = [&](const StepResult& step, const std::string& renderer) {
     if (!headerShown) printReportHeader(std::cout, renderer);
     rendererShown = rendererShown || (!headerShown && !renderer.empty());
     headerShown = true;
-    printStep(std::cout, step);
+    printStep(std::cout, step, warningsShown);
   };
   const RunResult run = checkInWorkers(std::move(planned), common, show);
   if (!headerShown) printReportHeader(std::cout, run.renderer);

@@ -20,14 +20,6 @@
 namespace phongcheck {
 namespace {
 
-struct ModelChoice {
-  const char* name;
-  const char* step;
-  const char* colour;
-};
-constexpr ModelChoice kModels[] = {
-    {"Gouraud", "3-specular", "#d62728"}, {"Phong", "4-phong-specular", "#1f77b4"}, {"Blinn-Phong", "4-blinn-phong", "#2ca02c"}};
-
 // What the run time depends on, pinned before any worker makes a context.
 nlohmann::ordered_json pinConditions() {
   setenv("LP_NUM_THREADS", "1", 1);  // one rasteriser thread: draws do not compete with each other
@@ -65,13 +57,13 @@ std::string csvOf(const std::vector<StudyPoint>& points) {
   return csv;
 }
 
-Chart chartOf(const std::vector<StudyPoint>& points, int size, const std::string& renderer) {
+Chart chartOf(const std::vector<StudyModelSpec>& models, const std::vector<StudyPoint>& points, int size, const std::string& renderer) {
   Chart chart;
   chart.title = fmt::format("Error against run time, {}×{} px, one point per sphere tessellation", size, size);
   chart.subtitle = renderer + "; LP_NUM_THREADS=1, shader cache off";
   chart.xLabel = "median warm draw time (ms)";
   chart.yLabel = "RMSE against the exact sphere (canvas units, 0–1)";
-  for (const auto& m : kModels) {
+  for (const auto& m : models) {
     ChartSeries s{m.name, m.colour, {}, {}};
     for (const auto& p : points) {
       if (p.model != m.name || p.size != size || !p.error.empty()) continue;
@@ -88,13 +80,15 @@ Chart chartOf(const std::vector<StudyPoint>& points, int size, const std::string
 int runStudy(const StudyCommand& command) {
   const auto suite = loadSuiteOrReport(command.common.suiteFile);
   if (!suite) return int(ExitCode::BadUsage);
+  // Which models, drawn as which steps, over which scene: the suite's [study] (the ladder's knowledge stays in the ladder).
+  if (suite->studyModels.empty() || suite->studySceneStep.empty())
+    return usageError(suite->file.string() + " has no [study] (scene_step and models); the study draws what it names");
   std::vector<StudyModel> models;
-  for (const auto& m : kModels) {
+  for (const auto& m : suite->studyModels) {
     const StepSpec* step = suite->find(m.step);
-    if (!step) return usageError(std::string("the suite has no step '") + m.step + "', which the study draws " + m.name + " with");
     models.push_back({m.name, step, optionsFor(command.common, *step, {}, {}, {})});
   }
-  StudySweep sweep = defaultSweep(suite->find("4-phong-specular")->scenes.front());
+  StudySweep sweep = defaultSweep(suite->find(suite->studySceneStep)->scenes.front());
   if (command.quick) {
     sweep.tessellations = {{8, 4}, {16, 8}, {32, 16}, {64, 32}};
     sweep.imageSizes = {96};
@@ -151,7 +145,7 @@ int runStudy(const StudyCommand& command) {
   for (const auto& p : points) json["points"].push_back(pointJson(p));
   const std::filesystem::path out(command.outDirectory);
   const std::pair<std::filesystem::path, std::string> files[] = {
-      {out / "study.csv", csvOf(points)}, {out / "study.json", jsonText(json, 2)}, {out / "study.svg", chartSvg(chartOf(points, plotted, renderer))}};
+      {out / "study.csv", csvOf(points)}, {out / "study.json", jsonText(json, 2)}, {out / "study.svg", chartSvg(chartOf(suite->studyModels, points, plotted, renderer))}};
   for (const auto& [file, contents] : files) {
     if (auto error = writeOutputFile(file.string(), contents); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -50,6 +51,11 @@ std::string macrosNote(const std::vector<PageMacro>& macros) {
   return "put in by the page's JavaScript: " + names + "; the value is init's choice, the most lights a ladder scene has";
 }
 
+std::string flagNote(const FlagCheck& f) {
+  if (f.switchesOff) return "verified: at 0 the render of " + f.step + " (" + f.scene + ") changes, so it switches that light";
+  return "bound by its name only: at 0 the render of " + f.step + " (" + f.scene + ") does not change; check what it switches";
+}
+
 std::string pairName(const FoundProgram& p) { return p.vertex.ref + " + " + p.fragment.ref; }
 
 std::string servesText(const Discovery& found, const ProgramServes& s) {
@@ -73,9 +79,16 @@ std::string initListing(const Discovery& found, const StepMapping& mapping) {
       steps += " " + m.step + (setting.empty() ? "" : " (" + setting + ")") + (m.verified ? "" : " (guessed)");
     }
     out << "    serves:" << (steps.empty() ? " no step" : steps) << "\n";
+    for (const auto& f : mapping.programs[i].flags) out << "    " << f.variable << " = " << f.quantity << ": " << flagNote(f) << "\n";
     if (!mapping.programs[i].judged && !mapping.programs[i].whyNot.empty())
       out << "    not drawn: " << mapping.programs[i].whyNot << "\n";
     for (const auto& c : p.copies) out << "    the same texts: " << c.vertex << " + " << c.fragment << "\n";
+  }
+  for (const auto& b : mapping.bindings) {
+    std::string value = b.quantity;
+    for (const double v : b.constant) value += (value.empty() ? "" : ", ") + fmt::format("{:g}", v);
+    out << (b.quantity.empty() ? "set by rendering: " : "bound by rendering: ") << b.variable << " = " << value << " (" << b.step
+        << " passes in every scene with it; no other value of its type passes as many steps)\n";
   }
   for (const auto& u : found.unpaired) out << u << "\n";
   for (const auto& s : found.skipped) out << s << "\n";
@@ -110,26 +123,52 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
     for (const auto& s : v.reading.switches) switches.insert(s.name);
   std::map<std::string, std::string> unplaced;    // variable → comment
   std::map<std::string, std::string> recognised;  // variable → quantity
+  std::map<std::string, FlagCheck> flags;         // variable → what 0 did
+  std::map<std::string, const FoundBinding*> byRendering;
+  for (const auto& b : mapping.bindings) byRendering[b.variable] = &b;
+  for (const auto& v : mapping.programs)
+    for (const auto& f : v.flags) flags.try_emplace(f.variable, f);
   for (const auto& p : found.programs) {
     const auto validated = validator.validate({p.vertex.source, p.fragment.source});
     for (const auto* list : {&validated.interface.attributes, &validated.interface.uniforms}) {
+      const bool attribute = list == &validated.interface.attributes;
       for (const auto& v : *list) {
         if (const auto q = conventionalQuantity(v.name)) {
           recognised[v.name] = quantityName(*q);
           continue;
         }
-        if (unplaced.count(v.name) || switches.count(v.name)) continue;
-        const auto guesses = closestNames(v.name, allQuantityNames(), 2);
+        if (unplaced.count(v.name) || switches.count(v.name) || byRendering.count(v.name)) continue;
+        // Of the quantities its type can hold: the closest names, or all of them when few.
+        const auto candidates = quantityNamesFor(v.type, attribute);
+        const auto guesses = closestNames(v.name, candidates, 2);
         std::string hint;
-        for (const auto& g : guesses) hint += (hint.empty() ? "" : " or ") + g;
-        unplaced[v.name] = std::string(glslTypeName(v.type)) + (hint.empty() ? "" : "; perhaps " + hint);
+        for (const auto& g : guesses.empty() && candidates.size() <= 10 ? candidates : guesses) hint += (hint.empty() ? "" : ", ") + g;
+        unplaced[v.name] = std::string(glslTypeName(v.type)) + (hint.empty() ? "" : (guesses.empty() ? "; one of " : "; perhaps ") + hint);
       }
     }
   }
+  const char* evidence = " passes in every scene with it, and no other value of its type passes as many steps\n";
+  const bool anyConstant = std::any_of(mapping.bindings.begin(), mapping.bindings.end(), [](const FoundBinding& b) { return b.quantity.empty(); });
+  if (anyConstant) out << "\n[set]\n";
+  for (const auto& [name, b] : byRendering) {
+    if (!b->quantity.empty()) continue;
+    std::string values;
+    for (const double v : b->constant) values += (values.empty() ? "" : ", ") + fmt::format("{:g}", v);
+    out << tomlString(name) << " = " << (b->constant.size() == 1 ? values : "[" + values + "]") << "   # found by rendering, not by its name: " << b->step
+        << evidence;
+  }
   out << "\n[bind]\n";
+  for (const auto& [name, b] : byRendering)
+    if (!b->quantity.empty())
+      out << tomlString(name) << " = " << tomlString(b->quantity) << "   # found by rendering, not by its name: " << b->step << evidence;
   out << "# Recognised by convention (uncomment a line to bind a name differently):\n";
-  for (const auto& [name, quantity] : recognised) out << "# " << tomlString(name) << " = " << tomlString(quantity) << "\n";
-  if (unplaced.empty()) out << "# every input is named by a convention phongcheck knows\n";
+  for (const auto& [name, quantity] : recognised) {
+    out << "# " << tomlString(name) << " = " << tomlString(quantity);
+    if (const auto f = flags.find(name); f != flags.end()) out << "   # " << flagNote(f->second);
+    out << "\n";
+  }
+  if (unplaced.empty()) out << (byRendering.empty() ? "# every input is named by a convention phongcheck knows\n"
+                                                    : "# every other input is named by a convention phongcheck knows\n");
   else out << "# Not recognised: give each the quantity it holds (`phongcheck steps --quantities`):\n";
   for (const auto& [name, comment] : unplaced) out << "# " << tomlString(name) << " = \"\"   # " << comment << "\n";
   for (const auto& u : found.unpaired) out << "\n# found without a partner stage: " << u << "\n";

@@ -1,10 +1,13 @@
 #include "harness/init/step_mapping.h"
 
+#include "harness/bind/binding_plan.h"
 #include "harness/pipeline/check_step.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
+#include <set>
 
 namespace phongcheck {
 
@@ -21,6 +24,79 @@ struct Trial {
   std::string scene;
 };
 
+// Each flag the conventions bind to light[i].enabled, tried at 0 on the
+// render that passed with `options` (the light on): a failing image is the
+// evidence that it switches the light.
+std::vector<FlagCheck> checkFlags(const StepSpec& step, const ShaderPair& pair, const ValidationResult& validated, const CheckOptions& options,
+                                  Validator& validator, Renderer& renderer, const std::string& scene) {
+  std::vector<FlagCheck> out;
+  const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, pair, options));
+  for (const auto& b : plan.inputs) {
+    if (!b.quantity || b.quantity->kind != QuantityKind::LightEnabled || options.constants.count(b.variable)) continue;
+    CheckOptions off = options;
+    off.constants[b.variable] = {0.0};
+    const StepResult r = checkStep(step, pair, off, validator, renderer);
+    out.push_back({b.variable, quantityName(*b.quantity), step.id, scene, r.status == Status::Fail});
+  }
+  return out;
+}
+
+// The one input of the program no name places (not a switch), or none
+// when every input is placed or several are not (their combinations are
+// not searched).
+std::optional<ActiveVariable> loneUnplacedInput(const ValidationResult& validated, const StepSpec& step, const ShaderPair& pair,
+                                                const CheckOptions& options, const ProgramReading& reading, bool& attribute) {
+  const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, pair, options));
+  std::optional<ActiveVariable> lone;
+  int unplaced = 0;
+  for (const auto& b : plan.inputs) {
+    const bool isSwitch = std::any_of(reading.switches.begin(), reading.switches.end(), [&](const auto& s) { return s.name == b.variable; });
+    if (b.quantity || !b.constant.empty() || isSwitch) continue;
+    ++unplaced;
+    lone = ActiveVariable{b.variable, b.type};
+    attribute = b.attribute;
+  }
+  return unplaced == 1 ? lone : std::nullopt;
+}
+
+// For a program whose inputs all bind but one: each quantity that input's
+// type can hold (and 1 for a float input: a gain the page leaves at one),
+// on every scene of each step the reading allows. The value that passes
+// the most steps binds it; a tie (the model matrix and the identity, a
+// white light and 1) binds nothing.
+std::optional<FoundBinding> searchBinding(const FoundProgram& program, const ValidationResult& validated, const ProgramReading& reading,
+                                          const std::map<std::string, std::string>& found,
+                                          const std::map<std::string, std::vector<double>>& foundConstants, const Suite& suite,
+                                          Validator& validator, Renderer& renderer) {
+  const ShaderPair pair{program.vertex.source, program.fragment.source};
+  const auto settings = switchSettings(reading, 1);  // the first setting only
+  std::vector<std::pair<FoundBinding, int>> tried;   // each value, and how many steps it passes
+  for (const auto& step : suite.steps) {
+    if (!mayServe(reading, step)) continue;
+    CheckOptions options = checkOptionsFor(step, {}, found, foundConstants);
+    options.diagnose = false;
+    for (const auto& [name, value] : settings.front()) options.constants[name] = {value};
+    bool attribute = false;
+    const auto input = loneUnplacedInput(validated, step, pair, options, reading, attribute);
+    if (!input) return std::nullopt;
+    if (tried.empty()) {
+      for (const auto& quantity : quantityNamesFor(input->type, attribute)) tried.push_back({{input->name, quantity, {}, ""}, 0});
+      if (const int n = componentCount(input->type); !attribute && n >= 1 && n <= 4 && isFloatBased(input->type))
+        tried.push_back({{input->name, "", std::vector<double>(std::size_t(n), 1.0), ""}, 0});
+    }
+    for (auto& [value, steps] : tried) {
+      CheckOptions trial = options;
+      if (value.quantity.empty()) trial.constants[value.variable] = value.constant;
+      else trial.sharedBindings[value.variable] = value.quantity;
+      if (checkStep(step, pair, trial, validator, renderer).status != Status::Pass) continue;
+      if (++steps == 1) value.step = step.id;
+    }
+  }
+  std::stable_sort(tried.begin(), tried.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (tried.empty() || tried.front().second == 0 || (tried.size() > 1 && tried[1].second == tried.front().second)) return std::nullopt;
+  return tried.front().first;
+}
+
 }  // namespace
 
 StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& validator, Renderer* renderer) {
@@ -28,19 +104,28 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
   const auto& programs = found.programs;
   std::map<std::string, std::vector<Trial>> passing;  // step → what passes it
   std::map<std::size_t, int> stepsPassed;             // program → steps it passes
-  for (std::size_t i = 0; i < programs.size(); ++i) {
+  std::set<std::size_t> searched;                     // programs whose inputs were searched for a binding
+  for (std::size_t i = 0; i < programs.size();) {
     const ShaderPair pair{programs[i].vertex.source, programs[i].fragment.source};
     const ValidationResult validated = validator.validate(pair);
     ProgramVerdicts verdicts;
     verdicts.reading = readProgram(validated);
+    bool flagsChecked = false;
     if (!validated.ok()) verdicts.whyNot = "glslang does not accept it";
     else if (!renderer) verdicts.whyNot = "no renderer to draw with";
+    // Bindings found by rendering hold for every program (the manifest has one [bind]).
+    std::map<std::string, std::string> found;
+    std::map<std::string, std::vector<double>> foundConstants;
+    for (const auto& b : out.bindings) {
+      if (b.quantity.empty()) foundConstants[b.variable] = b.constant;
+      else found[b.variable] = b.quantity;
+    }
     for (const auto& setting : switchSettings(verdicts.reading, kSettingsPerProgram)) {
       if (!validated.ok() || !renderer) break;
       for (const auto& step : suite.steps) {
         if (!mayServe(verdicts.reading, step)) continue;
         // The options `run` will use: the manifest init writes binds nothing by hand.
-        CheckOptions options = checkOptionsFor(step, {}, {}, {});
+        CheckOptions options = checkOptionsFor(step, {}, found, foundConstants);
         for (const auto& [name, value] : setting) options.constants[name] = {value};
         options.sceneLimit = 1;
         options.diagnose = false;
@@ -52,9 +137,23 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
         const bool seen = std::any_of(trials.begin(), trials.end(), [&](const Trial& t) { return t.serves.program == i; });
         if (!seen) ++stepsPassed[i];
         trials.push_back({{i, setting}, r.scenes.empty() ? "" : r.scenes.front().name});
+        if (!flagsChecked) {  // once per program, on its first passing render
+          verdicts.flags = checkFlags(step, pair, validated, options, validator, *renderer, trials.back().scene);
+          flagsChecked = true;
+        }
+      }
+    }
+    // Nothing passed: perhaps one input no name places. A binding found is
+    // tried like the names are (the program's steps are drawn again with it).
+    if (validated.ok() && renderer && stepsPassed[i] == 0 && !searched.count(i)) {
+      searched.insert(i);
+      if (auto binding = searchBinding(programs[i], validated, verdicts.reading, found, foundConstants, suite, validator, *renderer)) {
+        out.bindings.push_back(std::move(*binding));
+        continue;  // the same program again, with it
       }
     }
     out.programs.push_back(std::move(verdicts));
+    ++i;
   }
   for (const auto& step : suite.steps) {
     auto found = passing.find(step.id);

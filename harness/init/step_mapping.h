@@ -36,15 +36,36 @@ struct MappedStep {
   std::vector<ProgramServes> alsoPassing;  // other programs that pass it too
 };
 
+// A light on/off flag bound by its name (u_LightOn → light[0].enabled),
+// tried at 0 on a render that passed with it at 1: the image must change,
+// or the flag is not that light's switch.
+struct FlagCheck {
+  std::string variable, quantity;
+  std::string step, scene;  // the render it was tried on
+  bool switchesOff = false;  // 0 changed the image
+};
+
 struct ProgramVerdicts {
   ProgramReading reading;
   bool judged = false;   // at least one render could be judged (pass or fail)
   std::string whyNot;    // when none could: the first reason
+  std::vector<FlagCheck> flags;
+};
+
+// An input no name places, bound because one quantity of its type — or the
+// neutral constant 1, for a gain the page sets — makes more steps pass in
+// every scene than any other value (found by rendering, not by its name).
+struct FoundBinding {
+  std::string variable;
+  std::string quantity;          // empty: a constant
+  std::vector<double> constant;  // [set] values, when no quantity
+  std::string step;              // the step that passed with it
 };
 
 struct StepMapping {
   std::vector<MappedStep> steps;          // in the ladder's order
   std::vector<ProgramVerdicts> programs;  // one per Discovery::programs
+  std::vector<FoundBinding> bindings;     // the manifest's [bind] lines
 };
 
 // Settings tried per program: the switches' combinations beyond it are not drawn.

@@ -83,7 +83,7 @@ StepResult invalid(StepResult result, std::string reason) {
 }  // namespace
 
 BindingRequest bindingRequestFor(const StepSpec& step, const ShaderPair& shaders, const CheckOptions& options) {
-  return {options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings};
+  return {options.bindings, options.constants, step.required, shaders.vertex.file, options.sharedBindings, options.manifestName};
 }
 
 // Mesa's compile of what glslang accepted: report only what Mesa adds.
@@ -293,7 +293,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
                        Renderer& renderer, StepResult& stepResult, SceneContext& context) {
   SceneResult result;
   result.name = spec.name;
-  if (auto conflict = tieConflict(plan, spec.scene, context.program.activeAttributes); !conflict.empty()) {
+  auto conflict = tieConflict(plan, spec.scene, context.program.activeAttributes);
+  if (conflict.empty()) conflict = undeliverable(plan, spec.scene);
+  if (!conflict.empty()) {
     result.status = Status::Skipped;
     result.reason = std::move(conflict);
     return result;

@@ -22,6 +22,7 @@ struct CheckOptions {
   bool strict = false;                                   // float precision, not canvas precision
   std::string artifactsDirectory;                        // failing scenes' images go here; empty: none
   std::map<std::string, std::string> sharedBindings;     // a manifest's [bind], the ladder's names
+  std::string manifestName;                              // where the user binds names ("phongcheck.toml"); empty: --bind
   // Search every scene for NaN the output hides (llvmpipe: max(NaN, 0) = 0),
   // not only failing scenes that show one. Costs a program per candidate
   // operation per scene: `stress` asks for it, `run` does not.

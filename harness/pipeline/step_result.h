@@ -71,6 +71,9 @@ struct StepResult {
   std::vector<SceneResult> scenes;
   std::string diagnosis;  // the first failing scene's, if any
   std::vector<Finding> findings;  // every pass's, best first (diagnose/finding.h); none for a passing step
+  // Where the two shaders came from, as the manifest or command line named
+  // them ("ProjC.js:VBObox2.VERT_SRC"); empty where no pair was planned.
+  std::string vertexSource, fragmentSource;
 };
 
 struct RunResult {

@@ -202,6 +202,7 @@ ojson stepToJson(const StepResult& step) {
                                 {"severity", severityName(d.severity)}, {"message", d.message}, {"origin", d.origin}});
   }
   j["warnings"] = step.warnings;
+  if (!step.vertexSource.empty()) j["sources"] = {{"vertex", step.vertexSource}, {"fragment", step.fragmentSource}};
   j["timings_ms"] = {{"validate", step.timings.validateMs}, {"compile", step.timings.compileMs},
                      {"first_draw", step.timings.firstDrawMs}};
   j["scenes"] = ojson::array();
@@ -228,6 +229,10 @@ StepResult stepFromJson(const json& j) {
                                 d.value("origin", std::string())});
   }
   step.warnings = j.at("warnings").get<std::vector<std::string>>();
+  if (const auto s = j.find("sources"); s != j.end()) {
+    step.vertexSource = s->value("vertex", std::string());
+    step.fragmentSource = s->value("fragment", std::string());
+  }
   const auto& t = j.at("timings_ms");
   step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
   for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));

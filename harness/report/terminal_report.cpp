@@ -50,14 +50,16 @@ void printReportHeader(std::ostream& out, const std::string& renderer) {
 
 void printTerminalReport(std::ostream& out, const RunResult& run) {
   printReportHeader(out, run.renderer);
-  for (const auto& step : run.steps) printStep(out, step);
+  std::set<std::string> warningsShown;
+  for (const auto& step : run.steps) printStep(out, step, warningsShown);
   out << summaryLine(run) << "\n";
 }
 
-void printStep(std::ostream& out, const StepResult& step) {
+void printStep(std::ostream& out, const StepResult& step, std::set<std::string>& warningsShown) {
   out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", step.id, statusName(step.status),
                      maxErrorOf(step), failingOf(step), ms(step.timings.validateMs), ms(step.timings.compileMs),
                      ms(step.timings.firstDrawMs));
+  if (!step.vertexSource.empty()) out << "  checked " << step.vertexSource << " + " << step.fragmentSource << "\n";
   for (const auto& scene : step.scenes) {
     out << fmt::format("  {:<22} {:<8} {:>9} {:>15}   draw {}, reference {}, compare {}\n", scene.name,
                        statusName(scene.status),
@@ -77,7 +79,12 @@ void printStep(std::ostream& out, const StepResult& step) {
   }
   if (step.findings.size() > kShown) out << "  (" << step.findings.size() - kShown << " more findings in the JSON report)\n";
   for (const auto& d : step.diagnostics) out << "  " << formatDiagnostic(d) << "\n";
-  for (const auto& w : step.warnings) out << "  warning: " << w << "\n";
+  std::size_t repeated = 0;
+  for (const auto& w : step.warnings) {
+    if (warningsShown.insert(w).second) out << "  warning: " << w << "\n";
+    else ++repeated;
+  }
+  if (repeated > 0) out << "  (" << repeated << (repeated == 1 ? " warning" : " warnings") << " as for a step above)\n";
   out.flush();  // a long run shows each step as it finishes
 }
 

@@ -6,6 +6,8 @@
 #include "harness/pipeline/step_result.h"
 
 #include <ostream>
+#include <set>
+#include <string>
 
 namespace phongcheck {
 
@@ -13,7 +15,9 @@ void printTerminalReport(std::ostream& out, const RunResult& run);
 // The same report in pieces, for printing steps as they finish: the
 // renderer line (when known), the table's header, one step, the summary.
 void printReportHeader(std::ostream& out, const std::string& renderer);
-void printStep(std::ostream& out, const StepResult& step);
+// A warning already in `warningsShown` is not printed again (a run's steps
+// share programs, and the same unbound input is said once); it is added.
+void printStep(std::ostream& out, const StepResult& step, std::set<std::string>& warningsShown);
 [[nodiscard]] std::string summaryLine(const RunResult& run);
 
 }  // namespace phongcheck

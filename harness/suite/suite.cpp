@@ -123,6 +123,41 @@ std::vector<std::string> Suite::ids() const {
   return out;
 }
 
+namespace {
+
+// [study]: scene_step, and models = [{ name, step, colour }], every step one of the suite's.
+void readStudy(Reader& r, const toml::node& node, Suite& suite) {
+  const auto* t = node.as_table();
+  if (!t) {
+    r.error(&node, "[study] is a table with scene_step and models");
+    return;
+  }
+  r.allowOnly(*t, {"scene_step", "models"});
+  auto knownStep = [&](const toml::node* at, const std::string& id) {
+    if (suite.find(id)) return true;
+    r.error(at, "[study]: no step '" + id + "' in this suite");
+    return false;
+  };
+  suite.studySceneStep = r.string(t->get("scene_step"), "");
+  if (!knownStep(t->get("scene_step") ? t->get("scene_step") : &node, suite.studySceneStep)) suite.studySceneStep.clear();
+  const auto* models = t->get_as<toml::array>("models");
+  if (!models) r.error(&node, "[study] needs models = [{ name, step, colour }, …]");
+  static const toml::array kNone;  // iterated in place: a copy loses the source lines
+  for (const auto& m : models ? *models : kNone) {
+    const auto* mt = m.as_table();
+    if (!mt) {
+      r.error(&m, "each study model is { name, step, colour }");
+      continue;
+    }
+    r.allowOnly(*mt, {"name", "step", "colour"});
+    StudyModelSpec spec{r.string(mt->get("name"), ""), r.string(mt->get("step"), ""), r.string(mt->get("colour"), "#000000")};
+    if (spec.name.empty()) r.error(&m, "a study model needs a name");
+    if (knownStep(mt->get("step") ? mt->get("step") : &m, spec.step)) suite.studyModels.push_back(std::move(spec));
+  }
+}
+
+}  // namespace
+
 SuiteOrError loadSuite(const std::filesystem::path& file) {
   SuiteOrError out;
   out.suite.file = file;
@@ -132,7 +167,7 @@ SuiteOrError loadSuite(const std::filesystem::path& file) {
     out.errors = r.errors();
     return out;
   }
-  std::vector<std::string_view> topKeys{"version", "defaults", "materials", "bind", "step"};
+  std::vector<std::string_view> topKeys{"version", "defaults", "materials", "bind", "step", "study"};
   r.allowOnly(*root, topKeys);
   SceneSpec defaults;
   const toml::table* materials = root->get_as<toml::table>("materials");
@@ -155,6 +190,7 @@ SuiteOrError loadSuite(const std::filesystem::path& file) {
       for (auto& step : out.suite.steps) step.bundledBindings.try_emplace(std::string(name.str()), quantity);
     }
   }
+  if (const auto* study = root->get("study")) readStudy(r, *study, out.suite);
   out.errors = r.errors();
   return out;
 }

@@ -49,10 +49,19 @@ struct StepSpec {
   [[nodiscard]] reference::StepTraits traits() const;
 };
 
+// `phongcheck study`'s models ([study] in the suite): each drawn as its step draws it.
+struct StudyModelSpec {
+  std::string name;    // "Gouraud"
+  std::string step;    // the step whose model and evaluation it is
+  std::string colour;  // its series' colour in the chart
+};
+
 struct Suite {
   std::filesystem::path file;
   SceneSpec defaults;  // [defaults]: where every scene starts
   std::vector<StepSpec> steps;
+  std::vector<StudyModelSpec> studyModels;  // empty: the suite has no [study]
+  std::string studySceneStep;               // the step whose first scene the study sweeps
   [[nodiscard]] const StepSpec* find(const std::string& id) const;
   [[nodiscard]] std::vector<std::string> ids() const;
 };

@@ -150,3 +150,30 @@ TEST(Delivery, ConstantsFollowTheDeclaredType) {
 }
 
 }  // namespace
+
+namespace {
+
+// 16 lamps, of which the conventions bind the first 8 (no scene has more):
+// the 32 unbound slots were 32 warnings per step, now one line. An array
+// no convention knows is told how to bind its first element, where the
+// user binds names.
+TEST(Binding, UnboundArraySlotsShareOneWarning) {
+  ProgramInterface interface;
+  for (int i = 0; i < 16; ++i)
+    for (const char* field : {"pos", "ambi", "diff", "spec"})
+      interface.uniforms.push_back({"u_LampSet[" + std::to_string(i) + "]." + field, GlslType::Vec3});
+  interface.uniforms.push_back({"u_tints[0]", GlslType::Vec3});
+  interface.uniforms.push_back({"u_tints[1]", GlslType::Vec3});
+  auto r = request();
+  r.manifestName = "phongcheck.toml";
+  const auto plan = phongcheck::planBindings(interface, r);
+  ASSERT_EQ(plan.warnings.size(), 2u);
+  EXPECT_EQ(plan.warnings[0],
+            "uniform u_LampSet[8..15].pos/ambi/diff/spec are not bound to anything and stay 0 (the array holds more lights than any scene has)");
+  EXPECT_EQ(plan.warnings[1],
+            "uniform u_tints[0..1] are not bound to anything and stay 0; bind it under [bind] in phongcheck.toml: \"u_tints[0]\" = \"QUANTITY\"");
+  r.manifestName.clear();  // `check`: names are bound on the command line
+  EXPECT_NE(phongcheck::planBindings(interface, r).warnings[1].find("bind it with --bind u_tints[0]=QUANTITY"), std::string::npos);
+}
+
+}  // namespace

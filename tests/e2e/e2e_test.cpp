@@ -410,6 +410,131 @@ TEST(Init, WritesAManifestThatRunPasses) {
   fs::remove_all(scratch);
 }
 
+// Inputs no convention names: init offers only quantities of their type
+// (a mat4 is offered matrices), and `run` says where to bind them — [bind]
+// in phongcheck.toml, not --bind, which run does not take — once per run,
+// with the sources each step checked.
+TEST(Init, OffersQuantitiesOfAnInputsTypeAndRunSaysWhereToBindIt) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-unplaced-" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "project");
+  std::ofstream(scratch / "project" / "lab.js") << R"(// Per-pixel Phong with two inputs of the student's own.
+var VSHADER = `
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+uniform mat4 u_objectToWorld;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+void main() {
+  vec4 spare = u_objectToWorld * a_Position;  // 0 when nothing is sent
+  gl_Position = u_MvpMatrix * a_Position + vec4(0.0, 0.0, 0.0, spare.w);
+  v_Position = vec3(u_ModelMatrix * a_Position);
+  v_Normal = vec3(u_NormalMatrix * a_Normal);
+}`;
+var FSHADER = `
+precision highp float;
+uniform vec3 u_Lamp0Pos, u_Lamp0Amb, u_Lamp0Diff, u_Lamp0Spec;
+uniform vec3 u_Ka, u_Kd, u_Ks;
+uniform float u_Kshiny;
+uniform float u_exposure;
+uniform vec3 u_eyePosWorld;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+void main() {
+  vec3 N = normalize(v_Normal);
+  vec3 L = normalize(u_Lamp0Pos - v_Position);
+  vec3 V = normalize(u_eyePosWorld - v_Position);
+  float spec = pow(max(dot(reflect(-L, N), V), 0.0), u_Kshiny);
+  vec3 c = u_Lamp0Amb * u_Ka + u_Lamp0Diff * u_Kd * max(dot(N, L), 0.0) + u_Lamp0Spec * u_Ks * spec;
+  gl_FragColor = vec4(c * (1.0 + u_exposure), 1.0);
+}`;
+)";
+  const Outcome init = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
+  ASSERT_EQ(init.exit, 0) << init.out << init.err;
+  const std::string manifest = slurp(scratch / "project" / "phongcheck.toml");
+  auto commentOf = [&](const std::string& name) {
+    const auto at = manifest.find("# \"" + name + "\" = \"\"");
+    return at == std::string::npos ? std::string() : manifest.substr(at, manifest.find('\n', at) - at);
+  };
+  const std::string matrix = commentOf("u_objectToWorld"), scalar = commentOf("u_exposure");
+  ASSERT_NE(matrix, "") << manifest;
+  const auto offered = matrix.find("# mat4; ");
+  ASSERT_NE(offered, std::string::npos) << matrix;
+  // "perhaps A, B" or "one of A, B, …": every quantity offered is a matrix.
+  std::string list = matrix.substr(offered + 8);
+  for (const char* lead : {"perhaps ", "one of "})
+    if (list.rfind(lead, 0) == 0) list = list.substr(std::string(lead).size());
+  int quantities = 0;
+  for (std::size_t at = 0; at < list.size(); ++quantities) {
+    const std::size_t end = std::min(list.find(", ", at), list.size());
+    EXPECT_NE(list.substr(at, end - at).find("_from_"), std::string::npos) << matrix;
+    at = end + 2;
+  }
+  EXPECT_GT(quantities, 0) << matrix;
+  ASSERT_NE(scalar, "") << manifest;
+  EXPECT_NE(scalar.find("# float"), std::string::npos) << scalar;
+  EXPECT_EQ(scalar.find("_from_"), std::string::npos) << scalar;  // never a matrix for a float
+
+  const Outcome run = runInFolder(scratch, {"run", "project"}, scratch, nullptr);
+  EXPECT_EQ(run.exit, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("checked lab.js:VSHADER + lab.js:FSHADER"), std::string::npos) << run.out;
+  const std::string advice = "bind it under [bind] in phongcheck.toml: \"u_exposure\" = \"QUANTITY\"";
+  const auto first = run.out.find(advice);
+  EXPECT_NE(first, std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find(advice, first + 1), std::string::npos) << "said twice:\n" << run.out;
+  EXPECT_NE(run.out.find("warnings as for a step above)"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("--bind"), std::string::npos) << run.out;
+  fs::remove_all(scratch);
+}
+
+// A light flag bound by its name is tried at 0 on a render that passed: the
+// manifest says it switches the light only when the image changed, and
+// says it is bound by name only when it did not (u_isLit gates nothing here).
+TEST(Init, ALightFlagIsVerifiedToSwitchTheLight) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-flags-" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  for (const char* flag : {"gates", "ignored"}) {
+    const bool gates = std::string(flag) == "gates";
+    fs::create_directories(scratch / flag);
+    std::ofstream(scratch / flag / "lit.vert") << R"(attribute vec4 a_Position;
+attribute vec4 a_Normal;
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_Position = (u_ModelMatrix * a_Position).xyz;
+  v_Normal = (u_NormalMatrix * a_Normal).xyz;
+}
+)";
+    std::ofstream(scratch / flag / "lit.frag") << "precision highp float;\n"
+                                                 "uniform vec3 u_Lamp0Pos, u_Lamp0Amb, u_Lamp0Diff;\n"
+                                                 "uniform vec3 u_Ka, u_Kd;\n"
+                                                 "uniform bool u_isLit;\n"
+                                                 "varying vec3 v_Position;\n"
+                                                 "varying vec3 v_Normal;\n"
+                                                 "void main() {\n"
+                                                 "  vec3 N = normalize(v_Normal);\n"
+                                                 "  vec3 L = normalize(u_Lamp0Pos - v_Position);\n"
+                                                 "  vec3 c = u_Lamp0Amb * u_Ka + u_Lamp0Diff * u_Kd * max(dot(N, L), 0.0);\n"
+                                              << (gates ? "  if (!u_isLit) c = vec3(0.0);\n" : "  if (u_isLit && c.r > 10.0) c = vec3(1.0);\n")
+                                              << "  gl_FragColor = vec4(c, 1.0);\n}\n";
+    const Outcome init = runInFolder(scratch, {"init", flag}, scratch, nullptr);
+    ASSERT_EQ(init.exit, 0) << init.out << init.err;
+    const std::string manifest = slurp(scratch / flag / "phongcheck.toml");
+    const std::string verified = "so it switches that light", byName = "bound by its name only: at 0 the render of";
+    EXPECT_EQ(manifest.find(verified) != std::string::npos, gates) << manifest;
+    EXPECT_EQ(manifest.find(byName) != std::string::npos, !gates) << manifest;
+    EXPECT_NE(init.out.find("u_isLit = light[0].enabled: "), std::string::npos) << init.out;
+  }
+  fs::remove_all(scratch);
+}
+
 TEST(Init, FolderWithoutShadersIsUsageError) {
   const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-empty-" + std::to_string(::getpid()));
   fs::create_directories(scratch / "empty");
