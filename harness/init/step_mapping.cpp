@@ -71,8 +71,10 @@ std::optional<FoundBinding> searchBinding(const FoundProgram& program, const Val
   const ShaderPair pair{program.vertex.source, program.fragment.source};
   const auto settings = switchSettings(reading, 1);  // the first setting only
   std::vector<std::pair<FoundBinding, int>> tried;   // each value, and how many steps it passes
+  std::size_t checks = 0;
   for (const auto& step : suite.steps) {
     if (!mayServe(reading, step)) continue;
+    if (checks >= kBindingChecksPerProgram) break;  // init's time stays bounded (a step is all its scenes)
     CheckOptions options = checkOptionsFor(step, {}, found, foundConstants);
     options.diagnose = false;
     for (const auto& [name, value] : settings.front()) options.constants[name] = {value};
@@ -85,6 +87,7 @@ std::optional<FoundBinding> searchBinding(const FoundProgram& program, const Val
         tried.push_back({{input->name, "", std::vector<double>(std::size_t(n), 1.0), ""}, 0});
     }
     for (auto& [value, steps] : tried) {
+      ++checks;
       CheckOptions trial = options;
       if (value.quantity.empty()) trial.constants[value.variable] = value.constant;
       else trial.sharedBindings[value.variable] = value.quantity;

@@ -70,6 +70,8 @@ struct StepMapping {
 
 // Settings tried per program: the switches' combinations beyond it are not drawn.
 inline constexpr std::size_t kSettingsPerProgram = 8;
+// Whole-step checks one program's binding search may make (values × steps).
+inline constexpr std::size_t kBindingChecksPerProgram = 96;
 
 [[nodiscard]] StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& validator, Renderer* renderer);
 
