@@ -3,12 +3,10 @@
 #include "harness/source/html_scan.h"
 #include "harness/source/js_scan.h"
 
-#include <algorithm>
 #include <cctype>
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 namespace phongcheck {
 namespace {
@@ -29,7 +27,6 @@ struct Builder {
 struct Located {
   std::string message;
   int line = 0;
-  [[nodiscard]] bool failed() const { return !message.empty(); }
 };
 
 ExtractResult failed(Located why) {

@@ -6,17 +6,20 @@
 //     'void main() {\n' + ...;
 //   this.VERT_SRC = `...`;   (in VBObox2)     lib.js:VBObox2.VERT_SRC
 //   const FS = glsl`...`;                     a tagged template
+//   var VS = ['…', '…'].join('\n');           an array of lines
+//   function phongFS() { return `…`; }        lib.js:phongFS.return
+//   gl.shaderSource(s, `…`);                  lib.js:shaderSource()#1
 //   <script id="fs" type="x-shader/x-fragment">  page.html#fs, page.html#fragment,
 //                                                page.html#vertex[2] (by type and order)
 //
-// The JavaScript is read as tokens (js_lexer.h) and the HTML as a browser's
-// tokenizer would (html_scan.h): nothing in a comment, another string or a
-// regular expression is taken for a shader. The pieces are joined with
-// their escapes resolved; every line of the
-// result remembers where it starts in the file, so diagnostics point at the
-// line the user edits. Anything that cannot be read as plain string
-// literals (a ${…} substitution, a variable in the sum) is an error naming
-// its line: nothing is guessed.
+// The JavaScript is read as tokens (js_lexer.h; values: js_strings.h,
+// selectors: js_scan.h) and the HTML as a browser's tokenizer would
+// (html_scan.h): nothing in a comment, another string or a regular
+// expression is taken for a shader. The pieces are joined with their
+// escapes resolved; every line of the result remembers where it starts in
+// the file, so diagnostics point at the line the user edits. Anything that
+// cannot be read as plain string literals (a ${…} substitution, a variable
+// in the sum) is an error naming its line: nothing is guessed.
 #pragma once
 
 #include "harness/source/shader_source.h"

@@ -15,6 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   (void)phongcheck::extractFromJavaScript("f.js", text, "S");
   (void)phongcheck::extractFromJavaScript("f.js", text, "VBObox1.VERT_SRC#2");
+  (void)phongcheck::extractFromJavaScript("f.js", text, "f.return#2");
+  (void)phongcheck::extractFromJavaScript("f.js", text, "shaderSource()#1");
   // The text's first line as a selector: whatever it is, an answer, not a throw.
   (void)phongcheck::extractFromJavaScript("f.js", text, text.substr(0, text.find('\n')));
   return 0;
