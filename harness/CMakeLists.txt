@@ -56,6 +56,7 @@ add_library(phongcheck_core STATIC
   validate/info_log.cpp
   validate/program_interface.cpp
   validate/remembering_validator.cpp
+  validate/webgl_names.cpp
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")

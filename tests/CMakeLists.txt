@@ -16,6 +16,7 @@ add_executable(harness_tests
   validate/golden_test.cpp
   validate/info_log_test.cpp
   validate/glsl_facts_test.cpp
+  validate/webgl_names_test.cpp
   diagnose/undefined_ops_test.cpp
   diagnose/term_fit_test.cpp
   source/script_extract_test.cpp

@@ -517,6 +517,13 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   result.diagnostics = validated.diagnostics;
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
+  if (!validated.unwrittenVaryings.empty()) {
+    // Undefined: whatever llvmpipe shows, no image of it is a verdict (the browser shows something else, or the same by chance).
+    result.status = Status::Fail;
+    result.reason = "varying '" + validated.unwrittenVaryings.front() +
+                    "' is read by the fragment shader but the vertex shader never writes it, so what it holds is undefined; assign it in main()";
+    return result;
+  }
   if (!validated.writesColour) {
     // Nothing to compare: an unwritten output is undefined (GLSL ES 1.00 §7.2), so no image is a verdict.
     result.status = Status::Fail;

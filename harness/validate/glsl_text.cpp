@@ -176,4 +176,34 @@ std::size_t expressionEnd(const std::string& code, std::size_t from) {
   return kNoOffset;
 }
 
+std::string withPostfixLoopSteps(const std::string& text) {
+  const std::string code = codeOnly(text);
+  std::string out = text;
+  auto identifierChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t at = code.find("for"); at != std::string::npos; at = code.find("for", at + 3)) {
+    if ((at > 0 && identifierChar(code[at - 1])) || (at + 3 < code.size() && identifierChar(code[at + 3]))) continue;
+    const std::size_t open = skipSpace(code, at + 3);
+    if (open >= code.size() || code[open] != '(') continue;
+    const std::size_t close = matchingClose(code, open);
+    if (close == kNoOffset) continue;
+    // The step: after the header's second ';' at depth 0.
+    std::size_t semicolons = 0, step = kNoOffset;
+    int depth = 0;
+    for (std::size_t i = open + 1; i < close && step == kNoOffset; ++i) {
+      if (code[i] == '(' || code[i] == '[') ++depth;
+      else if (code[i] == ')' || code[i] == ']') --depth;
+      else if (code[i] == ';' && depth == 0 && ++semicolons == 2) step = i + 1;
+    }
+    if (step == kNoOffset) continue;
+    const std::size_t op = skipSpace(code, step);
+    if (op + 2 >= close || !(code.compare(op, 2, "++") == 0 || code.compare(op, 2, "--") == 0)) continue;
+    std::size_t name = skipSpace(code, op + 2), end = name;
+    while (end < close && identifierChar(code[end])) ++end;
+    if (end == name || skipSpace(code, end) != close) continue;  // more than a name: left alone
+    // "++i" → "i++", "++ i" → "i++ ": the name first, the operator after it, the spaces last.
+    out.replace(op, end - op, text.substr(name, end - name) + text.substr(op, 2) + std::string(name - op - 2, ' '));
+  }
+  return out;
+}
+
 }  // namespace phongcheck::glsl_text

@@ -39,4 +39,11 @@ namespace phongcheck::glsl_text {
 
 [[nodiscard]] std::size_t skipSpace(const std::string& code, std::size_t from);
 
+// `text` with each for-loop step written `++i` or `--i` turned into `i++`
+// or `i--`, the same length, so every line and column stays. WebGL
+// browsers accept the prefix form (ANGLE's loop rules do); glslang's
+// GLSL ES 1.00 Appendix A check takes only the postfix one, and the two
+// mean the same as a loop's step.
+[[nodiscard]] std::string withPostfixLoopSteps(const std::string& text);
+
 }  // namespace phongcheck::glsl_text

@@ -151,9 +151,10 @@ StageIo collectStageIo(const glslang::TIntermediate& intermediate) {
   return io;
 }
 
-std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fragment, const PreparedSource& vertexSource,
-                                       const PreparedSource& fragmentSource) {
-  std::vector<Diagnostic> out;
+InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, const PreparedSource& vertexSource,
+                              const PreparedSource& fragmentSource) {
+  InterfaceCheck check;
+  std::vector<Diagnostic>& out = check.diagnostics;
   for (const auto& [name, in] : fragment.varyings) {
     if (!in.read) continue;
     const auto out_ = vertex.varyings.find(name);
@@ -166,9 +167,12 @@ std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fra
                        "varying '" + name + "' is " + in.type + " here but " + out_->second.type +
                            " in the vertex shader; both stages must declare the same type"));
     } else if (!out_->second.written) {
-      out.push_back(at(vertexSource, name,
-                       "varying '" + name +
-                           "' is read by the fragment shader but the vertex shader never writes it, so its value is undefined; assign it in main()"));
+      Diagnostic d = at(vertexSource, name,
+                        "varying '" + name +
+                            "' is read by the fragment shader but the vertex shader never writes it, so its value is undefined; assign it in main()");
+      d.severity = Severity::Warning;  // WebGL links it
+      out.push_back(std::move(d));
+      check.unwrittenVaryings.push_back(name);
     }
   }
   for (const auto& [name, fu] : fragment.uniforms) {
@@ -185,7 +189,7 @@ std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fra
                            " in the vertex shader; WebGL refuses to link uniforms whose precisions differ (declare it highp in both)"));
     }
   }
-  return out;
+  return check;
 }
 
 }  // namespace phongcheck::glslang_detail

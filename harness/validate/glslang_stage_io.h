@@ -42,10 +42,15 @@ struct StageIo {
 [[nodiscard]] StageIo collectStageIo(const glslang::TIntermediate& intermediate);
 
 // Cross-stage rules of GLSL ES 1.00 and WebGL: every varying the fragment
-// shader reads is declared and written by the vertex shader with the same
-// type; a uniform in both stages has the same type and precision.
-[[nodiscard]] std::vector<Diagnostic> checkInterface(const StageIo& vertex, const StageIo& fragment,
-                                                     const PreparedSource& vertexSource,
-                                                     const PreparedSource& fragmentSource);
+// shader reads is declared by the vertex shader with the same type; a
+// uniform in both stages has the same type and precision. A varying
+// declared but never written links in WebGL (its value is undefined): a
+// warning, and listed, so that the step can say why it cannot be judged.
+struct InterfaceCheck {
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> unwrittenVaryings;
+};
+[[nodiscard]] InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, const PreparedSource& vertexSource,
+                                            const PreparedSource& fragmentSource);
 
 }  // namespace phongcheck::glslang_detail

@@ -2,11 +2,13 @@
 // glslang enforces ES 1.00 Appendix A (loops with a constant bound, constant
 // indexing) only when the resource limits switch the general forms off.
 #include "harness/validate/character_set.h"
+#include "harness/validate/glsl_text.h"
 #include "harness/validate/glslang_facts.h"
 #include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_stage_io.h"
 #include "harness/validate/info_log.h"
 #include "harness/validate/validator.h"
+#include "harness/validate/webgl_names.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
@@ -38,8 +40,10 @@ EShLanguage language(Stage stage) { return stage == Stage::Vertex ? EShLangVerte
 constexpr auto kMessages = static_cast<EShMessages>(EShMsgCascadingErrors);
 
 bool parseStage(glslang::TShader& shader, const PreparedSource& source, std::vector<Diagnostic>& diagnostics) {
-  const char* text = source.text.c_str();
-  const int length = int(source.text.size());
+  // What WebGL accepts and glslang's ES 1.00 check does not: `++i` as a loop's step.
+  const std::string accepted = source.esVersion == 100 ? glsl_text::withPostfixLoopSteps(source.text) : source.text;
+  const char* text = accepted.c_str();
+  const int length = int(accepted.size());
   const char* name = "shader";  // locations come back through the line map, not this name
   shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
   const TBuiltInResource resources = webglResources(source.esVersion);
@@ -93,6 +97,11 @@ class GlslangValidator final : public Validator {
       result.diagnostics.insert(result.diagnostics.end(), outside.begin(), outside.end());
     }
     if (!result.ok()) return result;  // glslang would only echo the stray bytes
+    for (const PreparedSource* source : {&result.vertex, &result.fragment}) {
+      if (source->esVersion != 100) continue;  // WebGL 1's rules
+      auto names = checkWebglNames(*source);
+      result.diagnostics.insert(result.diagnostics.end(), names.begin(), names.end());
+    }
 
     glslang::TShader vertex(language(Stage::Vertex));
     glslang::TShader fragment(language(Stage::Fragment));
@@ -108,8 +117,10 @@ class GlslangValidator final : public Validator {
     result.writesColour = fragmentIo.writesColour;
     result.vertexFacts = glslang_detail::collectFacts(*vertex.getIntermediate(), result.vertex.text);
     result.fragmentFacts = glslang_detail::collectFacts(*fragment.getIntermediate(), result.fragment.text);
-    auto interfaceErrors = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
-    result.diagnostics.insert(result.diagnostics.end(), interfaceErrors.begin(), interfaceErrors.end());
+    auto interface = glslang_detail::checkInterface(vertexIo, fragmentIo, result.vertex, result.fragment);
+    result.unwrittenVaryings = interface.unwrittenVaryings;
+    const bool interfaceErrors = hasErrors(interface.diagnostics);
+    result.diagnostics.insert(result.diagnostics.end(), interface.diagnostics.begin(), interface.diagnostics.end());
     for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {
       auto loops = glslang_detail::checkLoopBounds(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), loops.begin(), loops.end());
@@ -119,7 +130,7 @@ class GlslangValidator final : public Validator {
     program.addShader(&vertex);
     program.addShader(&fragment);
     if (!program.link(kMessages)) {
-      if (interfaceErrors.empty()) {
+      if (!interfaceErrors) {
         auto linkErrors = parseGlslangLog(program.getInfoLog(), result.fragment);
         result.diagnostics.insert(result.diagnostics.end(), linkErrors.begin(), linkErrors.end());
       }

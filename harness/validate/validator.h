@@ -35,6 +35,9 @@ struct ValidationResult {
   // False when the fragment shader assigns no colour output anywhere: the
   // canvas would show an undefined value (llvmpipe's differed run to run).
   bool writesColour = true;
+  // Varyings the fragment shader reads and the vertex shader declares but
+  // never writes: WebGL links the pair, and what they hold is undefined.
+  std::vector<std::string> unwrittenVaryings;
   // What each stage's text is made of (glsl_facts.h), in the prepared text's coordinates.
   GlslFacts vertexFacts;
   GlslFacts fragmentFacts;

@@ -2,6 +2,7 @@
 // code on main's own line are seen (the regular expressions missed them),
 // and each operation GLSL ES leaves undefined for some operands comes with
 // the text of its operands.
+#include "harness/validate/glsl_text.h"
 #include "harness/validate/validator.h"
 
 #include <gtest/gtest.h>
@@ -145,6 +146,31 @@ TEST(GlslFacts, AMacroMadeOperationIsListedWithoutText) {
   ASSERT_EQ(v.result.fragmentFacts.operations.size(), 1u);
   // Never a guess: the text at glslang's position is not a pow call, so no span.
   EXPECT_FALSE(v.result.fragmentFacts.operations[0].name.found());
+}
+
+}  // namespace
+
+namespace {
+
+// Students write `++i`; WebGL browsers accept it and glslang's ES 1.00
+// check did not (the step was `invalid`). The rewrite glslang sees keeps
+// every offset, and touches nothing but a lone prefix step.
+TEST(GlslText, PrefixLoopStepsBecomePostfixInPlace) {
+  using phongcheck::glsl_text::withPostfixLoopSteps;
+  const std::string text =
+      "for (int i = 0; i < 4; ++i) { x += f(++j); }\n"
+      "for(int k=3;k>0;--k){}\n"
+      "// for (int c = 0; c < 2; ++c) in a comment\n"
+      "for (int n = 0; n < 2; ++ n) {}\n"
+      "for (int m = 0; m < 2; m++) {}\n";
+  const std::string out = withPostfixLoopSteps(text);
+  EXPECT_EQ(out,
+            "for (int i = 0; i < 4; i++) { x += f(++j); }\n"
+            "for(int k=3;k>0;k--){}\n"
+            "// for (int c = 0; c < 2; ++c) in a comment\n"
+            "for (int n = 0; n < 2; n++ ) {}\n"
+            "for (int m = 0; m < 2; m++) {}\n");
+  EXPECT_EQ(out.size(), text.size());
 }
 
 }  // namespace

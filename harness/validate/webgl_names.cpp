@@ -1,0 +1,71 @@
+#include "harness/validate/webgl_names.h"
+
+#include "harness/validate/glsl_text.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <string_view>
+
+namespace phongcheck {
+namespace {
+
+bool identifierStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The user's file, line and column of an offset in the prepared text.
+struct Place {
+  const PreparedSource& source;
+  const std::string& text;
+  int line = 1;
+  std::size_t lineStart = 0, scanned = 0;
+  Diagnostic at(std::size_t offset, std::string message) {
+    for (; scanned < offset; ++scanned)
+      if (text[scanned] == '\n') ++line, lineStart = scanned + 1;
+    const SourceLine where = source.map(line);
+    return {where.file, where.line, int(offset - lineStart) + 1 + where.columnOffset, Severity::Error, std::move(message), "phongcheck"};
+  }
+};
+
+}  // namespace
+
+std::vector<Diagnostic> checkWebglNames(const PreparedSource& source) {
+  std::vector<Diagnostic> out;
+  const std::string code = glsl_text::codeOnly(source.text);
+  Place place{source, source.text};
+  for (std::size_t i = 0; i < code.size();) {
+    // A number's digits and suffixes (1.0e5, 0x1F) are no identifier.
+    if (std::isdigit(static_cast<unsigned char>(code[i])) || (code[i] == '.' && i + 1 < code.size() && std::isdigit(static_cast<unsigned char>(code[i + 1])))) {
+      while (i < code.size() && (identifierChar(code[i]) || code[i] == '.')) ++i;
+      continue;
+    }
+    if (!identifierStart(code[i])) {
+      ++i;
+      continue;
+    }
+    const std::size_t begin = i;
+    while (i < code.size() && identifierChar(code[i])) ++i;
+    const std::string_view name = std::string_view(code).substr(begin, i - begin);
+    if (name.size() > kWebglMaxIdentifierLength) {
+      out.push_back(place.at(begin, fmt::format("this identifier is {} characters long; WebGL allows at most {}", name.size(),
+                                                kWebglMaxIdentifierLength)));
+    } else if (name.starts_with("webgl_") || name.starts_with("_webgl_")) {
+      out.push_back(place.at(begin, "'" + std::string(name) + "': WebGL reserves identifiers that start with webgl_ or _webgl_; rename it"));
+    } else if (name == "gl_FragData") {
+      const std::size_t open = glsl_text::skipSpace(code, i);
+      if (open < code.size() && code[open] == '[') {
+        const std::size_t digits = glsl_text::skipSpace(code, open + 1);
+        std::size_t end = digits;
+        while (end < code.size() && std::isdigit(static_cast<unsigned char>(code[end]))) ++end;
+        const std::string_view index = std::string_view(code).substr(digits, end - digits);
+        if (!index.empty() && index.find_first_not_of('0') != std::string_view::npos && glsl_text::skipSpace(code, end) < code.size() &&
+            code[glsl_text::skipSpace(code, end)] == ']')
+          out.push_back(place.at(begin, "gl_FragData[" + std::string(index) +
+                                            "]: WebGL 1 has only gl_FragData[0] without the WEBGL_draw_buffers extension; write gl_FragColor"));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace phongcheck
