@@ -1,10 +1,12 @@
 // What phongcheck reads of GLSL text itself: before glslang, the #version
-// line, the line map and the character-set check; after it, the scans that
+// line, the line map, the character-set and WebGL name checks, the loop-step
+// rewrite glslang sees; after it, the scans that
 // find an operation's extent around the point glslang records (glsl_text.h),
 // from every offset of any bytes.
 #include "harness/source/shader_source.h"
 #include "harness/validate/character_set.h"
 #include "harness/validate/glsl_text.h"
+#include "harness/validate/webgl_names.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -19,11 +21,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& d : phongcheck::checkCharacterSet(prepared)) {
     if (d.line < 1 || d.column < 1) std::abort();  // every error is located
   }
+  for (const auto& d : phongcheck::checkWebglNames(prepared)) {
+    if (d.line < 1 || d.column < 1) std::abort();
+  }
   (void)prepared.map(-5), (void)prepared.map(1 << 30), (void)prepared.userLine(7);
 
   namespace text = phongcheck::glsl_text;
   const std::string code = text::codeOnly(source.text);
   if (code.size() != source.text.size()) std::abort();  // same offsets
+  const std::string postfix = text::withPostfixLoopSteps(source.text);
+  if (postfix.size() != source.text.size()) std::abort();  // what glslang sees keeps every offset
+  for (std::size_t i = 0; i < postfix.size(); ++i)
+    if ((postfix[i] == '\n') != (source.text[i] == '\n')) std::abort();
   for (std::size_t i = 0; i < code.size(); ++i)
     if ((code[i] == '\n') != (source.text[i] == '\n')) std::abort();  // same lines
   const auto within = [&](std::size_t at, std::size_t from) { return at == phongcheck::kNoOffset || (at >= from && at <= code.size()); };
