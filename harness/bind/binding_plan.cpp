@@ -101,11 +101,12 @@ std::vector<std::string> unboundWarnings(const std::vector<Unbound>& unbound, co
     for (const auto& m : members) memberText += (memberText.empty() ? "" : "/") + (m.empty() ? std::string() : m.substr(m.front() == '.' ? 1 : 0));
     const std::string name = array + "[" + indexRanges(indices) + "]" + (members.size() == 1 && members.front().empty() ? "" : "." + memberText);
     const std::size_t count = indices.size() * members.size();
-    // Other elements of the array bound: these are slots past the lights the scenes have.
-    const bool slotsPastTheScenes = std::any_of(inputs.begin(), inputs.end(), [&](const InputBinding& b) {
-      const auto e = elementOf(b.variable);
-      return b.quantity && e && e->array == array;
-    });
+    // Slots past every element the conventions bound are past the lights any
+    // scene has; an unbound slot among bound ones (an unknown field) is not.
+    int lastBound = -1;
+    for (const auto& b : inputs)
+      if (const auto e = elementOf(b.variable); b.quantity && e && e->array == array) lastBound = std::max(lastBound, e->index);
+    const bool slotsPastTheScenes = lastBound >= 0 && *indices.begin() > lastBound;
     warnings.push_back("uniform " + name + (count > 1 ? " are" : " is") + " not bound to anything and stay" + (count > 1 ? "" : "s") +
                        " 0" + (slotsPastTheScenes ? " (the array holds more lights than any scene has)" : "; " +
                        bindAdvice(request, array + "[" + std::to_string(*indices.begin()) + "]" + members.front(), "QUANTITY")));

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace phongcheck {
@@ -114,6 +115,8 @@ AttributeStream attributeStream(const InputBinding& b, const Scene& scene, const
 }  // namespace
 
 std::string undeliverable(const BindingPlan& plan, const Scene& scene) {
+  // Asked for every scene: nothing is derived unless a float holds a light colour.
+  if (std::none_of(plan.inputs.begin(), plan.inputs.end(), [](const InputBinding& b) { return b.grey; })) return {};
   const auto transforms = reference::deriveTransforms(scene);
   for (const auto& b : plan.inputs) {
     if (!b.grey) continue;

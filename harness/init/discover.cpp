@@ -1,6 +1,7 @@
 #include "harness/init/discover.h"
 
 #include "harness/core/ascii.h"
+#include "harness/source/js_lexer.h"
 #include "harness/source/read_source.h"
 #include "harness/source/script_extract.h"
 #include "harness/validate/validator.h"
@@ -51,7 +52,7 @@ std::string stem(std::string name) {
 // How often `word` occurs in `text` as a whole identifier.
 std::size_t wordCount(std::string_view text, std::string_view word) {
   std::size_t n = 0;
-  auto identifierChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '$'; };
+  const auto identifierChar = isJsIdentifierChar;  // the names are looked for in scripts
   for (std::size_t at = text.find(word); at != std::string_view::npos; at = text.find(word, at + 1)) {
     const bool startsWord = at == 0 || !identifierChar(text[at - 1]);
     const bool endsWord = at + word.size() == text.size() || !identifierChar(text[at + word.size()]);
@@ -101,7 +102,7 @@ struct StageAt {
 
 }  // namespace
 
-Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Validator& validator, const std::string& macroValue) {
+Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Validator& validator, const MacroChoice& macroValue) {
   Discovery out;
   Pages pages;
   std::vector<fs::path> files;
@@ -168,27 +169,36 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
   std::map<std::pair<std::string, std::string>, std::size_t> byTexts;  // (vertex, fragment) text → program
   for (std::size_t v = 0; v < stages.size(); ++v) {
     if (!stages[v].found.vertex) continue;
-    std::vector<std::pair<std::size_t, std::vector<PageMacro>>> partners;
+    // Each fragment stage that links with this one: as written, or with the page's macros defined in both.
+    struct Partner {
+      std::size_t f;
+      std::vector<PageMacro> macros;
+      ShaderPair linked;
+    };
+    std::vector<Partner> partners;
     for (std::size_t f = 0; f < stages.size(); ++f) {
       if (stages[f].found.vertex || stages[f].group != stages[v].group) continue;
-      const auto linked = validator.validate({stages[v].found.source, stages[f].found.source});
+      ShaderPair pair{stages[v].found.source, stages[f].found.source};
+      const auto linked = validator.validate(pair);
       if (linked.ok()) {
-        partners.push_back({f, {}});
+        partners.push_back({f, {}, std::move(pair)});
         continue;
       }
       // Undeclared names the page's JavaScript mentions: defined, the pair may link.
       std::vector<PageMacro> macros;
-      for (const auto& name : undeclared(linked.diagnostics))
-        if (const std::string page = macroStyle(name) ? pages.mentioning(name) : ""; !page.empty())
-          macros.push_back({{name, macroValue}, page});
-      if (macros.empty()) continue;
       std::vector<Define> defines;
-      for (const auto& m : macros) defines.push_back(m.define);
-      if (validator.validate({withDefines(stages[v].found.source, defines), withDefines(stages[f].found.source, defines)}).ok())
-        partners.push_back({f, std::move(macros)});
+      for (const auto& name : undeclared(linked.diagnostics)) {
+        if (const std::string page = macroStyle(name) ? pages.mentioning(name) : ""; !page.empty()) {
+          macros.push_back({{name, macroValue.value}, page, macroValue.why});
+          defines.push_back(macros.back().define);
+        }
+      }
+      if (macros.empty()) continue;
+      ShaderPair defined{withDefines(pair.vertex, defines), withDefines(pair.fragment, defines)};
+      if (validator.validate(defined).ok()) partners.push_back({f, std::move(macros), std::move(defined)});
     }
-    const bool sameStem = std::any_of(partners.begin(), partners.end(), [&](const auto& p) { return stages[p.first].stem == stages[v].stem; });
-    for (auto& [f, macros] : partners) {
+    const bool sameStem = std::any_of(partners.begin(), partners.end(), [&](const Partner& p) { return stages[p.f].stem == stages[v].stem; });
+    for (auto& [f, macros, linked] : partners) {
       if (sameStem && stages[f].stem != stages[v].stem) continue;
       used[v] = used[f] = true;
       const auto key = std::pair{stages[v].found.source.text, stages[f].found.source.text};
@@ -198,10 +208,8 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       }
       byTexts[key] = out.programs.size();
       FoundProgram program{stages[v].found, stages[f].found, std::move(macros), {}};
-      std::vector<Define> defines;
-      for (const auto& m : program.macros) defines.push_back(m.define);
-      program.vertex.source = withDefines(program.vertex.source, defines);
-      program.fragment.source = withDefines(program.fragment.source, defines);
+      program.vertex.source = std::move(linked.vertex);  // what linked, the page's macros in it
+      program.fragment.source = std::move(linked.fragment);
       out.programs.push_back(std::move(program));
     }
   }

@@ -30,9 +30,15 @@ struct FoundStage {
 // A macro the page's JavaScript puts into a shader before compiling: a
 // token the compiler calls undeclared, upper case, that a script of the
 // project names outside any shader text.
+// What init defines a page macro as, and why that value (the manifest says both).
+struct MacroChoice {
+  std::string value, why;
+};
+
 struct PageMacro {
-  Define define;          // with the value init chose
+  Define define;            // with the value init chose
   std::string mentionedIn;  // the script that names it
+  std::string valueWhy;     // MacroChoice::why
 };
 
 struct FoundProgram {
@@ -51,8 +57,7 @@ struct Discovery {
   int stages = 0;                     // stages found
 };
 
-// `macroValue`: what a page macro is defined as (init says so in the manifest).
 [[nodiscard]] Discovery discoverPrograms(const std::filesystem::path& folderOrFile, const std::filesystem::path& folder,
-                                         Validator& validator, const std::string& macroValue);
+                                         Validator& validator, const MacroChoice& macroValue);
 
 }  // namespace phongcheck

@@ -11,11 +11,11 @@ namespace {
 
 // What init defines a page macro as (NUM_POINT_LIGHTS): the most lights a
 // scene of the ladder has, so that no scene has a light the shader lacks.
-std::size_t mostLights(const Suite& suite) {
+MacroChoice macroChoice(const Suite& suite) {
   std::size_t most = 1;
   for (const auto& step : suite.steps)
     for (const auto& scene : step.scenes) most = std::max(most, scene.scene.lights.size());
-  return most;
+  return {std::to_string(most), "the most lights a ladder scene has"};
 }
 
 }  // namespace
@@ -24,7 +24,7 @@ InitOutcome initProject(const std::filesystem::path& folderOrFile, const std::fi
                         Validator& validator, const RendererWhenNeeded& renderer) {
   RememberingValidator remembered(validator);
   InitOutcome out;
-  out.found = discoverPrograms(folderOrFile, folder, remembered, std::to_string(mostLights(suite)));
+  out.found = discoverPrograms(folderOrFile, folder, remembered, macroChoice(suite));
   out.mapping = mapSteps(out.found, suite, remembered, out.found.programs.empty() ? nullptr : renderer());
   out.listing = initListing(out.found, out.mapping);
   if (!out.found.programs.empty()) out.manifest = manifestText(out.found, out.mapping, suite, remembered);

@@ -48,12 +48,23 @@ std::string tomlDefines(const std::vector<PageMacro>& macros) {
 std::string macrosNote(const std::vector<PageMacro>& macros) {
   std::string names;
   for (const auto& m : macros) names += (names.empty() ? "" : ", ") + m.define.name + " (named in " + m.mentionedIn + ")";
-  return "put in by the page's JavaScript: " + names + "; the value is init's choice, the most lights a ladder scene has";
+  return "put in by the page's JavaScript: " + names + "; the value is init's choice, " + macros.front().valueWhy;
 }
 
 std::string flagNote(const FlagCheck& f) {
   if (f.switchesOff) return "verified: at 0 the render of " + f.step + " (" + f.scene + ") changes, so it switches that light";
   return "bound by its name only: at 0 the render of " + f.step + " (" + f.scene + ") does not change; check what it switches";
+}
+
+// 1, 1, 1 — a [set] constant's values as written in the listing and the manifest.
+std::string valuesText(const std::vector<double>& values) {
+  std::string out;
+  for (const double v : values) out += (out.empty() ? "" : ", ") + fmt::format("{:g}", v);
+  return out;
+}
+
+std::string renderingEvidence(const FoundBinding& b) {
+  return b.step + " passes in every scene with it, and no other value of its type passes as many steps";
 }
 
 std::string pairName(const FoundProgram& p) { return p.vertex.ref + " + " + p.fragment.ref; }
@@ -84,12 +95,9 @@ std::string initListing(const Discovery& found, const StepMapping& mapping) {
       out << "    not drawn: " << mapping.programs[i].whyNot << "\n";
     for (const auto& c : p.copies) out << "    the same texts: " << c.vertex << " + " << c.fragment << "\n";
   }
-  for (const auto& b : mapping.bindings) {
-    std::string value = b.quantity;
-    for (const double v : b.constant) value += (value.empty() ? "" : ", ") + fmt::format("{:g}", v);
-    out << (b.quantity.empty() ? "set by rendering: " : "bound by rendering: ") << b.variable << " = " << value << " (" << b.step
-        << " passes in every scene with it; no other value of its type passes as many steps)\n";
-  }
+  for (const auto& b : mapping.bindings)
+    out << (b.quantity.empty() ? "set by rendering: " + b.variable + " = " + valuesText(b.constant) : "bound by rendering: " + b.variable + " = " + b.quantity)
+        << " (" << renderingEvidence(b) << ")\n";
   for (const auto& u : found.unpaired) out << u << "\n";
   for (const auto& s : found.skipped) out << s << "\n";
   return out.str();
@@ -147,20 +155,18 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
       }
     }
   }
-  const char* evidence = " passes in every scene with it, and no other value of its type passes as many steps\n";
   const bool anyConstant = std::any_of(mapping.bindings.begin(), mapping.bindings.end(), [](const FoundBinding& b) { return b.quantity.empty(); });
   if (anyConstant) out << "\n[set]\n";
   for (const auto& [name, b] : byRendering) {
     if (!b->quantity.empty()) continue;
-    std::string values;
-    for (const double v : b->constant) values += (values.empty() ? "" : ", ") + fmt::format("{:g}", v);
-    out << tomlString(name) << " = " << (b->constant.size() == 1 ? values : "[" + values + "]") << "   # found by rendering, not by its name: " << b->step
-        << evidence;
+    const std::string values = valuesText(b->constant);
+    out << tomlString(name) << " = " << (b->constant.size() == 1 ? values : "[" + values + "]")
+        << "   # found by rendering, not by its name: " << renderingEvidence(*b) << "\n";
   }
   out << "\n[bind]\n";
   for (const auto& [name, b] : byRendering)
     if (!b->quantity.empty())
-      out << tomlString(name) << " = " << tomlString(b->quantity) << "   # found by rendering, not by its name: " << b->step << evidence;
+      out << tomlString(name) << " = " << tomlString(b->quantity) << "   # found by rendering, not by its name: " << renderingEvidence(*b) << "\n";
   out << "# Recognised by convention (uncomment a line to bind a name differently):\n";
   for (const auto& [name, quantity] : recognised) {
     out << "# " << tomlString(name) << " = " << tomlString(quantity);

@@ -26,7 +26,7 @@ struct Trial {
 
 // Each flag the conventions bind to light[i].enabled, tried at 0 on the
 // render that passed with `options` (the light on): a failing image is the
-// evidence that it switches the light.
+// evidence that it switches the light, a passing one that it does not.
 std::vector<FlagCheck> checkFlags(const StepSpec& step, const ShaderPair& pair, const ValidationResult& validated, const CheckOptions& options,
                                   Validator& validator, Renderer& renderer, const std::string& scene) {
   std::vector<FlagCheck> out;
@@ -36,7 +36,9 @@ std::vector<FlagCheck> checkFlags(const StepSpec& step, const ShaderPair& pair, 
     CheckOptions off = options;
     off.constants[b.variable] = {0.0};
     const StepResult r = checkStep(step, pair, off, validator, renderer);
-    out.push_back({b.variable, quantityName(*b.quantity), step.id, scene, r.status == Status::Fail});
+    // A render that could not be judged (a timeout, Mesa refusing) says nothing either way.
+    if (r.status == Status::Pass || r.status == Status::Fail)
+      out.push_back({b.variable, quantityName(*b.quantity), step.id, scene, r.status == Status::Fail});
   }
   return out;
 }
@@ -146,13 +148,18 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
         }
       }
     }
-    // Nothing passed: perhaps one input no name places. A binding found is
-    // tried like the names are (the program's steps are drawn again with it).
+    // Nothing passed: perhaps one input no name places. A binding found goes
+    // into the manifest's one [bind], so every program is drawn again with it
+    // (one drawn before may declare the same name): the mapping starts over.
     if (validated.ok() && renderer && stepsPassed[i] == 0 && !searched.count(i)) {
       searched.insert(i);
       if (auto binding = searchBinding(programs[i], validated, verdicts.reading, found, foundConstants, suite, validator, *renderer)) {
         out.bindings.push_back(std::move(*binding));
-        continue;  // the same program again, with it
+        out.programs.clear();
+        passing.clear();
+        stepsPassed.clear();
+        i = 0;
+        continue;
       }
     }
     out.programs.push_back(std::move(verdicts));

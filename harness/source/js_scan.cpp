@@ -24,19 +24,27 @@ bool identifier(std::string_view s) {
   return true;
 }
 
-// Where each owner's body begins: its first "function OWNER", "class
-// OWNER" or "OWNER = function". Occurrences count from there.
+// The owner the identifier `t` introduces — "function OWNER", "class
+// OWNER", "OWNER = function" — and where its definition starts.
+struct OwnerNamed {
+  std::string name;
+  std::size_t start = 0;
+};
+std::optional<OwnerNamed> ownerIntroduced(const JsLexer& lex, const JsToken& before, const JsToken& previous, const JsToken& t) {
+  if (t.kind != JsTokenKind::Identifier) return std::nullopt;
+  if (isWord(lex, previous, "function") || isWord(lex, previous, "class")) return OwnerNamed{std::string(lex.text(t)), previous.begin};
+  if (lex.text(t) == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier)
+    return OwnerNamed{std::string(lex.text(before)), before.begin};
+  return std::nullopt;
+}
+
+// Where each owner's body begins: its first definition. Occurrences count from there.
 std::map<std::string, std::size_t, std::less<>> ownerStarts(std::string_view text) {
   std::map<std::string, std::size_t, std::less<>> starts;
   JsLexer lex(text);
   JsToken before, previous;
-  for (JsToken t = lex.next(); t.kind != JsTokenKind::End; before = previous, previous = t, t = lex.next()) {
-    if (t.kind != JsTokenKind::Identifier) continue;
-    if (isWord(lex, previous, "function") || isWord(lex, previous, "class"))
-      starts.try_emplace(std::string(lex.text(t)), previous.begin);
-    else if (lex.text(t) == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier)
-      starts.try_emplace(std::string(lex.text(before)), before.begin);
-  }
+  for (JsToken t = lex.next(); t.kind != JsTokenKind::End; before = previous, previous = t, t = lex.next())
+    if (const auto owner = ownerIntroduced(lex, before, previous, t)) starts.try_emplace(owner->name, owner->start);
   return starts;
 }
 
@@ -188,9 +196,7 @@ std::vector<JsValue> scanJsValues(std::string_view text, const std::string& file
         }
       }
     } else if (!word.empty()) {
-      if (isWord(lex, previous, "function") || isWord(lex, previous, "class")) pendingOwner = std::string(word);
-      if (word == "function" && isPunctuator(lex, previous, "=") && before.kind == JsTokenKind::Identifier)
-        pendingOwner = std::string(lex.text(before));
+      if (const auto owner = ownerIntroduced(lex, before, previous, t)) pendingOwner = owner->name;
       const bool isReturn = word == "return", isAssignment = !isReturn && assigns(lex);
       if (isReturn || isAssignment) {
         const std::string owner = ownerAt();

@@ -6,17 +6,7 @@
 namespace phongcheck {
 namespace {
 
-// The text being built, with the file position of each of its lines.
-struct Builder {
-  JsStrings& out;
-  std::string file;
-  bool atLineStart = true;
-  void put(char c, int line, int column) {
-    if (atLineStart) out.origins.push_back({file, line, column - 1});
-    atLineStart = c == '\n';
-    out.text += c;
-  }
-};
+using Builder = LineOriginWriter;
 
 bool isPunctuator(const JsLexer& lex, const JsToken& t, std::string_view p) {
   return t.kind == JsTokenKind::Punctuator && lex.text(t) == p;
@@ -79,7 +69,7 @@ std::optional<Failure> readJoinedArray(JsLexer& lex, std::string_view text, Buil
 
 JsStrings readJsStrings(JsLexer& lex, std::string_view text, const std::string& file) {
   JsStrings out;
-  Builder b{out, file};
+  Builder b{file, out.text, out.origins};
   auto fail = [&](std::string message, int line) {
     out = JsStrings{};
     out.error = std::move(message);

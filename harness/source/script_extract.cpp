@@ -11,19 +11,6 @@
 namespace phongcheck {
 namespace {
 
-// The text being built, with the file position of each of its lines.
-struct Builder {
-  std::string file;
-  std::string text;
-  std::vector<SourceLine> origins;
-  bool atLineStart = true;
-  void put(char c, int line, int column) {
-    if (atLineStart) origins.push_back({file, line, column - 1});
-    atLineStart = c == '\n';
-    text += c;
-  }
-};
-
 struct Located {
   std::string message;
   int line = 0;
@@ -92,16 +79,18 @@ std::string shaderTypeOf(const HtmlScript& script) {
 ExtractResult scriptText(const std::string& file, std::string_view text, const HtmlScript& script,
                          std::shared_ptr<const std::vector<std::string>> lines) {
   if (!script.closed) return failed({"this <script> is never closed", script.tagLine});
-  Builder b{file};
+  std::string body;
+  std::vector<SourceLine> origins;
+  LineOriginWriter b{file, body, origins};
   int line = script.textLine, column = script.textColumn;
   for (std::size_t i = script.textBegin; i < script.textEnd; ++i) {
     b.put(text[i], line, column);
     if (text[i] == '\n') ++line, column = 1;
     else ++column;
   }
-  if (b.text.find_first_not_of(" \t\r\n") == std::string::npos) return failed({"this <script> is empty", script.tagLine});
+  if (body.find_first_not_of(" \t\r\n") == std::string::npos) return failed({"this <script> is empty", script.tagLine});
   ExtractResult r;
-  r.source = finish(std::move(b.text), std::move(b.origins), file, std::move(lines));
+  r.source = finish(std::move(body), std::move(origins), file, std::move(lines));
   return r;
 }
 

@@ -30,6 +30,20 @@ struct ShaderSource {
   std::shared_ptr<const std::vector<std::string>> fileLines;
 };
 
+// Text taken out of a .js or .html file a character at a time, recording
+// where in that file each of its lines starts (ShaderSource::lineOrigins).
+struct LineOriginWriter {
+  std::string file;
+  std::string& text;
+  std::vector<SourceLine>& origins;
+  bool atLineStart = true;
+  void put(char c, int line, int column) {
+    if (atLineStart) origins.push_back({file, line, column - 1});
+    atLineStart = c == '\n';
+    text += c;
+  }
+};
+
 struct ShaderPair {
   ShaderSource vertex;
   ShaderSource fragment;

@@ -3,9 +3,11 @@
 #include <cctype>
 
 namespace phongcheck::glsl_text {
-namespace {
 
 bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+namespace {
+
 bool space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
 }  // namespace
@@ -179,7 +181,6 @@ std::size_t expressionEnd(const std::string& code, std::size_t from) {
 std::string withPostfixLoopSteps(const std::string& text) {
   const std::string code = codeOnly(text);
   std::string out = text;
-  auto identifierChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
   for (std::size_t at = code.find("for"); at != std::string::npos; at = code.find("for", at + 3)) {
     if ((at > 0 && identifierChar(code[at - 1])) || (at + 3 < code.size() && identifierChar(code[at + 3]))) continue;
     const std::size_t open = skipSpace(code, at + 3);

@@ -11,6 +11,9 @@
 
 namespace phongcheck::glsl_text {
 
+// A letter, digit or _: what GLSL identifiers are made of.
+[[nodiscard]] bool identifierChar(char c);
+
 // The text with comments and preprocessor lines turned into spaces; line
 // breaks and every other offset stay where they were.
 [[nodiscard]] std::string codeOnly(const std::string& text);

@@ -10,8 +10,9 @@
 namespace phongcheck {
 namespace {
 
-bool identifierStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+using glsl_text::identifierChar;
+
+bool identifierStart(char c) { return identifierChar(c) && !std::isdigit(static_cast<unsigned char>(c)); }
 
 // The user's file, line and column of an offset in the prepared text.
 struct Place {
@@ -32,6 +33,8 @@ struct Place {
 std::vector<Diagnostic> checkWebglNames(const PreparedSource& source) {
   std::vector<Diagnostic> out;
   const std::string code = glsl_text::codeOnly(source.text);
+  // With the draw-buffers extension enabled more outputs exist: whether the page enables it, a shader cannot tell.
+  const bool drawBuffers = source.text.find("GL_EXT_draw_buffers") != std::string::npos;
   Place place{source, source.text};
   for (std::size_t i = 0; i < code.size();) {
     // A number's digits and suffixes (1.0e5, 0x1F) are no identifier.
@@ -51,7 +54,7 @@ std::vector<Diagnostic> checkWebglNames(const PreparedSource& source) {
                                                 kWebglMaxIdentifierLength)));
     } else if (name.starts_with("webgl_") || name.starts_with("_webgl_")) {
       out.push_back(place.at(begin, "'" + std::string(name) + "': WebGL reserves identifiers that start with webgl_ or _webgl_; rename it"));
-    } else if (name == "gl_FragData") {
+    } else if (name == "gl_FragData" && !drawBuffers) {
       const std::size_t open = glsl_text::skipSpace(code, i);
       if (open < code.size() && code[open] == '[') {
         const std::size_t digits = glsl_text::skipSpace(code, open + 1);

@@ -176,4 +176,18 @@ TEST(Binding, UnboundArraySlotsShareOneWarning) {
   EXPECT_NE(phongcheck::planBindings(interface, r).warnings[1].find("bind it with --bind u_tints[0]=QUANTITY"), std::string::npos);
 }
 
+// A field no convention knows, in slots whose other fields are bound, is
+// not "more lights than any scene has": it gets the advice, not that claim.
+TEST(Binding, AnUnknownFieldAmongBoundSlotsIsNotCalledASpareLight) {
+  ProgramInterface interface;
+  for (int i = 0; i < 2; ++i)
+    for (const char* field : {"pos", "falloff"})
+      interface.uniforms.push_back({"u_LampSet[" + std::to_string(i) + "]." + field, GlslType::Vec3});
+  const auto plan = phongcheck::planBindings(interface, request());
+  ASSERT_EQ(plan.warnings.size(), 1u);
+  EXPECT_EQ(plan.warnings[0].find("more lights than any scene has"), std::string::npos) << plan.warnings[0];
+  EXPECT_NE(plan.warnings[0].find("u_LampSet[0..1].falloff"), std::string::npos) << plan.warnings[0];
+  EXPECT_NE(plan.warnings[0].find("bind it with --bind u_LampSet[0].falloff=QUANTITY"), std::string::npos) << plan.warnings[0];
+}
+
 }  // namespace

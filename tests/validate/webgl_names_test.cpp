@@ -36,6 +36,10 @@ TEST(WebglNames, WhatWebglAcceptsSaysNothing) {
                  "float mywebgl_x = 0x1F;\n"
                  "void main() { gl_FragData[0] = vec4(1.0); }\n"}));
   EXPECT_TRUE(d.empty()) << phongcheck::formatDiagnostic(d.front());
+  // With the draw-buffers extension named, more outputs may exist: a shader alone cannot tell, so nothing is said.
+  const auto drawBuffers = checkWebglNames(prepareForCompile(
+      {"c.frag", "#extension GL_EXT_draw_buffers : require\nprecision mediump float;\nvoid main() { gl_FragData[1] = vec4(1.0); }\n"}));
+  EXPECT_TRUE(drawBuffers.empty()) << phongcheck::formatDiagnostic(drawBuffers.front());
 }
 
 }  // namespace
