@@ -28,7 +28,9 @@ add_library(phongcheck_core STATIC
   probe/nan_source.cpp
   probe/probe_draw.cpp
   probe/probe_run.cpp
+  report/html_report.cpp
   report/output_file.cpp
+  report/scene_pictures.cpp
   report/svg_chart.cpp
   report/json_report.cpp
   report/junit_report.cpp

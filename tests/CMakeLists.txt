@@ -21,6 +21,7 @@ add_executable(harness_tests
   diagnose/term_fit_test.cpp
   source/script_extract_test.cpp
   core/clean_text_test.cpp
+  report/html_report_test.cpp
   report/output_file_test.cpp
   report/golden_report_test.cpp
   bind/binding_test.cpp
@@ -79,3 +80,10 @@ target_compile_definitions(init_projects PRIVATE
 phongcheck_compile_options(init_projects)
 add_test(NAME init-projects COMMAND init_projects)
 set_tests_properties(init-projects PROPERTIES TIMEOUT 600)
+
+# The HTML report opened in Debian's Chromium through playwright-core
+# (tests/browser/run.sh): no console error or request, every image decoded,
+# nothing from a shader runs. Screenshots land in build/browser-artifacts.
+add_test(NAME browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:phongcheck>
+         ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/browser-artifacts)
+set_tests_properties(browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

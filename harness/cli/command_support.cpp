@@ -4,7 +4,11 @@
 #include "harness/report/output_file.h"
 #include "harness/source/read_source.h"
 
+#include <stdlib.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -47,7 +51,7 @@ StepResult decidedStep(const std::string& id, Status status, std::string reason,
 }
 
 std::optional<int> prepareOutputs(const CommonOptions& common) {
-  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}});
+  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}, {"--html", common.htmlFile}});
   for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
   std::error_code ec;
   if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
@@ -56,14 +60,29 @@ std::optional<int> prepareOutputs(const CommonOptions& common) {
     return int(ExitCode::BadUsage);
   }
   if (!problems.empty()) return int(ExitCode::BadUsage);
-  if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile)) std::cout.rdbuf(std::cerr.rdbuf());
-  for (const auto* file : {&common.jsonFile, &common.junitFile}) {
+  if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile) || isStandardOutput(common.htmlFile))
+    std::cout.rdbuf(std::cerr.rdbuf());
+  for (const auto* file : {&common.jsonFile, &common.junitFile, &common.htmlFile}) {
     if (auto error = removeStaleOutput(*file); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::BadUsage);
     }
   }
   return std::nullopt;
+}
+
+TemporaryFolder::TemporaryFolder(const std::string& prefix) {
+  std::error_code ec;
+  std::filesystem::path base = std::filesystem::temp_directory_path(ec);
+  if (ec) base = "/tmp";
+  std::string pattern = (base / (prefix + "XXXXXX")).string();
+  if (char* made = mkdtemp(pattern.data())) path_ = made;
+  else error_ = pattern + ": " + std::strerror(errno);
+}
+
+TemporaryFolder::~TemporaryFolder() {
+  std::error_code ec;
+  if (!path_.empty()) std::filesystem::remove_all(path_, ec);
 }
 
 PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {

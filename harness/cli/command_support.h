@@ -36,6 +36,21 @@ int usageError(const std::string& message);
 // The exit code when one cannot be used, after printing why.
 [[nodiscard]] std::optional<int> prepareOutputs(const CommonOptions& common);
 
+// A folder of this process's own under $TMPDIR, removed with what it holds
+// when the object goes.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(const std::string& prefix);
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& error() const { return error_; }  // why it could not be made
+
+ private:
+  std::string path_, error_;
+};
+
 // Each worker process makes its own validator and GL context on first use.
 struct WorkerState {
   std::unique_ptr<Validator> validator;

@@ -85,7 +85,8 @@ int runCheck(const CheckCommand& command) {
   p.options = optionsFor(command.common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
-  return checkAndReport(std::move(planned), command.common);
+  return checkAndReport(std::move(planned), command.common,
+                        {"phongcheck check", command.step + ": " + command.vertexFile + " + " + command.fragmentFile});
 }
 
 int runRun(const RunCommand& command) {
@@ -104,7 +105,8 @@ int runRun(const RunCommand& command) {
     if (!only || only->count(spec.id)) steps.push_back(&spec);
   std::vector<PlannedStep> planned = planSteps(steps, manifest ? &*manifest : nullptr, *required, command.common);
   if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
-  return checkAndReport(std::move(planned), command.common);
+  return checkAndReport(std::move(planned), command.common,
+                        {"phongcheck run", command.submission.empty() ? "the bundled shaders" : command.submission});
 }
 
 int runSteps(const std::string& suiteFile, bool quantities) {

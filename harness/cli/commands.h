@@ -11,7 +11,9 @@ struct CommonOptions {
   std::string suiteFile;   // empty: the bundled ladder
   std::string jsonFile;    // empty: no JSON report
   std::string junitFile;   // empty: no JUnit report
+  std::string htmlFile;    // empty: no HTML report
   std::string artifactsDirectory;
+  bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
   bool strict = false;
   double timeoutSeconds = 5.0;
   std::size_t memoryLimitMiB = 4096;

@@ -40,6 +40,8 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--json", common.jsonFile, "write the JSON report to this file (whole or not at all)");
   app.add_flag("--strict", common.strict, "compare at float precision instead of canvas (8-bit) precision");
   app.add_option("--junit", common.junitFile, "write a JUnit XML report to this file (whole or not at all)");
+  app.add_option("--html", common.htmlFile,
+                 "write an HTML report to this file: images, findings and the source side by side (whole or not at all)");
   app.add_option("--artifacts", common.artifactsDirectory,
                  "for each failing scene, write the rendered and expected images and an error map (PNG) here");
   app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
@@ -123,10 +125,20 @@ int dispatch(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : int(phongcheck::ExitCode::BadUsage);
   }
-  const phongcheck::CommonOptions* common = *checkApp ? &check.common : *runApp ? &run.common : *stressApp ? &stress.common
+  phongcheck::CommonOptions* common = *checkApp ? &check.common : *runApp ? &run.common : *stressApp ? &stress.common
                                             : *probeApp ? &probe.check.common : nullptr;
   if (common)
     if (auto refused = phongcheck::prepareOutputs(*common)) return *refused;
+  std::optional<phongcheck::TemporaryFolder> htmlImages;  // removed when the command ends
+  if (common && !common->htmlFile.empty() && common->artifactsDirectory.empty()) {
+    htmlImages.emplace("phongcheck-html-");
+    if (!htmlImages->error().empty()) {
+      std::cerr << "phongcheck: error: --html: " << htmlImages->error() << "\n";
+      return int(phongcheck::ExitCode::InternalError);
+    }
+    common->artifactsDirectory = htmlImages->path();
+    common->artifactsTemporary = true;
+  }
   try {
     if (*checkApp) return phongcheck::runCheck(check);
     if (*runApp) return phongcheck::runRun(run);

@@ -48,12 +48,6 @@ nlohmann::ordered_json transportedAll(const std::vector<T>& v) {
   return a;
 }
 
-std::string formatValues(const std::vector<double>& v) {
-  std::string s = v.size() > 1 ? "(" : "";
-  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.5f}", i ? ", " : "", v[i]);
-  return s + (v.size() > 1 ? ")" : "");
-}
-
 struct RegionSummary {
   std::string name, space;  // the reference quantity yours agrees with at the most covered pixels
   int agreeing = 0, covered = 0, nan = 0;
@@ -219,7 +213,7 @@ int runProbe(const ProbeCommand& command) {
   const std::string where = command.afterLine > 0 ? "after line " + std::to_string(command.afterLine) : "at the end of main()";
   std::cout << "probe " << command.expression << " (" << e["type"].get<std::string>() << ", " << e["stage"].get<std::string>()
             << " shader, " << where << "), scene " << scene->name << ", pixel (" << x << ", " << y << ")\n";
-  std::cout << "  yours:     " << formatValues(value) << "\n";
+  std::cout << "  yours:     " << formatValues(value, 5) << "\n";
   if (!ref.covered) std::cout << "  the reference has no surface at this pixel (background); try --pixel\n";
   std::cout << "  reference at this pixel:\n";
   std::vector<std::string> matches;
@@ -228,7 +222,7 @@ int runProbe(const ProbeCommand& command) {
     const bool match = agrees(value, v.value);
     const std::string label = v.name + (v.space.empty() ? "" : " (" + v.space + ")");
     if (match) matches.push_back(label);
-    std::cout << fmt::format("    {:<18} {}{}\n", label, formatValues(v.value), match ? "   = yours" : "");
+    std::cout << fmt::format("    {:<18} {}{}\n", label, formatValues(v.value, 5), match ? "   = yours" : "");
     report.push_back(nlohmann::ordered_json{{"name", v.name}, {"space", v.space}, {"value", numbers(v.value)}});
   }
   std::cout << (matches.empty() ? "  matches none of the reference's quantities here\n" : "");

@@ -5,6 +5,8 @@
 #include "harness/report/output_file.h"
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
+#include "harness/report/html_report.h"
+#include "harness/report/scene_pictures.h"
 #include "harness/report/terminal_report.h"
 #include "harness/source/read_source.h"
 
@@ -58,6 +60,18 @@ SourceRef plainSourceRef(const std::filesystem::path& file, const std::string& s
   return ref;
 }
 
+CheckedSource checkedSource(Stage stage, const ShaderSource& source) {
+  constexpr std::size_t kMostLines = 4000, kLongestLine = 2000;  // a page a browser still opens at once
+  UserText text = userTextOf(source);
+  CheckedSource out{stageName(stage), source.file, text.firstLine, {}, text.lines.size() > kMostLines};
+  text.lines.resize(std::min(text.lines.size(), kMostLines));
+  for (auto& line : text.lines) {
+    if (line.size() > kLongestLine) line.resize(kLongestLine), out.cut = true;
+    out.lines.push_back(cleanText(line));
+  }
+  return out;
+}
+
 std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sources, ShaderPair& pair) {
   std::vector<Diagnostic> problems;
   for (auto [ref, out] : {std::pair{&sources.vertex, &pair.vertex}, std::pair{&sources.fragment, &pair.fragment}}) {
@@ -99,7 +113,8 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
   };
 
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
-  const WorkerJob job = [&planned, &jobRows, state](std::size_t index) -> JobResult {
+  const bool keepSources = !common.htmlFile.empty();
+  const WorkerJob job = [&planned, &jobRows, state, keepSources](std::size_t index) -> JobResult {
     const PlannedStep& p = planned[jobRows[index]];
     injectFaultFor(p.spec->id);
     if (!state->renderer) state->renderer = makeRenderer({});
@@ -107,8 +122,11 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
     ShaderPair shaders;
     if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
     if (!state->validator) state->validator = makeGlslangValidator();
-    return {checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
-            state->renderer->renderer->describe()};
+    JobResult checked{checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
+                      state->renderer->renderer->describe(), {}};
+    if (keepSources)
+      for (Stage stage : {Stage::Vertex, Stage::Fragment}) checked.step.checkedSources.push_back(checkedSource(stage, shaders.of(stage)));
+    return checked;
   };
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
                          poolOptions(common, jobRows.size()), onJob);
@@ -120,15 +138,17 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
   }
   for (auto& p : planned) run.steps.push_back(std::move(*p.decided));
   run.status = worstOf(run.steps);
+  if (!common.htmlFile.empty()) takeScenePictures(run, common.artifactsTemporary);
 
   return run;
 }
 
-bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json) {
+bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page) {
   bool ok = true;
   const std::pair<std::string, std::string> reports[] = {
       {common.jsonFile, json},
-      {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")}};
+      {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")},
+      {common.htmlFile, common.htmlFile.empty() ? "" : toHtml(run, page)}};
   for (const auto& [file, contents] : reports) {
     if (file.empty()) continue;
     if (auto error = writeOutputFile(file, contents); !error.empty()) {
@@ -139,7 +159,7 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
   return ok;
 }
 
-int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common) {
+int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page) {
   bool headerShown = false, rendererShown = false;
   std::set<std::string> warningsShown;
   const StepDone show = [&](const StepResult& step, const std::string& renderer) {
@@ -155,7 +175,7 @@ int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common
   // A CI gate must not go green on a run that judged nothing.
   const bool nothingChecked = std::none_of(run.steps.begin(), run.steps.end(), [](const StepResult& s) { return s.status != Status::Skipped; });
   if (nothingChecked) std::cout << "nothing was checked: " << (run.steps.empty() ? "no step to check" : "every step was skipped") << "\n";
-  const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2));
+  const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2), page);
   if (!written) return int(ExitCode::InternalError);
   return nothingChecked && run.status != Status::Error ? int(ExitCode::SomeDidNotPass) : int(exitCodeFor(run.status));
 }

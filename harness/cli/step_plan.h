@@ -5,6 +5,7 @@
 
 #include "harness/cli/commands.h"
 #include "harness/pipeline/check_step.h"
+#include "harness/report/html_report.h"
 #include "harness/submission/manifest.h"
 
 #include <filesystem>
@@ -48,6 +49,8 @@ struct PlannedStep {
 // In a worker: the pair's text, or, when a source cannot be used, the step's
 // `invalid` result saying why (the run goes on).
 [[nodiscard]] std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sources, ShaderPair& pair);
+// In a worker, for --html: the lines of the user's file that hold a stage, cut to what a page can show.
+[[nodiscard]] CheckedSource checkedSource(Stage stage, const ShaderSource& source);
 
 // Each step's result once it is final, in the report's order, with the
 // renderer that drew it ("" for a step decided without a worker).
@@ -58,8 +61,8 @@ using StepDone = std::function<void(const StepResult& step, const std::string& r
 
 // Checks the steps, printing each as it is final (a long run is never
 // silent until its end), then the summary, --json and --junit; the exit code.
-[[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common);
-// --json and --junit only (whole or not at all); false after printing why.
-[[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json);
+[[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page);
+// --json, --junit and --html (each whole or not at all); false after printing why.
+[[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page);
 
 }  // namespace phongcheck

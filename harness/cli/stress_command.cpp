@@ -224,7 +224,8 @@ int runStress(const StressCommand& command) {
                                               {"at", exact.where}}}};
     json = jsonText(std::move(j), 2);
   }
-  if (!writeReportFiles(run, command.common, json)) return int(ExitCode::InternalError);
+  const HtmlPage page{"phongcheck stress", command.submission.empty() ? "the bundled shaders" : command.submission};
+  if (!writeReportFiles(run, command.common, json, page)) return int(ExitCode::InternalError);
   return unexpected ? int(ExitCode::SomeDidNotPass) : int(ExitCode::AllPassed);
 }
 

@@ -3,15 +3,12 @@
 #include <fmt/format.h>
 
 namespace phongcheck {
-namespace {
 
-std::string values(const std::vector<double>& v) {
+std::string formatValues(const std::vector<double>& v, int decimals) {
   std::string s = v.size() > 1 ? "(" : "";
-  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.4f}", i ? ", " : "", v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.{}f}", i ? ", " : "", v[i], decimals);
   return s + (v.size() > 1 ? ")" : "");
 }
-
-}  // namespace
 
 std::string Divergence::sentence() const {
   std::string s = fmt::format("probed at ({}, {}):", x, y);
@@ -21,8 +18,8 @@ std::string Divergence::sentence() const {
     } else if (!v.equals.empty()) {
       s += fmt::format(" {} = {};", v.name, v.equals);
     } else {
-      s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, values(v.value));
-      if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, values(v.closestValue));
+      s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, formatValues(v.value));
+      if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, formatValues(v.closestValue));
       s += " — the first value that diverges";
     }
   }

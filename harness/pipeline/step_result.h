@@ -37,6 +37,13 @@ struct Divergence {
   [[nodiscard]] std::string sentence() const;
 };
 
+// A failing scene's three images as PNG bytes, read in by the parent for
+// the HTML report (never sent by a worker, never in the JSON report).
+struct ScenePictures {
+  std::string actualPng, expectedPng, errorPng;
+  int width = 0, height = 0;
+};
+
 struct SceneResult {
   std::string name;
   Status status = Status::Error;
@@ -53,6 +60,18 @@ struct SceneResult {
   std::string nanSource;  // where NaN or Inf was first made, when searched (explainHiddenNan) and found
   int nanSourcePixels = 0;  // where that operation makes NaN or Inf, shown in the output or not
   std::optional<Divergence> probes;  // for the step's first failing scene, per-pixel steps
+  std::optional<ScenePictures> pictures;  // with --html, for a failing scene
+};
+
+// A shader as the user sees it in their file, for the HTML report: the
+// file's lines `firstLine`… that hold it (a .js file's string lines, not the
+// joined text), so that every diagnostic's line is one of them.
+struct CheckedSource {
+  std::string stage;  // "vertex" or "fragment"
+  std::string file;   // as diagnostics name it
+  int firstLine = 1;
+  std::vector<std::string> lines;
+  bool cut = false;   // longer than the report shows
 };
 
 struct StepTimings {
@@ -74,6 +93,7 @@ struct StepResult {
   // Where the two shaders came from, as the manifest or command line named
   // them ("ProjC.js:VBObox2.VERT_SRC"); empty where no pair was planned.
   std::string vertexSource, fragmentSource;
+  std::vector<CheckedSource> checkedSources;  // only when asked for (--html)
 };
 
 struct RunResult {
@@ -83,6 +103,8 @@ struct RunResult {
 };
 
 [[nodiscard]] Status worstOf(const std::vector<SceneResult>& scenes);
+// A probed or measured value as the reports write it: "0.5000" or "(0.1000, 0.2000)".
+[[nodiscard]] std::string formatValues(const std::vector<double>& v, int decimals = 4);
 [[nodiscard]] Status worstOf(const std::vector<StepResult>& steps);
 
 }  // namespace phongcheck

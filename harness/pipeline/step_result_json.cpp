@@ -203,6 +203,12 @@ ojson stepToJson(const StepResult& step) {
   }
   j["warnings"] = step.warnings;
   if (!step.vertexSource.empty()) j["sources"] = {{"vertex", step.vertexSource}, {"fragment", step.fragmentSource}};
+  if (!step.checkedSources.empty()) {  // the worker's answer only: the JSON report leaves them out
+    auto texts = ojson::array();
+    for (const auto& c : step.checkedSources)
+      texts.push_back({{"stage", c.stage}, {"file", c.file}, {"first_line", c.firstLine}, {"lines", c.lines}, {"cut", c.cut}});
+    j["checked_sources"] = std::move(texts);
+  }
   j["timings_ms"] = {{"validate", step.timings.validateMs}, {"compile", step.timings.compileMs},
                      {"first_draw", step.timings.firstDrawMs}};
   j["scenes"] = ojson::array();
@@ -233,6 +239,11 @@ StepResult stepFromJson(const json& j) {
     step.vertexSource = s->value("vertex", std::string());
     step.fragmentSource = s->value("fragment", std::string());
   }
+  if (const auto c = j.find("checked_sources"); c != j.end())
+    for (const auto& text : *c)
+      step.checkedSources.push_back({text.at("stage").get<std::string>(), text.at("file").get<std::string>(),
+                                     text.at("first_line").get<int>(), text.at("lines").get<std::vector<std::string>>(),
+                                     text.value("cut", false)});
   const auto& t = j.at("timings_ms");
   step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
   for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));

@@ -13,7 +13,9 @@ nlohmann::ordered_json toJson(const RunResult& run) {
   for (const auto& step : run.steps) {
     auto& count = counts[std::string(statusName(step.status))];
     count = count.get<int>() + 1;
-    steps.push_back(stepToJson(step));
+    auto j = stepToJson(step);
+    j.erase("checked_sources");  // the HTML report's; a JSON reader has the files
+    steps.push_back(std::move(j));
   }
   return {{"tool", "phongcheck"},
           {"version", kVersion},

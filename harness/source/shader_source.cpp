@@ -91,6 +91,16 @@ PreparedSource prepareForCompile(const ShaderSource& source) {
   return prepared;
 }
 
+UserText userTextOf(const ShaderSource& source) {
+  if (source.lineOrigins.empty() || !source.fileLines) return {1, splitLines(source.text)};
+  int first = source.lineOrigins.front().line, last = first;
+  for (const auto& o : source.lineOrigins) first = std::min(first, o.line), last = std::max(last, o.line);
+  UserText out{std::max(first, 1), {}};
+  for (int line = out.firstLine; line <= last && std::size_t(line) <= source.fileLines->size(); ++line)
+    out.lines.push_back((*source.fileLines)[std::size_t(line) - 1]);
+  return out;
+}
+
 ShaderSource withDefines(const ShaderSource& source, const std::vector<Define>& defines) {
   if (defines.empty()) return source;
   ShaderSource out = source;

@@ -62,6 +62,15 @@ struct PreparedSource {
 
 [[nodiscard]] PreparedSource prepareForCompile(const ShaderSource& source);
 
+// The lines of the user's file that hold `source` (the HTML report shows
+// them): a plain file's every line; for text taken out of a .js or .html
+// file, that file's lines from the first that gives it text to the last.
+struct UserText {
+  int firstLine = 1;
+  std::vector<std::string> lines;
+};
+[[nodiscard]] UserText userTextOf(const ShaderSource& source);
+
 // A macro the page's JavaScript puts into the shader before compiling
 // (`NUM_POINT_LIGHTS` replaced by a number): the manifest's `defines`.
 struct Define {

@@ -341,6 +341,79 @@ TEST(Artifacts, AFullDiskIsSaidAndNothingTruncatedIsListed) {
   fs::remove_all(scratch);
 }
 
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// The page of a failing check: each failing scene's three images embedded,
+// the hostile comment text, the JSON report unchanged by --html, and the
+// images' folder (the run's own, under $TMPDIR) gone after the run.
+TEST(Html, AFailingCheckEmbedsEachFailingScenesImagesAndLeavesNoFileBehind) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-html-" + std::to_string(::getpid()));
+  fs::create_directories(scratch / "tmp");
+  std::string frag = slurp(fs::path(PHONGCHECK_SHADERS_DIR) / "4-phong-specular.frag");
+  const std::string correct = "reflect(-lightDirection, normal);";
+  ASSERT_NE(frag.find(correct), std::string::npos);
+  frag.replace(frag.find(correct), correct.size(), "reflect(lightDirection, normal); // </script><script>document.title='pwned'</script>");
+  std::ofstream(scratch / "bad.frag") << frag;
+  toml::table env{{"TMPDIR", (scratch / "tmp").string()}};
+  const Outcome o = runInFolder(scratch, {"check", "--step", "4-phong-specular", std::string(PHONGCHECK_SHADERS_DIR) + "/phong.vert",
+                                          "bad.frag", "--html", "r.html", "--json", "r.json"},
+                                scratch, &env);
+  EXPECT_EQ(o.exit, 1) << o.out << o.err;
+  const std::string page = slurp(scratch / "r.html");
+  const auto json = nlohmann::json::parse(slurp(scratch / "r.json"));
+  std::size_t failing = 0;
+  for (const auto& scene : json["steps"][0]["scenes"]) {
+    failing += scene["status"] == "fail";
+    EXPECT_FALSE(scene.contains("artifacts")) << "a file the run removed is listed";
+  }
+  EXPECT_GT(failing, 0u);
+  EXPECT_EQ(occurrences(page, "src=\"data:image/png;base64,iVBORw0KGgo"), 3 * failing);  // PNG signatures, three per failing scene
+  EXPECT_EQ(occurrences(page, "<details class=\"step\""), 1u);
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+  EXPECT_NE(page.find("// &lt;/script&gt;&lt;script&gt;document.title=&#39;pwned&#39;&lt;/script&gt;"), std::string::npos);
+  EXPECT_NE(page.find("class=\"line named\""), std::string::npos) << "the probed line is highlighted";
+  EXPECT_FALSE(json["steps"][0].contains("checked_sources"));
+  EXPECT_TRUE(fs::is_empty(scratch / "tmp")) << "the images' folder was left behind";
+  fs::remove_all(scratch);
+}
+
+// With --artifacts as well, the images stay there and the JSON lists them.
+TEST(Html, WithArtifactsTheImagesStayAndAreListed) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-html-art-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const Outcome o = runInFolder(kCases / "one-minus-normal-fails-with-pixel",
+                                {"check", "--step", "1-normals", "one-minus.vert", std::string(PHONGCHECK_SHADERS_DIR) + "/1-normals.frag",
+                                 "--html", (scratch / "r.html").string(), "--artifacts", (scratch / "img").string(), "--json",
+                                 (scratch / "r.json").string()},
+                                scratch, nullptr);
+  EXPECT_EQ(o.exit, 1) << o.out << o.err;
+  const auto json = nlohmann::json::parse(slurp(scratch / "r.json"));
+  std::size_t listed = 0;
+  for (const auto& scene : json["steps"][0]["scenes"])
+    for (const auto& file : scene.value("artifacts", nlohmann::json::array())) listed += fs::exists(file.get<std::string>());
+  EXPECT_GT(listed, 0u);
+  EXPECT_EQ(occurrences(slurp(scratch / "r.html"), "src=\"data:image/png;base64,"), listed);
+  fs::remove_all(scratch);
+}
+
+// A passing run's page: every step folded to its line.
+TEST(Html, APassingRunFoldsEveryStep) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-html-pass-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const Outcome o = runInFolder(scratch, {"run", "--html", "r.html", "--json", "r.json"}, scratch, nullptr);
+  EXPECT_EQ(o.exit, 0) << o.out << o.err;
+  const std::string page = slurp(scratch / "r.html");
+  const auto json = nlohmann::json::parse(slurp(scratch / "r.json"));
+  EXPECT_EQ(occurrences(page, "<details class=\"step\""), json["steps"].size());
+  EXPECT_EQ(occurrences(page, " open>"), 0u);
+  EXPECT_EQ(occurrences(page, "data:image/png"), 0u);
+  fs::remove_all(scratch);
+}
+
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
 // of std::filesystem (exit 3, "internal error"): now exit 2 at the line.
 TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {

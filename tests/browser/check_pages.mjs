@@ -1,0 +1,73 @@
+// Opens phongcheck's HTML reports in a real browser (Debian's Chromium,
+// driven by playwright-core) and checks what a student would see:
+//   node check_pages.mjs OUT_DIR PAGE:KIND ...   (KIND: passing, failing, hostile)
+// For every page: no console error (a CSP violation is one), no request
+// but the page itself, every image decoded, the status badges there. A
+// failing page has findings, three images per failing scene and the worst
+// pixel framed; the hostile page ran nothing. A full-page screenshot of each
+// goes to OUT_DIR, for CI to keep.
+import { chromium } from 'playwright-core';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+
+const [outDir, ...pages] = process.argv.slice(2);
+const failures = [];
+const expect = (ok, what) => { if (!ok) failures.push(what); };
+
+const browser = await chromium.launch({
+  executablePath: process.env.PHONGCHECK_CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox'],
+});
+try {
+  for (const spec of pages) {
+    const [file, kind] = spec.split(':');
+    const url = pathToFileURL(path.resolve(file)).href;
+    const context = await browser.newContext({ javaScriptEnabled: true });
+    const page = await context.newPage();
+    const consoleErrors = [], requests = [], dialogs = [];
+    page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    page.on('pageerror', (e) => consoleErrors.push(String(e)));
+    page.on('request', (r) => { if (r.url() !== url && !r.url().startsWith('data:')) requests.push(r.url()); });
+    page.on('dialog', async (d) => { dialogs.push(d.message()); await d.dismiss(); });
+    await page.goto(url, { waitUntil: 'load' });
+
+    const seen = await page.evaluate(() => ({
+      title: document.title,
+      scripts: document.scripts.length,
+      images: [...document.images].map((i) => ({ ok: i.complete && i.naturalWidth > 0, alt: i.alt })),
+      statuses: [...document.querySelectorAll('summary .status')].map((s) => s.textContent),
+      findings: document.querySelectorAll('li.finding').length,
+      figures: [...document.querySelectorAll('.pictures')].map((p) => p.querySelectorAll('img').length),
+      marks: document.querySelectorAll('.frame .mark').length,
+      namedLines: document.querySelectorAll('pre.source span.line.named').length,
+      pwned: window.pwned !== undefined || document.title.includes('pwned'),
+    }));
+    const name = `${path.basename(file)} (${kind})`;
+    expect(consoleErrors.length === 0, `${name}: console errors: ${consoleErrors.join(' | ')}`);
+    expect(requests.length === 0, `${name}: network requests: ${requests.join(' ')}`);
+    expect(seen.images.every((i) => i.ok), `${name}: images not decoded: ${seen.images.filter((i) => !i.ok).length}`);
+    expect(seen.statuses.length > 0, `${name}: no step status shown`);
+    expect(seen.scripts === 0 && dialogs.length === 0 && !seen.pwned, `${name}: something ran: ${JSON.stringify({ scripts: seen.scripts, dialogs, title: seen.title })}`);
+    if (kind === 'passing') {
+      expect(seen.statuses.every((s) => s === 'pass'), `${name}: statuses ${seen.statuses}`);
+      expect(seen.images.length === 0, `${name}: a passing run shows images`);
+    } else {
+      expect(seen.statuses.includes('fail'), `${name}: no failing step shown: ${seen.statuses}`);
+      expect(seen.findings > 0, `${name}: no finding shown`);
+      expect(seen.figures.length > 0 && seen.figures.every((n) => n === 3), `${name}: images per failing scene: ${seen.figures}`);
+      expect(seen.marks === seen.images.length, `${name}: ${seen.marks} worst-pixel marks for ${seen.images.length} images`);
+      expect(seen.namedLines > 0, `${name}: no source line highlighted`);
+    }
+    await page.screenshot({ path: path.join(outDir, `${path.basename(file, '.html')}.png`), fullPage: true });
+    console.log(`${name}: ${seen.statuses.length} steps, ${seen.images.filter((i) => i.ok).length} of ${seen.images.length} images decoded, ${seen.findings} findings, ` +
+                `${consoleErrors.length} console errors, ${requests.length} requests`);
+    await context.close();
+  }
+} finally {
+  await browser.close();
+}
+if (failures.length) {
+  for (const f of failures) console.error(`FAIL ${f}`);
+  process.exit(1);
+}
+console.log(`browser: ${pages.length} pages as expected`);

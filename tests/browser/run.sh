@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The browser test (CTest `browser`): makes the HTML pages of a passing run,
+# a failing check and a check whose shader comment holds a script, then
+# opens them in Debian's Chromium (check_pages.mjs). Screenshots go to OUT.
+#   run.sh PHONGCHECK SHADERS_DIR OUT
+# Where Chromium or playwright-core is missing it is skipped (exit 77),
+# except under CI, where .ci/setup installs both and missing is a failure.
+set -uo pipefail
+phongcheck=$1 shaders=$2 out=$3
+here=$(cd "$(dirname "$0")" && pwd)
+missing=""
+command -v node >/dev/null || missing="node"
+[ -x "${PHONGCHECK_CHROMIUM:-/usr/bin/chromium}" ] || missing="$missing chromium"
+[ -d "$here/node_modules/playwright-core" ] || missing="$missing playwright-core (npm ci --prefix tests/browser)"
+if [ -n "$missing" ]; then
+  echo "browser test: missing $missing"
+  [ "${CI:-}" = "true" ] && exit 1
+  exit 77
+fi
+rm -rf "$out" && mkdir -p "$out"
+"$phongcheck" run --html "$out/passing.html" >/dev/null
+[ $? -eq 0 ] || { echo "the bundled run did not pass"; exit 1; }
+# A highlight reflected the wrong way: fails, with findings and images.
+sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal);|' "$shaders/4-phong-specular.frag" >"$out/wrong.frag"
+"$phongcheck" check --step 4-phong-specular "$shaders/phong.vert" "$out/wrong.frag" --html "$out/failing.html" >/dev/null
+[ $? -eq 1 ] || { echo "the wrong shader did not fail"; exit 1; }
+# The same, with a comment that would run script if it were not escaped.
+sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal); // </script><script>window.pwned=1;alert(1)</script><img src=x onerror="window.pwned=2">|' \
+  "$shaders/4-phong-specular.frag" >"$out/hostile.frag"
+"$phongcheck" check --step 4-phong-specular "$shaders/phong.vert" "$out/hostile.frag" --html "$out/hostile.html" >/dev/null
+[ $? -eq 1 ] || { echo "the hostile shader did not fail"; exit 1; }
+cd "$here" && node check_pages.mjs "$out" "$out/passing.html:passing" "$out/failing.html:failing" "$out/hostile.html:hostile"
