@@ -14,6 +14,8 @@ add_library(phongcheck_core STATIC
   core/clean_text.cpp
   core/diagnostic.cpp
   core/glsl_type.cpp
+  core/plugin_path.cpp
+  core/text_diff.cpp
   core/status.cpp
   pipeline/arrival.cpp
   pipeline/check_step.cpp
@@ -31,6 +33,7 @@ add_library(phongcheck_core STATIC
   report/html_report.cpp
   report/output_file.cpp
   report/scene_pictures.cpp
+  report/versions_report.cpp
   report/svg_chart.cpp
   report/json_report.cpp
   report/junit_report.cpp
@@ -59,6 +62,7 @@ add_library(phongcheck_core STATIC
   validate/program_interface.cpp
   validate/remembering_validator.cpp
   validate/webgl_names.cpp
+  watch/file_watch.cpp
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -74,12 +78,23 @@ add_library(phongcheck_glslang STATIC
 target_link_libraries(phongcheck_glslang PUBLIC phongcheck_core PRIVATE glslang::glslang glslang::glslang-default-resource-limits)
 phongcheck_compile_options(phongcheck_glslang)
 
-# The GL seam.
+# The GL seam, linked in: for tests and benchmarks that draw in process.
 add_library(phongcheck_render STATIC
   render/osmesa_renderer.cpp
   render/renderer_factory.cpp)
 target_link_libraries(phongcheck_render PUBLIC phongcheck_core PRIVATE PkgConfig::OSMESA)
 phongcheck_compile_options(phongcheck_render)
+
+# The GL seam as a plug-in, for the executable: only the worker that draws
+# loads libOSMesa and libLLVM (render/renderer_plugin.h).
+add_library(phongcheck_render_plugin MODULE render/osmesa_renderer.cpp render/renderer_plugin.cpp core/glsl_type.cpp)
+set_target_properties(phongcheck_render_plugin PROPERTIES PREFIX "lib" OUTPUT_NAME phongcheck_render)
+target_include_directories(phongcheck_render_plugin PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phongcheck_render_plugin PRIVATE PkgConfig::OSMESA)
+phongcheck_compile_options(phongcheck_render_plugin)
+add_library(phongcheck_render_loader STATIC render/renderer_loader.cpp)
+target_link_libraries(phongcheck_render_loader PUBLIC phongcheck_core)
+phongcheck_compile_options(phongcheck_render_loader)
 
 add_executable(phongcheck
   cli/main.cpp
@@ -90,8 +105,10 @@ add_executable(phongcheck
   cli/stress_command.cpp
   cli/study_command.cpp
   cli/init_command.cpp
-  cli/probe_command.cpp)
-target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render CLI11::CLI11)
+  cli/probe_command.cpp
+  cli/versions_command.cpp
+  cli/watch_command.cpp)
+target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render_loader CLI11::CLI11)
 phongcheck_compile_options(phongcheck)
 
 # The image plug-in: the only target that links OpenImageIO, loaded with
@@ -101,4 +118,4 @@ set_target_properties(phongcheck_images PROPERTIES PREFIX "lib" OUTPUT_NAME phon
 target_include_directories(phongcheck_images PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phongcheck_images PRIVATE OpenImageIO::OpenImageIO)
 phongcheck_compile_options(phongcheck_images)
-add_dependencies(phongcheck phongcheck_images)
+add_dependencies(phongcheck phongcheck_images phongcheck_render_plugin)

@@ -21,6 +21,7 @@ add_executable(harness_tests
   diagnose/term_fit_test.cpp
   source/script_extract_test.cpp
   core/clean_text_test.cpp
+  core/text_diff_test.cpp
   report/html_report_test.cpp
   report/output_file_test.cpp
   report/golden_report_test.cpp

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 namespace phongcheck {
@@ -39,6 +40,25 @@ std::string unknownStepMessage(const std::string& id, const Suite& suite) {
   const auto guesses = closestNames(id, suite.ids(), 1);
   return "unknown step '" + id + "'" + (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)") +
          "; `phongcheck steps` lists them";
+}
+
+std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error) {
+  std::set<std::string> ids;
+  if (list == "all") {
+    for (const auto& s : suite.steps) ids.insert(s.id);
+    return ids;
+  }
+  std::stringstream in(list);
+  std::string id;
+  while (std::getline(in, id, ',')) {
+    if (id.empty()) continue;
+    if (!suite.find(id)) {
+      error = unknownStepMessage(id, suite);
+      return std::nullopt;
+    }
+    ids.insert(id);
+  }
+  return ids;
 }
 
 StepResult decidedStep(const std::string& id, Status status, std::string reason, std::vector<Diagnostic> diagnostics) {

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ int usageError(const std::string& message);
 // The suite at `file` (empty: the bundled ladder), or nothing after printing why.
 [[nodiscard]] std::optional<Suite> loadSuiteOrReport(const std::string& file);
 [[nodiscard]] std::string unknownStepMessage(const std::string& id, const Suite& suite);
+// "a,b,c" (or "all") → ids, each known to the suite; else nothing, with `error` saying why.
+[[nodiscard]] std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error);
 [[nodiscard]] StepResult decidedStep(const std::string& id, Status status, std::string reason,
                                      std::vector<Diagnostic> diagnostics = {});
 [[nodiscard]] PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs);

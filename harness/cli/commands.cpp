@@ -27,26 +27,6 @@
 namespace phongcheck {
 namespace {
 
-// "a,b,c" → ids, each known to the suite; else a usage message.
-std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error) {
-  std::set<std::string> ids;
-  if (list == "all") {
-    for (const auto& s : suite.steps) ids.insert(s.id);
-    return ids;
-  }
-  std::stringstream in(list);
-  std::string id;
-  while (std::getline(in, id, ',')) {
-    if (id.empty()) continue;
-    if (!suite.find(id)) {
-      error = unknownStepMessage(id, suite);
-      return std::nullopt;
-    }
-    ids.insert(id);
-  }
-  return ids;
-}
-
 // The lecture's quantities a step's scenes give a value; the rest are sent
 // neutral (Ke = Ka = Ks = 0, Ia = 0, Se = 1), so a step never asks for them.
 std::string termsUsed(const StepSpec& step) {

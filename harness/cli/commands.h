@@ -14,6 +14,7 @@ struct CommonOptions {
   std::string htmlFile;    // empty: no HTML report
   std::string artifactsDirectory;
   bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
+  bool keepSources = false;  // workers send back each step's source lines (the HTML page, versions' diffs)
   bool strict = false;
   double timeoutSeconds = 5.0;
   std::size_t memoryLimitMiB = 4096;
@@ -53,6 +54,20 @@ struct StressCommand {
   std::string catalogue;   // empty: stress.toml beside the suite
 };
 
+struct VersionsCommand {
+  CommonOptions common;
+  std::vector<std::string> folders;  // one per saved version, each with its phongcheck.toml
+  std::string steps;                 // comma-separated ids; empty: all
+};
+
+struct WatchCommand {
+  CommonOptions common;
+  std::string submission;  // a folder or manifest; or, with `step`, the two files
+  std::string step;
+  std::string vertexFile, fragmentFile;
+  std::vector<std::string> binds, sets;
+};
+
 struct InitCommand {
   std::string target;      // a folder, or one file
   std::string suiteFile;
@@ -74,5 +89,7 @@ struct StudyCommand {
 [[nodiscard]] int runRun(const RunCommand& command);
 [[nodiscard]] int runSteps(const std::string& suiteFile, bool quantities);
 [[nodiscard]] int runInit(const InitCommand& command);
+[[nodiscard]] int runVersions(const VersionsCommand& command);
+[[nodiscard]] int runWatch(const WatchCommand& command);
 
 }  // namespace phongcheck

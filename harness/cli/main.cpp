@@ -79,6 +79,24 @@ int dispatch(int argc, char** argv) {
   stressApp->add_option("--catalogue", stress.catalogue, "the stress catalogue (default: stress.toml beside the suite)");
   addCommon(*stressApp, stress.common);
 
+  phongcheck::VersionsCommand versions;
+  auto* versionsApp = app.add_subcommand("versions", "run the ladder on each saved version (ver027/ ver028BAD/ …): which version broke which step, and the lines that changed");
+  versionsApp->add_option("DIR", versions.folders, "a folder per version, each with its phongcheck.toml (taken in natural order)")->required();
+  versionsApp->add_option("--steps", versions.steps, "only these steps, comma-separated");
+  addCommon(*versionsApp, versions.common);
+  versionsApp->remove_option(versionsApp->get_option("--junit"));
+
+  phongcheck::WatchCommand watch;
+  std::vector<std::string> watchTargets;
+  auto* watchApp = app.add_subcommand("watch", "check again on every save: a submission, or --step ID VERT FRAG; Ctrl-C stops");
+  watchApp->add_option("TARGET", watchTargets, "a submission folder (or its manifest), or with --step the vertex and fragment files");
+  watchApp->add_option("--step", watch.step, "watch one shader pair against this step");
+  watchApp->add_option("--bind", watch.binds, "NAME=QUANTITY (with --step)")->take_all();
+  watchApp->add_option("--set", watch.sets, "NAME=VALUE[,VALUE…] (with --step)")->take_all();
+  addCommon(*watchApp, watch.common);
+  watchApp->remove_option(watchApp->get_option("--junit"));
+  watchApp->remove_option(watchApp->get_option("--json"));
+
   phongcheck::StudyCommand study;
   auto* studyApp = app.add_subcommand("study", "error against run time: Gouraud, Phong, Blinn-Phong over tessellation and image size");
   studyApp->add_option("--out", study.outDirectory, "where study.csv, study.json and study.svg go (default: ./study)");
@@ -126,11 +144,11 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? 0 : int(phongcheck::ExitCode::BadUsage);
   }
   phongcheck::CommonOptions* common = *checkApp ? &check.common : *runApp ? &run.common : *stressApp ? &stress.common
-                                            : *probeApp ? &probe.check.common : nullptr;
+                                            : *probeApp ? &probe.check.common : *versionsApp ? &versions.common : *watchApp ? &watch.common : nullptr;
   if (common)
     if (auto refused = phongcheck::prepareOutputs(*common)) return *refused;
   std::optional<phongcheck::TemporaryFolder> htmlImages;  // removed when the command ends
-  if (common && !common->htmlFile.empty() && common->artifactsDirectory.empty()) {
+  if (common && !common->htmlFile.empty() && common->artifactsDirectory.empty() && !*versionsApp) {  // versions' page has no images
     htmlImages.emplace("phongcheck-html-");
     if (!htmlImages->error().empty()) {
       std::cerr << "phongcheck: error: --html: " << htmlImages->error() << "\n";
@@ -147,6 +165,13 @@ int dispatch(int argc, char** argv) {
     if (*stepsApp) return phongcheck::runSteps(stepsSuite, quantities);
     if (*probeApp) return phongcheck::runProbe(probe);
     if (*initApp) return phongcheck::runInit(init);
+    if (*versionsApp) return phongcheck::runVersions(versions);
+    if (*watchApp) {
+      if (watch.step.empty() && watchTargets.size() == 1) watch.submission = watchTargets[0];
+      else if (!watch.step.empty() && watchTargets.size() == 2) watch.vertexFile = watchTargets[0], watch.fragmentFile = watchTargets[1];
+      else return phongcheck::usageError("watch takes a submission folder, or --step ID with the vertex and fragment files");
+      return phongcheck::runWatch(watch);
+    }
   } catch (const std::exception& e) {
     std::cerr << "phongcheck: internal error: " << e.what() << "\n";
     return int(phongcheck::ExitCode::InternalError);

@@ -86,6 +86,30 @@ std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sourc
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
 }
 
+StepResult stampedWithSources(StepResult step, const PlannedStep& planned) {
+  step.vertexSource = planned.sources.vertex.shown;
+  step.fragmentSource = planned.sources.fragment.shown;
+  return step;
+}
+
+WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources) {
+  auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
+  return [jobs = std::move(jobs), state, keepSources](std::size_t index) -> JobResult {
+    const PlannedStep& p = *jobs[index];
+    injectFaultFor(p.spec->id);
+    if (!state->renderer) state->renderer = makeRenderer({});
+    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
+    ShaderPair shaders;
+    if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
+    if (!state->validator) state->validator = makeGlslangValidator();
+    JobResult checked{checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
+                      state->renderer->renderer->describe(), {}};
+    if (keepSources)
+      for (Stage stage : {Stage::Vertex, Stage::Fragment}) checked.step.checkedSources.push_back(checkedSource(stage, shaders.of(stage)));
+    return checked;
+  };
+}
+
 RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common, const StepDone& onStep) {
   std::vector<std::size_t> jobRows;
   for (std::size_t i = 0; i < planned.size(); ++i)
@@ -101,33 +125,15 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
   for (std::size_t i = 0; i < planned.size(); ++i)
     if (planned[i].decided) ready[i] = std::pair{*planned[i].decided, std::string()};
   handOn();
-  // Each result says which sources it checked (the report prints them).
-  auto stamped = [&](StepResult step, std::size_t row) {
-    step.vertexSource = planned[row].sources.vertex.shown;
-    step.fragmentSource = planned[row].sources.fragment.shown;
-    return step;
-  };
+  auto stamped = [&](StepResult step, std::size_t row) { return stampedWithSources(std::move(step), planned[row]); };
   const JobDone onJob = [&](std::size_t index, const JobResult& r) {
     ready[jobRows[index]] = std::pair{stamped(r.step, jobRows[index]), r.renderer};
     handOn();
   };
 
-  auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
-  const bool keepSources = !common.htmlFile.empty();
-  const WorkerJob job = [&planned, &jobRows, state, keepSources](std::size_t index) -> JobResult {
-    const PlannedStep& p = planned[jobRows[index]];
-    injectFaultFor(p.spec->id);
-    if (!state->renderer) state->renderer = makeRenderer({});
-    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
-    ShaderPair shaders;
-    if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
-    if (!state->validator) state->validator = makeGlslangValidator();
-    JobResult checked{checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
-                      state->renderer->renderer->describe(), {}};
-    if (keepSources)
-      for (Stage stage : {Stage::Vertex, Stage::Fragment}) checked.step.checkedSources.push_back(checkedSource(stage, shaders.of(stage)));
-    return checked;
-  };
+  std::vector<const PlannedStep*> jobs;
+  for (std::size_t row : jobRows) jobs.push_back(&planned[row]);
+  const WorkerJob job = checkJob(std::move(jobs), common.keepSources || !common.htmlFile.empty());
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
                          poolOptions(common, jobRows.size()), onJob);
 

@@ -7,6 +7,7 @@
 #include "harness/pipeline/check_step.h"
 #include "harness/report/html_report.h"
 #include "harness/submission/manifest.h"
+#include "harness/worker/worker_pool.h"
 
 #include <filesystem>
 #include <functional>
@@ -55,6 +56,12 @@ struct PlannedStep {
 // Each step's result once it is final, in the report's order, with the
 // renderer that drew it ("" for a step decided without a worker).
 using StepDone = std::function<void(const StepResult& step, const std::string& renderer)>;
+
+// What a worker does for job i: check *jobs[i] (its sources read afresh each
+// time), keeping its renderer and validator for the next job.
+[[nodiscard]] WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources);
+// A worker's result, naming the sources as the plan shows them.
+[[nodiscard]] StepResult stampedWithSources(StepResult step, const PlannedStep& planned);
 
 // Checks every undecided step in worker processes; the report's order is `planned`'s.
 [[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common, const StepDone& onStep = {});

@@ -1,5 +1,6 @@
 #include "harness/images/artifacts.h"
 
+#include "harness/core/plugin_path.h"
 #include "harness/images/image_plugin.h"
 
 #include <dlfcn.h>
@@ -26,18 +27,10 @@ struct Plugin {
   std::string error;
 };
 
-// Beside the executable, unless PHONGCHECK_IMAGE_PLUGIN says where.
-fs::path pluginPath() {
-  if (const char* env = std::getenv("PHONGCHECK_IMAGE_PLUGIN"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return exe.parent_path() / "libphongcheck_images.so";
-}
-
 const Plugin& plugin() {
   static const Plugin loaded = [] {
     Plugin p;
-    const fs::path path = pluginPath();
+    const fs::path path = pluginPath("PHONGCHECK_IMAGE_PLUGIN", "libphongcheck_images.so");
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       p.error = std::string("cannot load the image plug-in: ") + dlerror();

@@ -63,13 +63,12 @@ pre.source span.line:target { background: #ffd54f; }
 pre.source span.number { display: inline-block; min-width: 3.5em; color: #888; user-select: none; }
 .note { color: #8a4b00; font-style: italic; }
 ul.diagnostics, ul.warnings { font-family: ui-monospace, monospace; font-size: .9em; }
+pre.diff { background: #fafafa; border: 1px solid #e0e0e0; padding: .4em .6em; font: 12.5px/1.4 ui-monospace, monospace; overflow-x: auto; }
+pre.diff span { display: block; white-space: pre; }
+pre.diff .removed { background: #ffebe9; } pre.diff .added { background: #e6ffec; } pre.diff .hunk { color: #6639ba; }
+td.none { color: #999; }
 </style>
 )";
-
-std::string statusBadge(Status s) {
-  const std::string name(statusName(s));
-  return "<span class=\"status " + name + "\">" + name + "</span>";
-}
 
 // Where each line of the step's shown sources is anchored, and what names it.
 class SourceLines {
@@ -195,7 +194,7 @@ void writeScenes(std::string& out, const StepResult& step, const SourceLines& li
     const auto& c = s.comparison;
     std::string why = htmlEscaped(s.reason);
     if (!s.variant.empty()) why += (why.empty() ? "" : "<br>") + std::string("matched the accepted variant ") + htmlEscaped(s.variant);
-    out += "<tr><td>" + htmlEscaped(s.name) + "</td><td>" + statusBadge(s.status) + "</td><td>" +
+    out += "<tr><td>" + htmlEscaped(s.name) + "</td><td>" + htmlStatusBadge(s.status) + "</td><td>" +
            (c ? fmt::format("{:.5f}", c->maxError) : "-") + "</td><td>" +
            (c ? fmt::format("{} of {}", c->failingPixels, c->comparedPixels + c->edgePixels) : "-") + "</td><td>" + why +
            "</td></tr>\n";
@@ -245,7 +244,7 @@ void writeStep(std::string& out, const StepResult& step, std::size_t index) {
 
   const bool passing = passed(step.status);
   out += fmt::format("<details class=\"step\" id=\"step-{}\"{}>\n<summary>{} <b>{}</b>", index, passing ? "" : " open",
-                     statusBadge(step.status), htmlEscaped(step.id));
+                     htmlStatusBadge(step.status), htmlEscaped(step.id));
   if (!step.reason.empty()) out += " <span class=\"reason\">" + htmlEscaped(step.reason) + "</span>";
   else if (!step.findings.empty()) out += " <span class=\"reason\">" + htmlEscaped(step.findings.front().claim) + "</span>";
   out += "</summary>\n";
@@ -282,18 +281,24 @@ std::string htmlEscaped(std::string_view text) {
   return out;
 }
 
+std::string htmlStatusBadge(Status s) {
+  const std::string name(statusName(s));
+  return "<span class=\"status " + name + "\">" + name + "</span>";
+}
+
+std::string htmlPageStart(const std::string& title) {
+  return std::string(kHead) + "<title>" + htmlEscaped(title) + "</title>\n" + kStyle + "</head>\n<body>\n";
+}
+
 std::string toHtml(const RunResult& run, const HtmlPage& page) {
-  std::string out = kHead;
-  out += "<title>" + htmlEscaped(page.title) + (page.subject.empty() ? "" : ": " + htmlEscaped(page.subject)) + "</title>\n";
-  out += kStyle;
-  out += "</head>\n<body>\n";
+  std::string out = htmlPageStart(page.title + (page.subject.empty() ? "" : ": " + page.subject));
   out += "<h1>" + htmlEscaped(page.title) + (page.subject.empty() ? "" : ": <code>" + htmlEscaped(page.subject) + "</code>") + "</h1>\n";
   std::map<Status, int> counts;
   for (const auto& s : run.steps) ++counts[s.status];
   std::string tally;
   for (Status s : kAllStatuses)
     if (counts[s] > 0) tally += fmt::format("{}{} {}", tally.empty() ? "" : ", ", counts[s], statusName(s));
-  out += "<p class=\"meta\">" + statusBadge(run.status) + " " +
+  out += "<p class=\"meta\">" + htmlStatusBadge(run.status) + " " +
          fmt::format("{} step{}", run.steps.size(), run.steps.size() == 1 ? "" : "s") + (tally.empty() ? "" : ": " + tally) +
          " · phongcheck " + htmlEscaped(kVersion) + (run.renderer.empty() ? "" : " · " + htmlEscaped(run.renderer)) + "</p>\n";
   out += "<table class=\"index\"><tr><th>step</th><th>status</th><th>why</th></tr>\n";
@@ -301,11 +306,11 @@ std::string toHtml(const RunResult& run, const HtmlPage& page) {
     const auto& step = run.steps[i];
     const std::string why = !step.reason.empty() ? step.reason : step.findings.empty() ? "" : step.findings.front().claim;
     out += fmt::format("<tr><td><a href=\"#step-{}\">{}</a></td><td>{}</td><td>{}</td></tr>\n", i, htmlEscaped(step.id),
-                       statusBadge(step.status), htmlEscaped(why));
+                       htmlStatusBadge(step.status), htmlEscaped(why));
   }
   out += "</table>\n";
   for (std::size_t i = 0; i < run.steps.size(); ++i) writeStep(out, run.steps[i], i);
-  out += "</body>\n</html>\n";
+  out += kHtmlPageEnd;
   return out;
 }
 

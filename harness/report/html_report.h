@@ -26,4 +26,10 @@ struct HtmlPage {
 // Text made safe as HTML content or an attribute value (cleaned first).
 [[nodiscard]] std::string htmlEscaped(std::string_view text);
 
+// What every page phongcheck writes shares: its head (the policy, the
+// style, `title` escaped) up to the open <body>, its close, a status badge.
+[[nodiscard]] std::string htmlPageStart(const std::string& title);
+inline constexpr const char* kHtmlPageEnd = "</body>\n</html>\n";
+[[nodiscard]] std::string htmlStatusBadge(Status s);
+
 }  // namespace phongcheck

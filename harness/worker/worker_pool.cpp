@@ -172,19 +172,45 @@ void injectFaultFor(const std::string& stepId) {
   }
 }
 
-std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
-                               const std::function<std::string(std::size_t)>& fallbackId, const PoolOptions& options,
-                               const JobDone& onDone) {
+struct WorkerPool::Impl {
+  WorkerJob job;
+  std::function<std::string(std::size_t)> fallbackId;
+  PoolOptions options;
+  std::vector<Worker> workers;  // alive between runs: each keeps its GL context and caches
+};
+
+WorkerPool::WorkerPool(WorkerJob job, std::function<std::string(std::size_t)> fallbackId, PoolOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->job = std::move(job);
+  impl_->fallbackId = std::move(fallbackId);
+  impl_->options = options;
   signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
+}
+
+WorkerPool::~WorkerPool() {
+  for (auto& w : impl_->workers) {
+    if (w.pid < 0) continue;
+    close(w.jobsOut);  // EOF: the worker exits by itself
+    int wstatus = 0;
+    waitpid(w.pid, &wstatus, 0);
+    close(w.resultsIn);
+  }
+}
+
+std::vector<JobResult> WorkerPool::run(const std::vector<std::size_t>& jobs, const JobDone& onDone) {
+  const std::size_t jobCount = jobs.size();
+  const auto& options = impl_->options;
+  const auto& fallbackId = impl_->fallbackId;
+  auto& workers = impl_->workers;
   std::vector<std::optional<JobResult>> results(jobCount);
-  std::vector<Worker> workers;
   std::size_t next = 0, done = 0;
   const int poolSize = std::max(1, std::min<int>(options.workers, int(jobCount)));
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeoutSeconds));
 
+  // A worker's `job` is the position in `jobs` it is running.
   auto finish = [&](Worker& w, JobResult r) {
-    if (r.step.id.empty()) r.step.id = fallbackId(*w.job);  // a worker that failed before it knew the step
-    if (onDone) onDone(*w.job, r);
+    if (r.step.id.empty()) r.step.id = fallbackId(jobs[*w.job]);  // a worker that failed before it knew the step
+    if (onDone) onDone(jobs[*w.job], r);
     results[*w.job] = std::move(r);
     w.job.reset();
     ++done;
@@ -193,18 +219,24 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
     kill(w.pid, SIGKILL);
     int wstatus = 0;
     waitpid(w.pid, &wstatus, 0);
-    if (w.job) finish(w, failedJob(fallbackId(*w.job), status, reason.empty() ? deathReason(wstatus, options.memoryLimitMiB) : reason));
+    if (w.job)
+      finish(w, failedJob(fallbackId(jobs[*w.job]), status, reason.empty() ? deathReason(wstatus, options.memoryLimitMiB) : reason));
     retire(w);
   };
 
   while (done < jobCount) {
+    if (options.interrupted && *options.interrupted) {
+      for (auto& w : workers)
+        if (w.pid >= 0 && w.job) bury(w, Status::Error, "interrupted");
+      break;
+    }
     // Start workers as needed and hand out jobs.
     std::erase_if(workers, [](const Worker& w) { return w.pid < 0; });
     while (int(workers.size()) < poolSize && next < jobCount) {
-      auto w = spawnWorker(job, options.memoryLimitMiB, workers);
+      auto w = spawnWorker(impl_->job, options.memoryLimitMiB, workers);
       if (!w) {
-        results[next] = failedJob(fallbackId(next), Status::Error, std::string("cannot start a worker: ") + std::strerror(errno));
-        if (onDone) onDone(next, *results[next]);
+        results[next] = failedJob(fallbackId(jobs[next]), Status::Error, std::string("cannot start a worker: ") + std::strerror(errno));
+        if (onDone) onDone(jobs[next], *results[next]);
         ++next, ++done;
         continue;
       }
@@ -212,7 +244,7 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
     }
     for (auto& w : workers) {
       if (w.job || next >= jobCount) continue;
-      const auto index = std::uint32_t(next);
+      const auto index = std::uint32_t(jobs[next]);
       w.job = next++;
       w.deadline = Clock::now() + timeout;
       if (!writeAll(w.jobsOut, &index, sizeof index)) bury(w, Status::Crash, "");
@@ -264,17 +296,20 @@ std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
       }
     }
   }
-  for (auto& w : workers) {
-    if (w.pid < 0) continue;
-    close(w.jobsOut);  // EOF: the worker exits by itself
-    int wstatus = 0;
-    waitpid(w.pid, &wstatus, 0);
-    close(w.resultsIn);
-  }
   std::vector<JobResult> out;
   out.reserve(jobCount);
-  for (std::size_t i = 0; i < jobCount; ++i) out.push_back(results[i] ? std::move(*results[i]) : failedJob(fallbackId(i), Status::Error, "not run"));
+  for (std::size_t i = 0; i < jobCount; ++i)
+    out.push_back(results[i] ? std::move(*results[i]) : failedJob(fallbackId(jobs[i]), Status::Error, "not run (interrupted)"));
   return out;
+}
+
+std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
+                               const std::function<std::string(std::size_t)>& fallbackId, const PoolOptions& options,
+                               const JobDone& onDone) {
+  WorkerPool pool(job, fallbackId, options);
+  std::vector<std::size_t> all(jobCount);
+  for (std::size_t i = 0; i < jobCount; ++i) all[i] = i;
+  return pool.run(all, onDone);
 }
 
 }  // namespace phongcheck

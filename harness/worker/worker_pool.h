@@ -21,8 +21,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <csignal>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,9 @@ struct PoolOptions {
   int workers = 2;
   double timeoutSeconds = 5.0;      // per job
   std::size_t memoryLimitMiB = 4096;  // address space of each worker; 0: none
+  // Set by a signal handler (watch's Ctrl-C): the batch stops at once, its
+  // busy workers killed, what did not finish `error` ("interrupted").
+  const volatile std::sig_atomic_t* interrupted = nullptr;
 };
 
 struct JobResult {
@@ -46,7 +51,27 @@ using WorkerJob = std::function<JobResult(std::size_t index)>;
 // Called in the parent as each job's result arrives (in whatever order they finish).
 using JobDone = std::function<void(std::size_t index, const JobResult& result)>;
 
-// `fallbackId(i)` names job i when its worker never answered.
+// Workers that outlive one batch of jobs (`watch`): each keeps its GL
+// context, its compiled programs' JIT and its caches from one run() to the
+// next. A worker stopped for a timeout or lost to a crash is replaced by a
+// fresh one when next needed. The destructor ends them all.
+class WorkerPool {
+ public:
+  // `fallbackId(i)` names job i when its worker never answered.
+  WorkerPool(WorkerJob job, std::function<std::string(std::size_t)> fallbackId, PoolOptions options);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  // Runs these jobs (indices into the list the workers were forked with);
+  // results in the order of `jobs`; `onDone` gets the job's index.
+  [[nodiscard]] std::vector<JobResult> run(const std::vector<std::size_t>& jobs, const JobDone& onDone = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One batch in a pool of its own (check, run, stress).
 [[nodiscard]] std::vector<JobResult> runJobs(std::size_t jobCount, const WorkerJob& job,
                                              const std::function<std::string(std::size_t)>& fallbackId,
                                              const PoolOptions& options, const JobDone& onDone = {});

@@ -1,10 +1,11 @@
 // Opens phongcheck's HTML reports in a real browser (Debian's Chromium,
 // driven by playwright-core) and checks what a student would see:
-//   node check_pages.mjs OUT_DIR PAGE:KIND ...   (KIND: passing, failing, hostile)
+//   node check_pages.mjs OUT_DIR PAGE:KIND ...   (KIND: passing, failing, hostile, versions)
 // For every page: no console error (a CSP violation is one), no request
 // but the page itself, every image decoded, the status badges there. A
 // failing page has findings, three images per failing scene and the worst
-// pixel framed; the hostile page ran nothing. A full-page screenshot of each
+// pixel framed; the hostile page ran nothing; the versions page has its
+// table and the diff of the break. A full-page screenshot of each
 // goes to OUT_DIR, for CI to keep.
 import { chromium } from 'playwright-core';
 import path from 'node:path';
@@ -35,7 +36,8 @@ try {
       title: document.title,
       scripts: document.scripts.length,
       images: [...document.images].map((i) => ({ ok: i.complete && i.naturalWidth > 0, alt: i.alt })),
-      statuses: [...document.querySelectorAll('summary .status')].map((s) => s.textContent),
+      statuses: [...document.querySelectorAll('summary .status, table.versions .status')].map((s) => s.textContent),
+      diffLines: [...document.querySelectorAll('pre.diff span')].map((s) => s.className),
       findings: document.querySelectorAll('li.finding').length,
       figures: [...document.querySelectorAll('.pictures')].map((p) => p.querySelectorAll('img').length),
       marks: document.querySelectorAll('.frame .mark').length,
@@ -48,7 +50,10 @@ try {
     expect(seen.images.every((i) => i.ok), `${name}: images not decoded: ${seen.images.filter((i) => !i.ok).length}`);
     expect(seen.statuses.length > 0, `${name}: no step status shown`);
     expect(seen.scripts === 0 && dialogs.length === 0 && !seen.pwned, `${name}: something ran: ${JSON.stringify({ scripts: seen.scripts, dialogs, title: seen.title })}`);
-    if (kind === 'passing') {
+    if (kind === 'versions') {
+      expect(seen.statuses.includes('pass') && seen.statuses.includes('fail'), `${name}: statuses ${seen.statuses}`);
+      expect(seen.diffLines.includes('removed') && seen.diffLines.includes('added'), `${name}: no diff of the break shown`);
+    } else if (kind === 'passing') {
       expect(seen.statuses.every((s) => s === 'pass'), `${name}: statuses ${seen.statuses}`);
       expect(seen.images.length === 0, `${name}: a passing run shows images`);
     } else {

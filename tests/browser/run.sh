@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The browser test (CTest `browser`): makes the HTML pages of a passing run,
-# a failing check and a check whose shader comment holds a script, then
+# a failing check, a check whose shader comment holds a script and a
+# versions run, then
 # opens them in Debian's Chromium (check_pages.mjs). Screenshots go to OUT.
 #   run.sh PHONGCHECK SHADERS_DIR OUT
 # Where Chromium or playwright-core is missing it is skipped (exit 77),
 # except under CI, where .ci/setup installs both and missing is a failure.
 set -uo pipefail
-phongcheck=$1 shaders=$2 out=$3
+phongcheck=$(realpath "$1") shaders=$(realpath "$2") out=$(realpath -m "$3")
 here=$(cd "$(dirname "$0")" && pwd)
 missing=""
 command -v node >/dev/null || missing="node"
@@ -29,4 +30,8 @@ sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal); // </s
   "$shaders/4-phong-specular.frag" >"$out/hostile.frag"
 "$phongcheck" check --step 4-phong-specular "$shaders/phong.vert" "$out/hostile.frag" --html "$out/hostile.html" >/dev/null
 [ $? -eq 1 ] || { echo "the hostile shader did not fail"; exit 1; }
-cd "$here" && node check_pages.mjs "$out" "$out/passing.html:passing" "$out/failing.html:failing" "$out/hostile.html:hostile"
+# Three saved versions, the middle one bad (an e2e case's folders).
+(cd "$here/../e2e/cases/versions-say-which-version-broke-a-step" && "$phongcheck" versions ver1 ver2BAD ver10 --html "$out/versions.html" >/dev/null) ||
+  { echo "versions did not run"; exit 1; }
+cd "$here" && node check_pages.mjs "$out" "$out/passing.html:passing" "$out/failing.html:failing" "$out/hostile.html:hostile" \
+  "$out/versions.html:versions"

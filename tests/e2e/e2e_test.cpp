@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -412,6 +413,127 @@ TEST(Html, APassingRunFoldsEveryStep) {
   EXPECT_EQ(occurrences(page, " open>"), 0u);
   EXPECT_EQ(occurrences(page, "data:image/png"), 0u);
   fs::remove_all(scratch);
+}
+
+// `watch` in the background, its output read as it comes: each test edits
+// the files it watches and waits for the verdict.
+class Watch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = fs::temp_directory_path() / ("phongcheck-watch-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+    fs::copy_file(fs::path(PHONGCHECK_SHADERS_DIR) / "phong.vert", scratch_ / "phong.vert");
+    fs::copy_file(fs::path(PHONGCHECK_SHADERS_DIR) / "4-phong-specular.frag", scratch_ / "lit.frag");
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    fs::remove_all(scratch_);
+  }
+  void start(const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{PHONGCHECK_BINARY, "watch", "--step", "4-phong-specular", "phong.vert", "lit.frag"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    pid_ = fork();
+    ASSERT_GE(pid_, 0);
+    if (pid_ == 0) {
+      if (chdir(scratch_.c_str()) != 0) _exit(127);
+      const int out = ::open((scratch_ / "out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(out, 1), dup2(out, 2);
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+  }
+  // Waits until the output holds `count` final summary lines (one per
+  // save; a failing step's first verdict, "(diagnosing…)", does not count).
+  std::string waitForChecks(std::size_t count, double seconds = 20) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::string out;
+    while (std::chrono::steady_clock::now() < until) {
+      out = slurp(scratch_ / "out");
+      std::size_t summaries = 0;
+      std::istringstream lines(out);
+      for (std::string line; std::getline(lines, line);)
+        for (const char* status : {"pass: ", "fail: ", "invalid: ", "timeout: ", "crash: ", "error: "})
+          summaries += line.rfind(status, 0) == 0 && line.find("(diagnosing") == std::string::npos;
+      if (summaries >= count) return out;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ADD_FAILURE() << "no " << count << " checks within " << seconds << " s:\n" << out;
+    return out;
+  }
+  void write(const std::string& file, const std::string& text) { std::ofstream(scratch_ / file) << text; }
+  // Ctrl-C: watching stops with exit 0 and leaves no worker behind.
+  void stop() {
+    kill(pid_, SIGINT);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(scratch_ / "out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_FALSE(anyProcessMentions("lit.frag")) << "a worker outlived watch";
+    EXPECT_NE(slurp(scratch_ / "out").find("watch: stopped"), std::string::npos);
+  }
+  std::string lastCheck(const std::string& out) { return out.substr(out.rfind("] checked")); }
+
+  fs::path scratch_;
+  pid_t pid_ = -1;
+};
+
+TEST_F(Watch, ASaveIsCheckedAgainAndASyntaxErrorAHalfWrittenOrADeletedFileDoNotStopIt) {
+  const std::string good = slurp(scratch_ / "lit.frag");
+  start();
+  EXPECT_NE(lastCheck(waitForChecks(1)).find("4-phong-specular  pass"), std::string::npos);
+  std::string wrong = good;
+  wrong.replace(wrong.find("reflect(-lightDirection"), 23, "reflect(lightDirection");
+  write("lit.frag", wrong);
+  std::string check = lastCheck(waitForChecks(2));
+  EXPECT_NE(check.find("(lit.frag changed)"), std::string::npos) << check;
+  // The verdict first, then the finding.
+  EXPECT_NE(check.find("4-phong-specular  fail     worst at ("), std::string::npos) << check;
+  EXPECT_NE(check.find("fail: 1 step: 1 fail (diagnosing…)\n[") , std::string::npos) << check;
+  EXPECT_NE(check.find("] diagnosed 1 step in "), std::string::npos) << check;
+  EXPECT_NE(check.find("4-phong-specular  fail     looks like: R = reflect(L, N)"), std::string::npos) << check;
+  write("lit.frag", good.substr(0, good.size() / 2));  // half written: the editor is still saving
+  check = lastCheck(waitForChecks(3));
+  EXPECT_NE(check.find("4-phong-specular  invalid  lit.frag:"), std::string::npos) << check;
+  {
+    std::ofstream rest(scratch_ / "lit.frag", std::ios::app);
+    rest << good.substr(good.size() / 2);
+  }
+  EXPECT_NE(lastCheck(waitForChecks(4)).find("4-phong-specular  pass"), std::string::npos);
+  fs::remove(scratch_ / "lit.frag");
+  check = lastCheck(waitForChecks(5));
+  EXPECT_NE(check.find("4-phong-specular  invalid  error: lit.frag: no such file"), std::string::npos) << check;
+  write("lit.frag", good);
+  EXPECT_NE(lastCheck(waitForChecks(6)).find("4-phong-specular  pass"), std::string::npos);
+  stop();
+}
+
+// A shader that never finishes is that step's timeout; the next save is
+// checked by a fresh worker.
+TEST_F(Watch, AShaderThatHangsTimesOutAndWatchingGoesOn) {
+  const std::string good = slurp(scratch_ / "lit.frag");
+  start({"--timeout", phongcheck::kAddressSanitizer ? "8" : "1.5"});
+  waitForChecks(1);
+  // Hours of work in a loop llvmpipe runs (its bound under 32768; see the
+  // run-endless-loop case): 256 sin() per iteration.
+  std::string forever = "#define S c = fract(sin(c * 12.9898) * 43758.5453);\n#define S8 S S S S S S S S\n"
+                        "#define S64 S8 S8 S8 S8 S8 S8 S8 S8\n" + good;
+  forever.replace(forever.find("  gl_FragColor"), 0,
+                  "  vec3 c = normal;\n  for (int i = 0; i < 30000; i++) { S64 S64 S64 S64 }\n  if (c.x > 2.0) discard;\n");
+  write("lit.frag", forever);
+  const std::string check = lastCheck(waitForChecks(2));
+  EXPECT_NE(check.find("4-phong-specular  timeout"), std::string::npos) << check;
+  write("lit.frag", good);
+  EXPECT_NE(lastCheck(waitForChecks(3)).find("4-phong-specular  pass"), std::string::npos);
+  stop();
 }
 
 // A loop of symbolic links and a 300-byte file name in a manifest threw out

@@ -1,0 +1,136 @@
+// The `phongcheck` command as a student runs it, whole processes timed from
+// start to exit (median of the repetitions): `check` of one step and `run`
+// of the whole bundled ladder, with Mesa's shader cache warm (one run first,
+// not timed). Issue 13's budgets on 2 cores: check ≤ 120 ms, ladder ≤ 0.2 s.
+// And `watch`: a save of the fragment shader to the verdict line, p50 ≤ 100 ms.
+#include <benchmark/benchmark.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <optional>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+// Runs the command with its output thrown away; its exit status.
+int runQuietly(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void timeCommand(benchmark::State& state, const std::vector<std::string>& args) {
+  if (runQuietly(args) != 0) state.SkipWithError("the command did not pass");  // also warms the shader cache
+  for (auto _ : state) benchmark::DoNotOptimize(runQuietly(args));
+}
+
+void CliCheckOneStep(benchmark::State& state) {
+  timeCommand(state, {PHONGCHECK_BINARY, "check", "--step", "4-phong-specular", PHONGCHECK_SHADERS_DIR "/phong.vert",
+                      PHONGCHECK_SHADERS_DIR "/4-phong-specular.frag"});
+}
+BENCHMARK(CliCheckOneStep)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true)->UseRealTime();
+
+void CliWholeLadder(benchmark::State& state) { timeCommand(state, {PHONGCHECK_BINARY, "run"}); }
+BENCHMARK(CliWholeLadder)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
+
+void CliVersion(benchmark::State& state) { timeCommand(state, {PHONGCHECK_BINARY, "--version"}); }
+BENCHMARK(CliVersion)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true)->UseRealTime();
+
+// `watch --step 4-phong-specular`: each round saves the fragment shader with
+// one comment changed (a passing edit) and times until the verdict's summary
+// line (p50_ms: the median); with failing:1 every other save fails (the
+// light reflected the wrong way): its verdict comes before its diagnosis,
+// which is waited for untimed.
+void CliWatchSaveToVerdict(benchmark::State& state) {
+  const bool failing = state.range(0) != 0;
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("phongcheck-watch-bench-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path frag = folder / "lit.frag";
+  std::ifstream in(PHONGCHECK_SHADERS_DIR "/4-phong-specular.frag");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string wrong = good;
+  wrong.replace(wrong.find("reflect(-lightDirection"), 23, "reflect(lightDirection");
+  std::ofstream(frag) << good;
+  int out[2];
+  if (pipe(out) != 0) return state.SkipWithError("no pipe");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out[1], 1);
+    close(out[0]);
+    execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "watch", "--step", "4-phong-specular", PHONGCHECK_SHADERS_DIR "/phong.vert",
+          frag.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(out[1]);
+  std::string seen;
+  // Reads until one more summary line ("pass: 1 step…", "fail: 1 step…") has
+  // come; true for a first verdict whose diagnosis is still to come.
+  const auto nextSummary = [&]() -> std::optional<bool> {
+    char chunk[4096];
+    for (;;) {
+      const std::size_t line = seen.find(": 1 step: ");
+      if (line != std::string::npos) {
+        const std::size_t end = seen.find('\n', line);
+        if (end != std::string::npos) {
+          const bool diagnosing = seen.substr(line, end - line).find("(diagnosing") != std::string::npos;
+          seen.erase(0, end + 1);
+          return diagnosing;
+        }
+      }
+      const ssize_t n = read(out[0], chunk, sizeof chunk);
+      if (n <= 0) return std::nullopt;
+      seen.append(chunk, std::size_t(n));
+    }
+  };
+  if (!nextSummary()) state.SkipWithError("watch did not start");
+  std::vector<double> latencies;
+  int round = 0;
+  for (auto _ : state) {
+    // Every round changes the text; with `failing`, every other save fails (and is diagnosed after its verdict).
+    const std::string text = (failing && round % 2 == 0 ? wrong : good) + "// save " + std::to_string(round) + "\n";
+    ++round;
+    const auto start = std::chrono::steady_clock::now();
+    std::ofstream(frag) << text;
+    auto diagnosing = nextSummary();
+    latencies.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    state.PauseTiming();
+    while (diagnosing && *diagnosing) diagnosing = nextSummary();  // the diagnosis, not timed
+    state.ResumeTiming();
+    if (!diagnosing) {
+      state.SkipWithError("watch stopped");
+      break;
+    }
+  }
+  std::sort(latencies.begin(), latencies.end());
+  if (!latencies.empty()) state.counters["p50_ms"] = latencies[latencies.size() / 2];
+  kill(pid, SIGINT);
+  waitpid(pid, nullptr, 0);
+  close(out[0]);
+  std::filesystem::remove_all(folder);
+}
+BENCHMARK(CliWatchSaveToVerdict)->Arg(0)->Arg(1)->ArgName("failing")->Unit(benchmark::kMillisecond)->Iterations(20)->UseRealTime();
+
+}  // namespace
