@@ -56,7 +56,8 @@ struct StressCommand {
 
 struct VersionsCommand {
   CommonOptions common;
-  std::vector<std::string> folders;  // one per saved version, each with its phongcheck.toml
+  std::vector<std::string> folders;  // one per saved version, each with its phongcheck.toml (or, with --git, the one submission)
+  std::string gitRange;              // --git REV-RANGE: the versions are these commits
   std::string steps;                 // comma-separated ids; empty: all
 };
 

@@ -81,7 +81,8 @@ int dispatch(int argc, char** argv) {
 
   phongcheck::VersionsCommand versions;
   auto* versionsApp = app.add_subcommand("versions", "run the ladder on each saved version (ver027/ ver028BAD/ …): which version broke which step, and the lines that changed");
-  versionsApp->add_option("DIR", versions.folders, "a folder per version, each with its phongcheck.toml (taken in natural order)")->required();
+  versionsApp->add_option("DIR", versions.folders, "a folder per version, each with its phongcheck.toml (taken in natural order)");
+  versionsApp->add_option("--git", versions.gitRange, "REV-RANGE: the versions are the commits of this range (oldest first) of the submission DIR (default .)");
   versionsApp->add_option("--steps", versions.steps, "only these steps, comma-separated");
   addCommon(*versionsApp, versions.common);
   versionsApp->remove_option(versionsApp->get_option("--junit"));

@@ -199,7 +199,8 @@ int runWatch(const WatchCommand& command) {
     PoolOptions options = poolOptions(common, plan.planned.size());
     options.interrupted = &interrupted;
     WorkerPool pool(checkJob(std::move(jobs), common.keepSources),
-                    [&](std::size_t i) { return plan.planned[i].spec->id; }, options);
+                    [&](std::size_t i) { return plan.planned[i % plan.planned.size()].spec->id; },  // i ≥ n: a diagnosis
+                    options);
     std::vector<StepResult> results(plan.planned.size());
     std::vector<std::size_t> all(plan.planned.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;

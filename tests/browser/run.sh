@@ -6,6 +6,7 @@
 #   run.sh PHONGCHECK SHADERS_DIR OUT
 # Where Chromium or playwright-core is missing it is skipped (exit 77),
 # except under CI, where .ci/setup installs both and missing is a failure.
+# Generous --timeout: under ASan (.ci/sanitize) a step takes many times longer.
 set -uo pipefail
 phongcheck=$(realpath "$1") shaders=$(realpath "$2") out=$(realpath -m "$3")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -19,19 +20,19 @@ if [ -n "$missing" ]; then
   exit 77
 fi
 rm -rf "$out" && mkdir -p "$out"
-"$phongcheck" run --html "$out/passing.html" >/dev/null
+"$phongcheck" run --timeout 120 --html "$out/passing.html" >/dev/null
 [ $? -eq 0 ] || { echo "the bundled run did not pass"; exit 1; }
 # A highlight reflected the wrong way: fails, with findings and images.
 sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal);|' "$shaders/4-phong-specular.frag" >"$out/wrong.frag"
-"$phongcheck" check --step 4-phong-specular "$shaders/phong.vert" "$out/wrong.frag" --html "$out/failing.html" >/dev/null
+"$phongcheck" check --timeout 120 --step 4-phong-specular "$shaders/phong.vert" "$out/wrong.frag" --html "$out/failing.html" >/dev/null
 [ $? -eq 1 ] || { echo "the wrong shader did not fail"; exit 1; }
 # The same, with a comment that would run script if it were not escaped.
 sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal); // </script><script>window.pwned=1;alert(1)</script><img src=x onerror="window.pwned=2">|' \
   "$shaders/4-phong-specular.frag" >"$out/hostile.frag"
-"$phongcheck" check --step 4-phong-specular "$shaders/phong.vert" "$out/hostile.frag" --html "$out/hostile.html" >/dev/null
+"$phongcheck" check --timeout 120 --step 4-phong-specular "$shaders/phong.vert" "$out/hostile.frag" --html "$out/hostile.html" >/dev/null
 [ $? -eq 1 ] || { echo "the hostile shader did not fail"; exit 1; }
 # Three saved versions, the middle one bad (an e2e case's folders).
-(cd "$here/../e2e/cases/versions-say-which-version-broke-a-step" && "$phongcheck" versions ver1 ver2BAD ver10 --html "$out/versions.html" >/dev/null) ||
+(cd "$here/../e2e/cases/versions-say-which-version-broke-a-step" && "$phongcheck" versions --timeout 120 ver1 ver2BAD ver10 --html "$out/versions.html" >/dev/null) ||
   { echo "versions did not run"; exit 1; }
 cd "$here" && node check_pages.mjs "$out" "$out/passing.html:passing" "$out/failing.html:failing" "$out/hostile.html:hostile" \
   "$out/versions.html:versions"

@@ -60,7 +60,7 @@ std::string slurp(const fs::path& p) {
 // Under AddressSanitizer everything runs several times slower: a step's
 // default 5 s would turn slow passes into timeouts. Commands about time set theirs.
 std::vector<std::string> withSanitizerTime(std::vector<std::string> args) {
-  const std::set<std::string> timed = {"check", "run", "stress", "probe", "init"};
+  const std::set<std::string> timed = {"check", "run", "stress", "probe", "init", "versions"};
   if (phongcheck::kAddressSanitizer && !args.empty() && timed.count(args.front()) &&
       std::find(args.begin(), args.end(), "--timeout") == args.end())
     args.insert(args.end(), {"--timeout", "60"});
@@ -437,6 +437,9 @@ class Watch : public ::testing::Test {
   void start(const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{PHONGCHECK_BINARY, "watch", "--step", "4-phong-specular", "phong.vert", "lit.frag"};
     args.insert(args.end(), extra.begin(), extra.end());
+    // A diagnosis under ASan takes many times its usual seconds.
+    if (phongcheck::kAddressSanitizer && std::find(args.begin(), args.end(), "--timeout") == args.end())
+      args.insert(args.end(), {"--timeout", "120"});
     pid_ = fork();
     ASSERT_GE(pid_, 0);
     if (pid_ == 0) {
@@ -452,7 +455,7 @@ class Watch : public ::testing::Test {
   }
   // Waits until the output holds `count` final summary lines (one per
   // save; a failing step's first verdict, "(diagnosing…)", does not count).
-  std::string waitForChecks(std::size_t count, double seconds = 20) {
+  std::string waitForChecks(std::size_t count, double seconds = phongcheck::kAddressSanitizer ? 90 : 20) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     std::string out;
     while (std::chrono::steady_clock::now() < until) {
@@ -520,7 +523,7 @@ TEST_F(Watch, ASaveIsCheckedAgainAndASyntaxErrorAHalfWrittenOrADeletedFileDoNotS
 // checked by a fresh worker.
 TEST_F(Watch, AShaderThatHangsTimesOutAndWatchingGoesOn) {
   const std::string good = slurp(scratch_ / "lit.frag");
-  start({"--timeout", phongcheck::kAddressSanitizer ? "8" : "1.5"});
+  start({"--timeout", phongcheck::kAddressSanitizer ? "20" : "1.5"});
   waitForChecks(1);
   // Hours of work in a loop llvmpipe runs (its bound under 32768; see the
   // run-endless-loop case): 256 sin() per iteration.
@@ -534,6 +537,39 @@ TEST_F(Watch, AShaderThatHangsTimesOutAndWatchingGoesOn) {
   write("lit.frag", good);
   EXPECT_NE(lastCheck(waitForChecks(3)).find("4-phong-specular  pass"), std::string::npos);
   stop();
+}
+
+// versions --git: the commits of a range are the versions, oldest first; a
+// commit from before the manifest was added borrows the working tree's.
+TEST(Versions, TheCommitsOfAGitRangeAreTheVersions) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-git-" + std::to_string(::getpid()));
+  const fs::path lab = scratch / "repo" / "lab";
+  fs::remove_all(scratch);
+  fs::create_directories(lab);
+  const fs::path saved = kCases / "versions-say-which-version-broke-a-step";
+  const std::string git = "git -C " + quoted((scratch / "repo").string()) + " -c user.name=t -c user.email=t@t ";
+  auto commit = [&](const fs::path& from, bool manifest, const std::string& message) {
+    fs::copy_file(from / "PhongLab.js", lab / "PhongLab.js", fs::copy_options::overwrite_existing);
+    if (manifest) fs::copy_file(from / "phongcheck.toml", lab / "phongcheck.toml", fs::copy_options::overwrite_existing);
+    ASSERT_EQ(std::system((git + "add -A >/dev/null && " + git + "commit -q -m " + quoted(message)).c_str()), 0);
+  };
+  ASSERT_EQ(std::system(("git init -q " + quoted((scratch / "repo").string())).c_str()), 0);
+  commit(saved / "ver1", false, "the lab, no manifest yet");
+  commit(saved / "ver1", true, "manifest");
+  commit(saved / "ver2BAD", true, "a brighter highlight");
+  const Outcome o = runInFolder(lab, {"versions", "--git", "HEAD", "--json", (scratch / "v.json").string()}, scratch, nullptr);
+  EXPECT_EQ(o.exit, 1) << o.out << o.err;  // the newest commit fails
+  EXPECT_NE(o.out.find(": the working tree's is used for them)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("4 distinct programs to check, 2 the same as in an earlier version"), std::string::npos) << o.out;
+  const auto json = nlohmann::json::parse(slurp(scratch / "v.json"));
+  ASSERT_EQ(json["versions"].size(), 3u);
+  const auto& specular = json["steps"][1];
+  EXPECT_EQ(specular["id"], "4-phong-specular");
+  EXPECT_EQ(specular["last_pass"], json["versions"][1]);
+  EXPECT_EQ(specular["first_fail"], json["versions"][2]);
+  ASSERT_EQ(specular["changes"].size(), 1u) << o.out;
+  EXPECT_NE(specular["changes"][0]["diff"].get<std::string>().find("+  '  vec3 reflected = reflect(lightDirection, normal);"), std::string::npos);
+  fs::remove_all(scratch);
 }
 
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
