@@ -45,6 +45,8 @@ std::string clockTime() {
   return text;
 }
 
+constexpr const char* kDiagnosisUnfinished = "its diagnosis did not finish";
+
 // For a step that did not pass: what to look at first.
 std::string verdictDetail(const StepResult& step) {
   std::string why;
@@ -60,6 +62,8 @@ std::string verdictDetail(const StepResult& step) {
                        formatValues({w.expected[0], w.expected[1], w.expected[2]}, 3), formatValues({w.actual[0], w.actual[1], w.actual[2]}, 3));
     break;
   }
+  for (const auto& w : step.warnings)
+    if (w.rfind(kDiagnosisUnfinished, 0) == 0) why += "; no finding: " + w;
   return why;
 }
 
@@ -110,9 +114,18 @@ void printVerdict(const std::vector<StepResult>& results, const std::vector<std:
   }
   std::cout << summaryLine(run) << (diagnosing.empty() ? "" : " (diagnosing…)") << "\n" << std::flush;
   if (common.htmlFile.empty() || !diagnosing.empty()) return;
-  takeScenePictures(run, common.artifactsTemporary);
   if (auto error = writeOutputFile(common.htmlFile, toHtml(run, {"phongcheck watch", ""})); !error.empty())
     std::cerr << "phongcheck: error: " << error << "\n";
+}
+
+// The fresh results of `rows`, stamped, into `results`; with a page to
+// write, their images read in now (a step not checked again keeps its own).
+void keep(std::vector<JobResult>& fresh, const std::vector<std::size_t>& rows, const WatchPlan& plan, std::vector<StepResult>& results,
+          const CommonOptions& common) {
+  RunResult batch;
+  for (std::size_t i = 0; i < rows.size(); ++i) batch.steps.push_back(stampedWithSources(std::move(fresh[i].step), plan.planned[rows[i]]));
+  if (!common.htmlFile.empty()) takeScenePictures(batch, common.artifactsTemporary);
+  for (std::size_t i = 0; i < rows.size(); ++i) results[rows[i]] = std::move(batch.steps[i]);
 }
 
 // Checks `rows` of the plan: first the verdict alone (job `row`, no
@@ -122,11 +135,10 @@ void checkRows(WorkerPool& pool, const WatchPlan& plan, const std::vector<std::s
                const CommonOptions& common, const std::string& cause) {
   const auto start = Clock::now();
   auto fresh = pool.run(rows);
+  keep(fresh, rows, plan, results, common);
   std::vector<std::size_t> failing;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    results[rows[i]] = stampedWithSources(std::move(fresh[i].step), plan.planned[rows[i]]);
-    if (results[rows[i]].status == Status::Fail) failing.push_back(rows[i]);
-  }
+  for (std::size_t row : rows)
+    if (results[row].status == Status::Fail) failing.push_back(row);
   if (interrupted) return;
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   std::cout << fmt::format("[{}] checked {} step{} in {:.0f} ms{}\n", clockTime(), rows.size(), rows.size() == 1 ? "" : "s", ms, cause);
@@ -135,8 +147,15 @@ void checkRows(WorkerPool& pool, const WatchPlan& plan, const std::vector<std::s
   std::vector<std::size_t> diagnoses;
   for (std::size_t row : failing) diagnoses.push_back(plan.planned.size() + row);
   fresh = pool.run(diagnoses);
-  for (std::size_t i = 0; i < failing.size(); ++i)
-    results[failing[i]] = stampedWithSources(std::move(fresh[i].step), plan.planned[failing[i]]);
+  // A diagnosis that did not finish (a timeout, a crash) leaves the verdict
+  // as measured, and says so: it is not the step's result.
+  for (std::size_t i = 0; i < failing.size(); ++i) {
+    if (fresh[i].step.status == Status::Fail) continue;
+    std::string why = std::string(kDiagnosisUnfinished) + " (" + std::string(statusName(fresh[i].step.status)) + "): " + fresh[i].step.reason;
+    fresh[i].step = results[failing[i]];
+    fresh[i].step.warnings.push_back(std::move(why));
+  }
+  keep(fresh, failing, plan, results, common);
   if (interrupted) return;
   const double total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   std::cout << fmt::format("[{}] diagnosed {} step{} in {:.0f} ms\n", clockTime(), failing.size(), failing.size() == 1 ? "" : "s", total);
