@@ -30,6 +30,7 @@ add_library(phongcheck_core STATIC
   probe/nan_source.cpp
   probe/probe_draw.cpp
   probe/probe_run.cpp
+  report/gradescope_report.cpp
   report/html_report.cpp
   report/output_file.cpp
   report/scene_pictures.cpp

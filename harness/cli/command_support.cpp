@@ -71,7 +71,7 @@ StepResult decidedStep(const std::string& id, Status status, std::string reason,
 }
 
 std::optional<int> prepareOutputs(const CommonOptions& common) {
-  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}, {"--html", common.htmlFile}});
+  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}, {"--html", common.htmlFile}, {"--gradescope", common.gradescopeFile}});
   for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
   std::error_code ec;
   if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
@@ -80,9 +80,10 @@ std::optional<int> prepareOutputs(const CommonOptions& common) {
     return int(ExitCode::BadUsage);
   }
   if (!problems.empty()) return int(ExitCode::BadUsage);
-  if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile) || isStandardOutput(common.htmlFile))
+  if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile) || isStandardOutput(common.htmlFile) ||
+      isStandardOutput(common.gradescopeFile))
     std::cout.rdbuf(std::cerr.rdbuf());
-  for (const auto* file : {&common.jsonFile, &common.junitFile, &common.htmlFile}) {
+  for (const auto* file : {&common.jsonFile, &common.junitFile, &common.htmlFile, &common.gradescopeFile}) {
     if (auto error = removeStaleOutput(*file); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::BadUsage);

@@ -2,6 +2,7 @@
 // these and main() print or decide exit codes.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ struct CommonOptions {
   std::string jsonFile;    // empty: no JSON report
   std::string junitFile;   // empty: no JUnit report
   std::string htmlFile;    // empty: no HTML report
+  std::string gradescopeFile;  // empty: no Gradescope results.json
   std::string artifactsDirectory;
   bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
   bool keepSources = false;  // workers send back each step's source lines (the HTML page, versions' diffs)
@@ -19,6 +21,7 @@ struct CommonOptions {
   double timeoutSeconds = 5.0;
   std::size_t memoryLimitMiB = 4096;
   int jobs = 0;            // workers; 0: one per core
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();  // the run's start (Gradescope's execution_time)
 };
 
 struct CheckCommand {

@@ -42,6 +42,8 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--junit", common.junitFile, "write a JUnit XML report to this file (whole or not at all)");
   app.add_option("--html", common.htmlFile,
                  "write an HTML report to this file: images, findings and the source side by side (whole or not at all)");
+  app.add_option("--gradescope", common.gradescopeFile,
+                 "write Gradescope's autograder results.json here (a test per step, 1 point each)");
   app.add_option("--artifacts", common.artifactsDirectory,
                  "for each failing scene, write the rendered and expected images and an error map (PNG) here");
   app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
@@ -86,6 +88,7 @@ int dispatch(int argc, char** argv) {
   versionsApp->add_option("--steps", versions.steps, "only these steps, comma-separated");
   addCommon(*versionsApp, versions.common);
   versionsApp->remove_option(versionsApp->get_option("--junit"));
+  versionsApp->remove_option(versionsApp->get_option("--gradescope"));
 
   phongcheck::WatchCommand watch;
   std::vector<std::string> watchTargets;
@@ -97,6 +100,7 @@ int dispatch(int argc, char** argv) {
   addCommon(*watchApp, watch.common);
   watchApp->remove_option(watchApp->get_option("--junit"));
   watchApp->remove_option(watchApp->get_option("--json"));
+  watchApp->remove_option(watchApp->get_option("--gradescope"));
 
   phongcheck::StudyCommand study;
   auto* studyApp = app.add_subcommand("study", "error against run time: Gouraud, Phong, Blinn-Phong over tessellation and image size");

@@ -5,12 +5,14 @@
 #include "harness/report/output_file.h"
 #include "harness/report/json_report.h"
 #include "harness/report/junit_report.h"
+#include "harness/report/gradescope_report.h"
 #include "harness/report/html_report.h"
 #include "harness/report/scene_pictures.h"
 #include "harness/report/terminal_report.h"
 #include "harness/source/read_source.h"
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -151,7 +153,9 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
 
 bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page) {
   bool ok = true;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - common.started).count();
   const std::pair<std::string, std::string> reports[] = {
+      {common.gradescopeFile, common.gradescopeFile.empty() ? "" : jsonText(toGradescope(run, seconds), 2)},
       {common.jsonFile, json},
       {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")},
       {common.htmlFile, common.htmlFile.empty() ? "" : toHtml(run, page)}};

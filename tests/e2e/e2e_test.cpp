@@ -572,6 +572,50 @@ TEST(Versions, TheCommitsOfAGitRangeAreTheVersions) {
   fs::remove_all(scratch);
 }
 
+// The README's Gradescope pair: run_autograder against a fake /autograder
+// layout writes a results.json with the specification's fields, a test per
+// step of the ladder, and the score their sum; a manifest that cannot be
+// used still gives a results.json saying why.
+TEST(Gradescope, RunAutograderWritesTheSpecificationsResults) {
+  const fs::path root = fs::temp_directory_path() / ("phongcheck-gradescope-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "submission");
+  for (const char* file : {"PhongLab.js", "phongcheck.toml"})
+    fs::copy_file(kCases / "versions-say-which-version-broke-a-step" / "ver2BAD" / file, root / "submission" / file);
+  const std::string script = std::string(PHONGCHECK_TESTS_DIR) + "/gradescope/run_autograder";
+  const std::string env = "AUTOGRADER_ROOT=" + quoted(root.string()) + " PHONGCHECK=" + quoted(PHONGCHECK_BINARY) +
+                          (phongcheck::kAddressSanitizer ? " PHONGCHECK_TIMEOUT=60" : "");
+  ASSERT_EQ(std::system((env + " bash " + quoted(script) + " >/dev/null 2>&1").c_str()), 0);
+  const auto results = nlohmann::json::parse(slurp(root / "results" / "results.json"));
+  const std::set<std::string> visibilities = {"hidden", "after_due_date", "after_published", "visible"};
+  ASSERT_TRUE(results["tests"].is_array());
+  EXPECT_EQ(results["tests"].size(), 13u);  // every step of the ladder, mapped or not
+  double sum = 0.0;
+  for (const auto& t : results["tests"]) {
+    EXPECT_TRUE(t["name"].is_string());
+    EXPECT_TRUE(t["score"].is_number() && t["max_score"].is_number()) << t;
+    EXPECT_TRUE(t["status"] == "passed" || t["status"] == "failed") << t;
+    EXPECT_EQ(t["status"] == "passed", t["score"] == t["max_score"]) << t;
+    EXPECT_TRUE(t["output"].is_string());
+    EXPECT_TRUE(visibilities.count(t["visibility"].get<std::string>())) << t;
+    sum += t["score"].get<double>();
+    if (t["name"] == "4-phong-specular") {
+      EXPECT_NE(t["output"].get<std::string>().find("reflect(L, N)"), std::string::npos) << t;
+    }
+  }
+  EXPECT_EQ(sum, 1.0);  // 1-normals passes; 4-phong-specular fails; the rest are not mapped
+  EXPECT_EQ(results["score"].get<double>(), sum);
+  EXPECT_TRUE(results["execution_time"].is_number());
+  EXPECT_TRUE(visibilities.count(results["visibility"].get<std::string>()));
+
+  std::ofstream(root / "submission" / "phongcheck.toml") << "[step.\"1-normals\"]\nvertex = \"gone.vert\"\n";
+  ASSERT_EQ(std::system((env + " bash " + quoted(script) + " >/dev/null 2>&1").c_str()), 0);
+  const auto refused = nlohmann::json::parse(slurp(root / "results" / "results.json"));
+  EXPECT_EQ(refused["score"], 0);
+  EXPECT_NE(refused["output"].get<std::string>().find("phongcheck could not check this submission"), std::string::npos);
+  fs::remove_all(root);
+}
+
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
 // of std::filesystem (exit 3, "internal error"): now exit 2 at the line.
 TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {
