@@ -435,7 +435,8 @@ class Watch : public ::testing::Test {
     fs::remove_all(scratch_);
   }
   void start(const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args{PHONGCHECK_BINARY, "watch", "--step", "4-phong-specular", "phong.vert", "lit.frag"};
+    // Absolute paths: the command line (a worker's too) names this test's own folder.
+    std::vector<std::string> args{PHONGCHECK_BINARY, "watch", "--step", "4-phong-specular", (scratch_ / "phong.vert").string(), frag()};
     args.insert(args.end(), extra.begin(), extra.end());
     // A diagnosis under ASan takes many times its usual seconds.
     if (phongcheck::kAddressSanitizer && std::find(args.begin(), args.end(), "--timeout") == args.end())
@@ -480,10 +481,11 @@ class Watch : public ::testing::Test {
     pid_ = -1;
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(scratch_ / "out");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    EXPECT_FALSE(anyProcessMentions("lit.frag")) << "a worker outlived watch";
+    EXPECT_FALSE(anyProcessMentions(scratch_.string())) << "a worker outlived watch";
     EXPECT_NE(slurp(scratch_ / "out").find("watch: stopped"), std::string::npos);
   }
   std::string lastCheck(const std::string& out) { return out.substr(out.rfind("] checked")); }
+  std::string frag() const { return (scratch_ / "lit.frag").string(); }
 
   fs::path scratch_;
   pid_t pid_ = -1;
@@ -505,7 +507,7 @@ TEST_F(Watch, ASaveIsCheckedAgainAndASyntaxErrorAHalfWrittenOrADeletedFileDoNotS
   EXPECT_NE(check.find("4-phong-specular  fail     looks like: R = reflect(L, N)"), std::string::npos) << check;
   write("lit.frag", good.substr(0, good.size() / 2));  // half written: the editor is still saving
   check = lastCheck(waitForChecks(3));
-  EXPECT_NE(check.find("4-phong-specular  invalid  lit.frag:"), std::string::npos) << check;
+  EXPECT_NE(check.find("4-phong-specular  invalid  " + frag() + ":"), std::string::npos) << check;
   {
     std::ofstream rest(scratch_ / "lit.frag", std::ios::app);
     rest << good.substr(good.size() / 2);
@@ -513,7 +515,7 @@ TEST_F(Watch, ASaveIsCheckedAgainAndASyntaxErrorAHalfWrittenOrADeletedFileDoNotS
   EXPECT_NE(lastCheck(waitForChecks(4)).find("4-phong-specular  pass"), std::string::npos);
   fs::remove(scratch_ / "lit.frag");
   check = lastCheck(waitForChecks(5));
-  EXPECT_NE(check.find("4-phong-specular  invalid  error: lit.frag: no such file"), std::string::npos) << check;
+  EXPECT_NE(check.find("4-phong-specular  invalid  error: " + frag() + ": no such file"), std::string::npos) << check;
   write("lit.frag", good);
   EXPECT_NE(lastCheck(waitForChecks(6)).find("4-phong-specular  pass"), std::string::npos);
   stop();
