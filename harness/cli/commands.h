@@ -16,7 +16,7 @@ struct CommonOptions {
   std::string gradescopeFile;  // empty: no Gradescope results.json
   std::string artifactsDirectory;
   bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
-  bool keepSources = false;  // workers send back each step's source lines (the HTML page, versions' diffs)
+  bool keepSources = false;  // workers send back each step's source lines: set with --html (main), and by versions for its diffs
   bool strict = false;
   double timeoutSeconds = 5.0;
   std::size_t memoryLimitMiB = 4096;

@@ -152,6 +152,7 @@ int dispatch(int argc, char** argv) {
                                             : *probeApp ? &probe.check.common : *versionsApp ? &versions.common : *watchApp ? &watch.common : nullptr;
   if (common)
     if (auto refused = phongcheck::prepareOutputs(*common)) return *refused;
+  if (common) common->keepSources = !common->htmlFile.empty();  // the page shows the checked source
   std::optional<phongcheck::TemporaryFolder> htmlImages;  // removed when the command ends
   if (common && !common->htmlFile.empty() && common->artifactsDirectory.empty() && !*versionsApp) {  // versions' page has no images
     htmlImages.emplace("phongcheck-html-");

@@ -135,7 +135,7 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
 
   std::vector<const PlannedStep*> jobs;
   for (std::size_t row : jobRows) jobs.push_back(&planned[row]);
-  const WorkerJob job = checkJob(std::move(jobs), common.keepSources || !common.htmlFile.empty());
+  const WorkerJob job = checkJob(std::move(jobs), common.keepSources);
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
                          poolOptions(common, jobRows.size()), onJob);
 

@@ -67,9 +67,9 @@ using StepDone = std::function<void(const StepResult& step, const std::string& r
 [[nodiscard]] RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& common, const StepDone& onStep = {});
 
 // Checks the steps, printing each as it is final (a long run is never
-// silent until its end), then the summary, --json and --junit; the exit code.
+// silent until its end), then the summary and the report files; the exit code.
 [[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page);
-// --json, --junit and --html (each whole or not at all); false after printing why.
+// --json, --junit, --html and --gradescope (each whole or not at all); false after printing why.
 [[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page);
 
 }  // namespace phongcheck

@@ -55,24 +55,33 @@ bool naturalLess(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
-// A source's bytes, for the cache key only (nothing is parsed here); a file
-// too large or unreadable gets a key of its own, so it is never shared.
-std::string bytesOf(const SourceRef& ref, std::size_t unique) {
-  constexpr std::uintmax_t kLargest = std::uintmax_t(16) << 20;
-  std::error_code ec;
-  const auto size = fs::file_size(ref.file, ec);
-  if (ec || size > kLargest) return "\x01unread " + std::to_string(unique);
-  std::ifstream in(ref.file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// Source bytes for the cache key only (nothing is parsed here), each file
+// read once however many steps it serves. A file too large or unreadable
+// gets a key of its own, so it is never shared.
+class SourceBytes {
+ public:
+  const std::string& of(const SourceRef& ref) {
+    auto [it, added] = bytes_.try_emplace(ref.file);
+    if (!added) return it->second;
+    constexpr std::uintmax_t kLargest = std::uintmax_t(16) << 20;
+    std::error_code ec;
+    const auto size = fs::file_size(ref.file, ec);
+    if (ec || size > kLargest) return it->second = "\x01unread " + std::to_string(bytes_.size());
+    std::ifstream in(ref.file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return it->second = text.str();
+  }
+
+ private:
+  std::map<fs::path, std::string> bytes_;
+};
 
 // Everything that decides a step's result, but the folder it sits in.
-std::string programKey(const PlannedStep& p, std::size_t unique) {
+std::string programKey(const PlannedStep& p, SourceBytes& bytes) {
   std::ostringstream key;
-  key << p.spec->id << '\0' << bytesOf(p.sources.vertex, unique) << '\0' << p.sources.vertex.selector << '\0'
-      << bytesOf(p.sources.fragment, unique) << '\0' << p.sources.fragment.selector << '\0';
+  key << p.spec->id << '\0' << bytes.of(p.sources.vertex) << '\0' << p.sources.vertex.selector << '\0'
+      << bytes.of(p.sources.fragment) << '\0' << p.sources.fragment.selector << '\0';
   for (const auto& d : p.sources.defines) key << d.name << '=' << d.value << '\0';
   for (const auto& [name, quantity] : p.options.bindings) key << name << '=' << quantity << '\0';
   for (const auto& [name, quantity] : p.options.sharedBindings) key << name << ':' << quantity << '\0';
@@ -220,10 +229,11 @@ int runVersions(const VersionsCommand& command) {
   common.keepSources = true;  // the diff between versions is of the lines each checked
   std::vector<PlannedStep> unique;
   std::map<std::string, std::size_t> byKey;
+  SourceBytes bytes;
   std::vector<std::vector<std::pair<std::size_t, PlannedStep>>> rows(versions.size());  // per version: (unique index, its own row)
   for (std::size_t v = 0; v < versions.size(); ++v) {
     for (auto& p : planSteps(steps, &versions[v].manifest, {}, common)) {
-      const auto [it, added] = byKey.try_emplace(programKey(p, unique.size()), unique.size());
+      const auto [it, added] = byKey.try_emplace(programKey(p, bytes), unique.size());
       if (added) unique.push_back(p);
       rows[v].emplace_back(it->second, std::move(p));
     }

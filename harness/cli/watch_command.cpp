@@ -173,8 +173,7 @@ int runWatch(const WatchCommand& command) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
-  CommonOptions common = command.common;
-  common.keepSources = !common.htmlFile.empty();
+  const CommonOptions& common = command.common;
   bool first = true;
   while (!interrupted) {
     WatchPlan plan = makePlan(command, common);
@@ -189,7 +188,7 @@ int runWatch(const WatchCommand& command) {
       manifestFile = plan.manifest                                  ? plan.manifest->file
                      : fs::is_directory(command.submission, ec) ? fs::path(command.submission) / kManifestName
                                                                   : fs::path(command.submission);
-      watch.add(manifestFile);
+      manifestFile = watch.add(manifestFile);
     }
     if (plan.exitCode) {
       if (first) return *plan.exitCode;  // bad usage at the start: say so and stop
@@ -201,10 +200,7 @@ int runWatch(const WatchCommand& command) {
     std::map<fs::path, std::vector<std::size_t>> readers;  // a file → the rows that read it
     for (std::size_t row = 0; row < plan.planned.size(); ++row)
       for (const SourceRef* ref : {&plan.planned[row].sources.vertex, &plan.planned[row].sources.fragment}) {
-        std::error_code ec;
-        const fs::path file = fs::absolute(ref->file, ec).lexically_normal();
-        watch.add(file);
-        auto& rows = readers[file];
+        auto& rows = readers[watch.add(ref->file)];
         if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
       }
     if (!watch.error().empty()) std::cerr << "phongcheck: warning: " << watch.error() << "\n";
@@ -230,7 +226,7 @@ int runWatch(const WatchCommand& command) {
     while (!interrupted && !replan) {
       const auto touched = watch.next(kQuiet, &interrupted);
       if (touched.empty()) continue;
-      if (!manifestFile.empty() && touched.count(fs::absolute(manifestFile).lexically_normal())) {
+      if (!manifestFile.empty() && touched.count(manifestFile)) {
         std::cout << "[" << clockTime() << "] " << manifestFile.filename().string() << " changed: reading it again\n" << std::flush;
         replan = true;
         continue;

@@ -82,14 +82,14 @@ class SourceLines {
       }
     }
   }
-  // "#s2-0-14" when that line is shown; "" otherwise.
-  [[nodiscard]] std::string link(const std::string& file, int line) const {
-    const auto it = anchors_.find({file, line});
-    return it == anchors_.end() ? std::string() : "#" + it->second;
-  }
+  // "s2-0-14" when that line is shown; "" otherwise.
   [[nodiscard]] std::string anchor(const std::string& file, int line) const {
     const auto it = anchors_.find({file, line});
     return it == anchors_.end() ? std::string() : it->second;
+  }
+  [[nodiscard]] std::string link(const std::string& file, int line) const {
+    const std::string id = anchor(file, line);
+    return id.empty() ? id : "#" + id;
   }
   void name(const std::string& file, int line, const std::string& why) {
     if (line > 0 && anchors_.count({file, line})) notes_[{file, line}].push_back(why);

@@ -28,16 +28,17 @@ FileWatch::~FileWatch() {
   if (fd_ >= 0) close(fd_);
 }
 
-void FileWatch::add(const std::filesystem::path& file) {
-  if (fd_ < 0) return;
+std::filesystem::path FileWatch::add(const std::filesystem::path& file) {
   const auto path = normal(file);
+  if (fd_ < 0) return path;
   files_.insert(path);
   const auto folder = path.parent_path();
   for (const auto& [wd, watched] : folders_)
-    if (watched == folder) return;
+    if (watched == folder) return path;
   const int wd = inotify_add_watch(fd_, folder.c_str(), kEvents);
   if (wd < 0) error_ = folder.string() + ": cannot be watched: " + std::strerror(errno);
   else folders_[wd] = folder;
+  return path;
 }
 
 void FileWatch::drain(std::set<std::filesystem::path>& touched) {

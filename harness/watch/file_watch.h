@@ -23,7 +23,8 @@ class FileWatch {
 
   // Empty when watching works; else why not (no inotify, a folder that cannot be watched).
   [[nodiscard]] const std::string& error() const { return error_; }
-  void add(const std::filesystem::path& file);
+  // Watches `file`; returns it as next() will name it (absolute, normalised).
+  std::filesystem::path add(const std::filesystem::path& file);
 
   // Waits until a watched file is written, made, moved in or removed, then
   // until none has been touched for `quiet`; the files touched. Empty when
