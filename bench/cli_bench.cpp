@@ -62,8 +62,9 @@ BENCHMARK(CliVersion)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions
 // `watch --step 4-phong-specular`: each round saves the fragment shader with
 // one comment changed (a passing edit) and times until the verdict's summary
 // line (p50_ms: the median); with failing:1 every other save fails (the
-// light reflected the wrong way): its verdict comes before its diagnosis,
-// which is waited for untimed.
+// light reflected the wrong way) and those saves alone are measured:
+// p50_ms to the verdict, diagnosed_p50_ms to the diagnosis after it. The
+// passing saves between them are waited for untimed.
 void CliWatchSaveToVerdict(benchmark::State& state) {
   const bool failing = state.range(0) != 0;
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("phongcheck-watch-bench-" + std::to_string(::getpid()));
@@ -106,26 +107,36 @@ void CliWatchSaveToVerdict(benchmark::State& state) {
     }
   };
   if (!nextSummary()) state.SkipWithError("watch did not start");
-  std::vector<double> latencies;
+  std::vector<double> verdicts, diagnoses;
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto save = [&](const std::string& text) -> std::optional<bool> {  // whether a diagnosis follows
+    std::ofstream(frag) << text;
+    return nextSummary();
+  };
   int round = 0;
   for (auto _ : state) {
-    // Every round changes the text; with `failing`, every other save fails (and is diagnosed after its verdict).
-    const std::string text = (failing && round % 2 == 0 ? wrong : good) + "// save " + std::to_string(round) + "\n";
-    ++round;
+    // Every save changes the text, so each is a new program.
+    const std::string tag = "// save " + std::to_string(round++) + "\n";
     const auto start = std::chrono::steady_clock::now();
-    std::ofstream(frag) << text;
-    auto diagnosing = nextSummary();
-    latencies.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    std::optional<bool> diagnosing = save((failing ? wrong : good) + tag);
+    verdicts.push_back(since(start));
     state.PauseTiming();
-    while (diagnosing && *diagnosing) diagnosing = nextSummary();  // the diagnosis, not timed
+    while (diagnosing && *diagnosing) diagnosing = nextSummary();
+    if (failing) {
+      diagnoses.push_back(since(start));
+      if (diagnosing) diagnosing = save(good + tag);  // back to passing, so the next save fails anew
+    }
     state.ResumeTiming();
     if (!diagnosing) {
       state.SkipWithError("watch stopped");
       break;
     }
   }
-  std::sort(latencies.begin(), latencies.end());
-  if (!latencies.empty()) state.counters["p50_ms"] = latencies[latencies.size() / 2];
+  const auto median = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v.empty() ? 0.0 : v[v.size() / 2]; };
+  state.counters["p50_ms"] = median(verdicts);
+  if (failing) state.counters["diagnosed_p50_ms"] = median(diagnoses);
   kill(pid, SIGINT);
   waitpid(pid, nullptr, 0);
   close(out[0]);

@@ -23,6 +23,7 @@ add_executable(harness_tests
   core/clean_text_test.cpp
   core/text_diff_test.cpp
   report/html_report_test.cpp
+  report/versions_report_test.cpp
   report/output_file_test.cpp
   report/golden_report_test.cpp
   bind/binding_test.cpp

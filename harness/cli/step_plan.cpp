@@ -63,7 +63,7 @@ SourceRef plainSourceRef(const std::filesystem::path& file, const std::string& s
 }
 
 CheckedSource checkedSource(Stage stage, const ShaderSource& source) {
-  constexpr std::size_t kMostLines = 4000, kLongestLine = 2000;  // a page a browser still opens at once
+  constexpr std::size_t kMostLines = CheckedSource::kMostLines, kLongestLine = CheckedSource::kLongestLine;
   UserText text = userTextOf(source);
   CheckedSource out{stageName(stage), source.file, text.firstLine, {}, text.lines.size() > kMostLines};
   text.lines.resize(std::min(text.lines.size(), kMostLines));

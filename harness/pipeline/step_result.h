@@ -8,6 +8,7 @@
 #include "harness/core/status.h"
 #include "harness/diagnose/finding.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,8 @@ struct SceneResult {
 // file's lines `firstLine`… that hold it (a .js file's string lines, not the
 // joined text), so that every diagnostic's line is one of them.
 struct CheckedSource {
+  // What a page a browser still opens at once holds of one source.
+  static constexpr std::size_t kMostLines = 4000, kLongestLine = 2000;
   std::string stage;  // "vertex" or "fragment"
   std::string file;   // as diagnostics name it
   int firstLine = 1;

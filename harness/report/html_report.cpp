@@ -209,10 +209,10 @@ void writeScenes(std::string& out, const StepResult& step, const SourceLines& li
 }
 
 void writeSources(std::string& out, const StepResult& step, const SourceLines& lines) {
+  std::set<std::string> anchored;  // a line two stages of one file both show gets its anchor once
   for (const auto& c : step.checkedSources) {
     out += fmt::format("<h3>{} shader: {} (lines {}–{})</h3>\n<pre class=\"source\">", htmlEscaped(c.stage), htmlEscaped(c.file),
                        c.firstLine, c.firstLine + int(c.lines.size()) - 1);
-    std::set<std::string> anchored;  // two stages from one file share its lines: one anchor each
     for (std::size_t k = 0; k < c.lines.size(); ++k) {
       const int line = c.firstLine + int(k);
       const std::string id = lines.anchor(c.file, line);
@@ -229,7 +229,9 @@ void writeSources(std::string& out, const StepResult& step, const SourceLines& l
       out += fmt::format("><span class=\"number\">{}</span>{}</span>", line, htmlEscaped(c.lines[k]));
     }
     out += "</pre>\n";
-    if (c.cut) out += "<p class=\"note\">(the rest of this source is not shown)</p>\n";
+    if (c.cut)
+      out += fmt::format("<p class=\"note\">(cut: the page shows at most {} lines of a source, {} characters each)</p>\n",
+                         CheckedSource::kMostLines, CheckedSource::kLongestLine);
   }
 }
 

@@ -64,11 +64,21 @@ std::string whyItFailed(const VersionRun& version, const std::string& id) {
 
 // What the diff part says when there is nothing to show.
 std::string noDiffSentence(const StepHistory& h) {
-  if (!h.sourcesKnown) return "its shader lines could not be compared (a source could not be read in one of the two)";
+  if (!h.sourcesKnown)
+    return "no diff: its shader lines did not come back from both checks (a check that times out, crashes or cannot read "
+           "its sources sends none)";
   bool tooLarge = false;
   for (const auto& c : h.changes) tooLarge = tooLarge || c.diff.tooLarge;
   if (tooLarge) return "its shaders are too long to compare here";
-  return "no line of its shaders changed: what changed is outside them (the manifest's [bind], [set] or defines, or which files it names)";
+  // Same lines, yet checked again: something else in its key differed. Only
+  // a verdict (fail, invalid) is sure to come from that; a timeout, crash or
+  // error can come from the machine.
+  const Status after = *h.statuses[*h.firstFail];
+  if (after == Status::Timeout || after == Status::Crash || after == Status::Error)
+    return "no line of its shaders changed, and a " + std::string(statusName(after)) +
+           " can come from the machine rather than the code: check that version again";
+  return "no line of its shaders changed: what changed is outside them (other lines of their files, the manifest's [bind], "
+         "[set] or defines, or which files it names)";
 }
 
 }  // namespace

@@ -127,6 +127,21 @@ TEST(HtmlReport, FailingScenesShowTheirImagesAndPassingStepsFold) {
   EXPECT_NE(page.find("<details class=\"step\" id=\"step-1\" open>"), std::string::npos);
 }
 
+// Two stages taken from one file that both show a line: its anchor once.
+TEST(HtmlReport, ALineTwoStagesShareIsAnchoredOnce) {
+  RunResult run;
+  StepResult step;
+  step.id = "3-diffuse";
+  step.status = Status::Fail;
+  step.checkedSources.push_back({"vertex", "lab.js", 10, {"'void main() {}' +", "'' ;"}});
+  step.checkedSources.push_back({"fragment", "lab.js", 11, {"'' ;", "'void main() {}';"}});
+  run.steps.push_back(step);
+  const std::string page = toHtml(run, {"phongcheck run", ""});
+  std::size_t ids = 0;
+  for (std::size_t at = page.find("id=\"s0-0-11\""); at != std::string::npos; at = page.find("id=\"s0-0-11\"", at + 1)) ++ids;
+  EXPECT_EQ(ids, 1u);
+}
+
 TEST(ScenePictures, SizeComesFromThePngHeader) {
   std::string png = "\x89PNG\r\n\x1a\n";
   png += std::string("\0\0\0\x0d", 4) + "IHDR" + std::string("\0\0\0\xc0\0\0\0\x60", 8);
