@@ -15,6 +15,8 @@ add_library(phongcheck_core STATIC
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/plugin_path.cpp
+  core/natural_order.cpp
+  core/sha256.cpp
   core/text_diff.cpp
   core/status.cpp
   pipeline/arrival.cpp
@@ -30,6 +32,10 @@ add_library(phongcheck_core STATIC
   probe/nan_source.cpp
   probe/probe_draw.cpp
   probe/probe_run.cpp
+  grade/class_grade.cpp
+  grade/course_points.cpp
+  grade/result_cache.cpp
+  report/class_report.cpp
   report/gradescope_report.cpp
   report/html_report.cpp
   report/output_file.cpp
@@ -106,7 +112,13 @@ add_executable(phongcheck
   cli/stress_command.cpp
   cli/study_command.cpp
   cli/init_command.cpp
+  cli/init_job.cpp
+  cli/class_output.cpp
+  cli/grade_command.cpp
+  cli/merge_command.cpp
+  cli/progress_line.cpp
   cli/probe_command.cpp
+  cli/program_key.cpp
   cli/versions_command.cpp
   cli/watch_command.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render_loader CLI11::CLI11)

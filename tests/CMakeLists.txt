@@ -21,9 +21,13 @@ add_executable(harness_tests
   diagnose/term_fit_test.cpp
   source/script_extract_test.cpp
   core/clean_text_test.cpp
+  core/sha256_test.cpp
   core/text_diff_test.cpp
   report/html_report_test.cpp
   report/versions_report_test.cpp
+  report/class_report_test.cpp
+  grade/course_points_test.cpp
+  grade/result_cache_test.cpp
   report/output_file_test.cpp
   report/golden_report_test.cpp
   bind/binding_test.cpp

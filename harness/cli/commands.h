@@ -72,6 +72,21 @@ struct WatchCommand {
   std::vector<std::string> binds, sets;
 };
 
+struct GradeCommand {
+  CommonOptions common;      // suite, precision, time and memory limits, workers
+  std::string classFolder;   // a subfolder per submission
+  std::string outFolder;     // class.csv, class.json, class.html, submissions/NAME/, .cache/
+  std::string pointsFile;    // a course file's [points] (grade/course_points.h); empty: 1 a step
+  std::string shard;         // "K/N": only every N-th submission from the K-th (natural order)
+  std::string steps;         // comma-separated ids; empty: every step of the ladder
+  bool fresh = false;        // check everything again (the cache is rewritten, not read)
+};
+
+struct MergeCommand {
+  std::vector<std::string> shardFolders;  // each a `grade --shard` output folder
+  std::string outFolder;
+};
+
 struct InitCommand {
   std::string target;      // a folder, or one file
   std::string suiteFile;
@@ -95,5 +110,7 @@ struct StudyCommand {
 [[nodiscard]] int runInit(const InitCommand& command);
 [[nodiscard]] int runVersions(const VersionsCommand& command);
 [[nodiscard]] int runWatch(const WatchCommand& command);
+[[nodiscard]] int runGrade(const GradeCommand& command);
+[[nodiscard]] int runMerge(const MergeCommand& command);
 
 }  // namespace phongcheck

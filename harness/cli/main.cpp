@@ -102,6 +102,23 @@ int dispatch(int argc, char** argv) {
   watchApp->remove_option(watchApp->get_option("--json"));
   watchApp->remove_option(watchApp->get_option("--gradescope"));
 
+  phongcheck::GradeCommand grade;
+  auto* gradeApp = app.add_subcommand("grade", "grade a class: every subfolder a submission; class.csv, class.html and a report each");
+  gradeApp->add_option("CLASS", grade.classFolder, "a folder with a subfolder per submission")->required();
+  gradeApp->add_option("--out", grade.outFolder, "where class.csv, class.json, class.html, submissions/NAME/ and the cache go")->required();
+  gradeApp->add_option("--points", grade.pointsFile, "a course file: [points] per step (default 1 each), partial_credit");
+  gradeApp->add_option("--shard", grade.shard, "K/N: grade only every N-th submission from the K-th (a CI matrix job); `merge` joins them");
+  gradeApp->add_option("--steps", grade.steps, "only these steps, comma-separated");
+  gradeApp->add_flag("--fresh", grade.fresh, "check every program again instead of taking results from the cache");
+  addCommon(*gradeApp, grade.common);
+  for (const char* notHere : {"--json", "--junit", "--html", "--gradescope", "--artifacts"})
+    gradeApp->remove_option(gradeApp->get_option(notHere));
+
+  phongcheck::MergeCommand merge;
+  auto* mergeApp = app.add_subcommand("merge", "join the outputs of `grade --shard K/N` into one class output");
+  mergeApp->add_option("SHARD", merge.shardFolders, "the shards' --out folders")->required();
+  mergeApp->add_option("--out", merge.outFolder, "where the joined class files and reports go")->required();
+
   phongcheck::StudyCommand study;
   auto* studyApp = app.add_subcommand("study", "error against run time: Gouraud, Phong, Blinn-Phong over tessellation and image size");
   studyApp->add_option("--out", study.outDirectory, "where study.csv, study.json and study.svg go (default: ./study)");
@@ -172,6 +189,8 @@ int dispatch(int argc, char** argv) {
     if (*probeApp) return phongcheck::runProbe(probe);
     if (*initApp) return phongcheck::runInit(init);
     if (*versionsApp) return phongcheck::runVersions(versions);
+    if (*gradeApp) return phongcheck::runGrade(grade);
+    if (*mergeApp) return phongcheck::runMerge(merge);
     if (*watchApp) {
       if (watch.step.empty() && watchTargets.size() == 1) watch.submission = watchTargets[0];
       else if (!watch.step.empty() && watchTargets.size() == 2) watch.vertexFile = watchTargets[0], watch.fragmentFile = watchTargets[1];

@@ -6,6 +6,8 @@
 // reused. The table, the breaks and their diffs are versions_report.h's.
 #include "harness/cli/command_support.h"
 #include "harness/cli/commands.h"
+#include "harness/cli/program_key.h"
+#include "harness/core/natural_order.h"
 #include "harness/report/json_text.h"
 #include "harness/report/output_file.h"
 #include "harness/report/versions_report.h"
@@ -31,67 +33,6 @@ namespace phongcheck {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ver9 < ver10 < ver027 < ver028BAD: digit runs compare as numbers.
-bool naturalLess(const std::string& a, const std::string& b) {
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const bool da = std::isdigit(static_cast<unsigned char>(a[i])), db = std::isdigit(static_cast<unsigned char>(b[j]));
-    if (da && db) {
-      std::size_t ei = i, ej = j;
-      while (ei < a.size() && std::isdigit(static_cast<unsigned char>(a[ei]))) ++ei;
-      while (ej < b.size() && std::isdigit(static_cast<unsigned char>(b[ej]))) ++ej;
-      std::string na = a.substr(i, ei - i), nb = b.substr(j, ej - j);
-      na.erase(0, std::min(na.find_first_not_of('0'), na.size()));
-      nb.erase(0, std::min(nb.find_first_not_of('0'), nb.size()));
-      if (na.size() != nb.size()) return na.size() < nb.size();
-      if (na != nb) return na < nb;
-      i = ei, j = ej;
-      continue;
-    }
-    if (a[i] != b[j]) return a[i] < b[j];
-    ++i, ++j;
-  }
-  return a.size() - i < b.size() - j;
-}
-
-// Source bytes for the cache key only (nothing is parsed here), each file
-// read once however many steps it serves. A file too large or unreadable
-// gets a key of its own, so it is never shared.
-class SourceBytes {
- public:
-  const std::string& of(const SourceRef& ref) {
-    auto [it, added] = bytes_.try_emplace(ref.file);
-    if (!added) return it->second;
-    constexpr std::uintmax_t kLargest = std::uintmax_t(16) << 20;
-    std::error_code ec;
-    const auto size = fs::file_size(ref.file, ec);
-    if (ec || size > kLargest) return it->second = "\x01unread " + std::to_string(bytes_.size());
-    std::ifstream in(ref.file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return it->second = text.str();
-  }
-
- private:
-  std::map<fs::path, std::string> bytes_;
-};
-
-// Everything that decides a step's result, but the folder it sits in.
-std::string programKey(const PlannedStep& p, SourceBytes& bytes) {
-  std::ostringstream key;
-  key << p.spec->id << '\0' << bytes.of(p.sources.vertex) << '\0' << p.sources.vertex.selector << '\0'
-      << bytes.of(p.sources.fragment) << '\0' << p.sources.fragment.selector << '\0';
-  for (const auto& d : p.sources.defines) key << d.name << '=' << d.value << '\0';
-  for (const auto& [name, quantity] : p.options.bindings) key << name << '=' << quantity << '\0';
-  for (const auto& [name, quantity] : p.options.sharedBindings) key << name << ':' << quantity << '\0';
-  for (const auto& [name, values] : p.options.constants) {
-    key << name << '=';
-    for (double v : values) key << v << ',';
-    key << '\0';
-  }
-  return key.str();
-}
 
 struct LoadedVersion {
   std::string name;

@@ -15,6 +15,12 @@ std::string_view statusName(Status status) {
   return "error";
 }
 
+Status statusFrom(std::string_view name) {
+  for (Status s : kAllStatuses)
+    if (statusName(s) == name) return s;
+  return Status::Error;
+}
+
 ExitCode exitCodeFor(Status runStatus) {
   if (runStatus == Status::Error) return ExitCode::InternalError;
   return passed(runStatus) ? ExitCode::AllPassed : ExitCode::SomeDidNotPass;

@@ -15,6 +15,8 @@ inline constexpr Status kAllStatuses[] = {Status::Error, Status::Crash, Status::
 
 [[nodiscard]] constexpr Status worse(Status a, Status b) { return int(a) < int(b) ? a : b; }
 [[nodiscard]] std::string_view statusName(Status status);
+// The status a name is (statusName's inverse); an unknown name is `error`.
+[[nodiscard]] Status statusFrom(std::string_view name);
 [[nodiscard]] constexpr bool passed(Status s) { return s == Status::Pass || s == Status::Skipped; }
 
 // Process exit codes, the same for every command.

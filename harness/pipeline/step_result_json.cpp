@@ -27,12 +27,6 @@ std::vector<double> numbersFrom(const json& j) {
 ojson rgb(const std::array<double, 3>& c) { return ojson::array({number(c[0]), number(c[1]), number(c[2])}); }
 std::array<double, 3> rgbFrom(const json& j) { return {numberFrom(j[0]), numberFrom(j[1]), numberFrom(j[2])}; }
 
-Status statusFrom(const std::string& name) {
-  for (Status s : kAllStatuses)
-    if (statusName(s) == name) return s;
-  return Status::Error;
-}
-
 Severity severityFrom(const std::string& name) {
   if (name == "warning") return Severity::Warning;
   if (name == "note") return Severity::Note;

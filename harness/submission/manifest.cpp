@@ -141,12 +141,12 @@ const ManifestStep* Manifest::find(const std::string& id) const {
   return it == steps.end() ? nullptr : &*it;
 }
 
-ManifestOrError loadManifest(const fs::path& path, const Suite& suite) {
+ManifestOrError loadManifest(const fs::path& path, const Suite& suite, const fs::path& sourcesIn) {
   ManifestOrError out;
   Manifest& m = out.manifest;
   m.file = fs::is_directory(path) ? path / kManifestName : path;
   m.file = fs::absolute(m.file).lexically_normal();
-  m.directory = m.file.parent_path();
+  m.directory = sourcesIn.empty() ? m.file.parent_path() : fs::absolute(sourcesIn).lexically_normal();
   Reader r(m.file.string());
   if (!fs::is_regular_file(m.file)) {
     out.errors.push_back({m.file.string(), 0, 0, Severity::Error,

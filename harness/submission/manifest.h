@@ -34,7 +34,7 @@ struct ManifestStep {
 
 struct Manifest {
   std::filesystem::path file;
-  std::filesystem::path directory;
+  std::filesystem::path directory;  // where its sources are
   std::vector<ManifestStep> steps;
   std::map<std::string, std::string> bindings;
   std::map<std::string, std::vector<double>> constants;
@@ -49,7 +49,10 @@ struct ManifestOrError {
 
 inline constexpr const char* kManifestName = "phongcheck.toml";
 
-// `path` is the manifest itself or the folder holding phongcheck.toml.
-[[nodiscard]] ManifestOrError loadManifest(const std::filesystem::path& path, const Suite& suite);
+// `path` is the manifest itself or the folder holding phongcheck.toml. Its
+// sources are in its own folder, or in `sourcesIn` when given (a manifest
+// `init` wrote for `grade`, kept apart from the student's files).
+[[nodiscard]] ManifestOrError loadManifest(const std::filesystem::path& path, const Suite& suite,
+                                           const std::filesystem::path& sourcesIn = {});
 
 }  // namespace phongcheck

@@ -618,6 +618,104 @@ TEST(Gradescope, RunAutograderWritesTheSpecificationsResults) {
   fs::remove_all(root);
 }
 
+// `grade` on the class of five in tests/grade/class (its README says who
+// is who), against the two-step suite.
+class Grade : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = fs::temp_directory_path() / ("phongcheck-grade-" + std::to_string(::getpid()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+    fs::copy(PHONGCHECK_TESTS_DIR "/grade/class", scratch_ / "class", fs::copy_options::recursive);
+    fs::remove(scratch_ / "class" / "README.md");
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+  // dan's endless loop costs one timeout per grading that checks it.
+  Outcome grade(std::vector<std::string> extra) {
+    std::vector<std::string> args = {"grade", "class", "--suite", PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml", "--timeout",
+                                     phongcheck::kAddressSanitizer ? "8" : "2"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runInFolder(scratch_, args, scratch_, nullptr);
+  }
+  std::vector<std::string> lines(const fs::path& file) {
+    std::vector<std::string> out;
+    std::istringstream in(slurp(file));
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  }
+  fs::path scratch_;
+};
+
+TEST_F(Grade, AClassOfFiveGoesIntoEveryOutputAndARegradeChecksOnlyWhatChanged) {
+  Outcome o = grade({"--out", "graded"});
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  const fs::path out = scratch_ / "graded";
+  EXPECT_EQ(lines(out / "class.csv"), (std::vector<std::string>{
+                                          "submission,manifest,a-normals,a-normals points,b-normals,b-normals points,total,out of",
+                                          "ana,own,pass,1,pass,1,2,2",
+                                          "ben,own,pass,1,fail,0,1,2",
+                                          "cleo,own,invalid,0,invalid,0,0,2",
+                                          "dan,own,timeout,0,pass,1,1,2",
+                                          "eve,init,pass,1,pass,1,2,2",
+                                      }));
+  // ana's a-normals is ben's program, her b-normals dan's: each checked once.
+  EXPECT_NE(o.out.find("7 programs to check, 0 steps from the cache, 2 the same program as another submission's"), std::string::npos) << o.out;
+  for (const char* name : {"ana", "ben", "cleo", "dan", "eve"}) {
+    const auto report = nlohmann::json::parse(slurp(out / "submissions" / name / "report.json"));
+    EXPECT_EQ(report["steps"].size(), 2u) << name;
+    EXPECT_NE(slurp(out / "submissions" / name / "report.html").find("<h1>phongcheck grade: <code>" + std::string(name)), std::string::npos) << name;
+  }
+  // eve's manifest is init's, kept with the reports; her folder is left as it was.
+  EXPECT_FALSE(fs::exists(scratch_ / "class" / "eve" / "phongcheck.toml"));
+  EXPECT_NE(slurp(out / "submissions" / "eve" / "phongcheck.toml").find("# verified: passes a-normals"), std::string::npos);
+  const auto json = nlohmann::json::parse(slurp(out / "class.json"));
+  ASSERT_EQ(json["submissions"].size(), 5u);
+  EXPECT_NE(json["submissions"][4]["note"].get<std::string>().find("init wrote submissions/eve/phongcheck.toml: 2 steps verified by rendering, 0 guessed"),
+            std::string::npos) << json["submissions"][4];
+  EXPECT_EQ(json["submissions"][2]["steps"][0]["reason"], "the shaders do not compile or link (glslang)");
+  const std::string html = slurp(out / "class.html");
+  EXPECT_NE(html.find("<a href=\"submissions/ben/report.html#step-1\">"), std::string::npos);
+  // b-normals: ben's fail and cleo's unmapped step, each its own cause.
+  EXPECT_NE(html.find("<li>1 of 2: fail, no finding named a cause — <a href=\"submissions/ben/report.html#step-1\">ben</a></li>"), std::string::npos);
+  EXPECT_NE(html.find("<li>1 of 2: invalid: the manifest maps no shaders to this step — <a href=\"submissions/cleo/report.html#step-1\">cleo</a></li>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+
+  // ben fixes his normal: only his program and dan's timeout (never kept) are checked again.
+  std::ofstream(scratch_ / "class" / "ben" / "flipped.vert") << slurp(scratch_ / "class" / "ana" / "normals.vert") << "// fixed\n";
+  o = grade({"--out", "graded"});
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("2 programs to check, 7 steps from the cache, 0 the same program"), std::string::npos) << o.out;
+  for (const char* line : {"ana: 2 of 2 points (2 pass) [0 checked now, 2 from the cache]", "ben: 2 of 2 points (2 pass) [1 checked now, 1 from the cache]",
+                           "cleo: 0 of 2 points (2 invalid) [0 checked now, 1 from the cache]",
+                           "dan: 1 of 2 points (1 timeout, 1 pass) [1 checked now, 1 from the cache]",
+                           "eve: 2 of 2 points (2 pass) [0 checked now, 2 from the cache]; manifest written by init"})
+    EXPECT_NE(o.out.find(std::string(line) + "\n"), std::string::npos) << line << "\n" << o.out;
+  EXPECT_EQ(lines(out / "class.csv")[2], "ben,own,pass,1,pass,1,2,2");
+}
+
+TEST_F(Grade, TwoShardsMergedAreTheUnshardedOutputByteForByte) {
+  ASSERT_EQ(grade({"--out", "whole"}).exit, 0);
+  Outcome o = grade({"--out", "s1", "--shard", "1/2"});
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("grading 3 submissions of class (shard 1/2 of 5)"), std::string::npos) << o.out;
+  ASSERT_EQ(grade({"--out", "s2", "--shard", "2/2"}).exit, 0);
+  o = runInFolder(scratch_, {"merge", "s1", "--out", "half"}, scratch_, nullptr);
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("shard 2/2 is missing"), std::string::npos) << o.err;
+  o = runInFolder(scratch_, {"merge", "s2", "s1", "--out", "merged"}, scratch_, nullptr);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  for (const char* file : {"class.csv", "class.json", "class.html"})
+    EXPECT_EQ(slurp(scratch_ / "merged" / file), slurp(scratch_ / "whole" / file)) << file;
+  auto reports = [](const fs::path& root) {
+    std::set<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(root / "submissions")) files.insert(fs::relative(e.path(), root).string());
+    return files;
+  };
+  EXPECT_EQ(reports(scratch_ / "merged"), reports(scratch_ / "whole"));
+  EXPECT_EQ(reports(scratch_ / "merged").size(), 5u + 11u);  // five folders, two reports each, eve's manifest
+}
+
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
 // of std::filesystem (exit 3, "internal error"): now exit 2 at the line.
 TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {

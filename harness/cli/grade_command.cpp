@@ -1,0 +1,329 @@
+// `phongcheck grade CLASS --out OUT`: every subfolder of CLASS a submission,
+// graded on every step of the ladder (a step its manifest does not map is
+// `invalid`). A submission without a phongcheck.toml gets the one `init`
+// writes, kept under OUT with its guesses marked, never in the student's
+// folder. Programs are checked once: the same program in two submissions
+// (copied starter code) is one job, and a program checked by an earlier run
+// comes from OUT/.cache (grade/result_cache.h). Writes a JSON and an HTML
+// report per submission under OUT/submissions/NAME/, and the class files.
+#include "harness/cli/class_output.h"
+#include "harness/cli/command_support.h"
+#include "harness/cli/commands.h"
+#include "harness/cli/init_job.h"
+#include "harness/cli/program_key.h"
+#include "harness/cli/progress_line.h"
+#include "harness/core/clean_text.h"
+#include "harness/core/natural_order.h"
+#include "harness/grade/result_cache.h"
+#include "harness/report/class_report.h"
+#include "harness/report/html_report.h"
+#include "harness/report/json_report.h"
+#include "harness/report/json_text.h"
+#include "harness/report/output_file.h"
+#include "harness/report/scene_pictures.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace phongcheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reading a submission to write its manifest may take what `init` allows.
+constexpr double kInitSeconds = 30.0;
+
+struct Submission {
+  std::string name;
+  fs::path folder;
+  ManifestOrigin origin = ManifestOrigin::Own;
+  std::string note;
+  std::optional<Manifest> manifest;
+  // When no step can be checked: why, and the manifest's errors.
+  std::string unusable;
+  std::vector<Diagnostic> unusableBecause;
+};
+
+// The submission folders of `classFolder` in natural order, less hidden
+// ones and the output folder; empty after printing why, with `failed` set.
+std::vector<Submission> listSubmissions(const fs::path& classFolder, const fs::path& outFolder, bool& failed) {
+  std::vector<Submission> found;
+  std::error_code ec;
+  const fs::path outCanonical = fs::weakly_canonical(outFolder, ec);
+  std::vector<std::string> unnameable;
+  for (const auto& entry : fs::directory_iterator(classFolder, ec)) {
+    std::error_code typeError;
+    if (!entry.is_directory(typeError)) continue;
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.front() == '.') continue;
+    if (std::error_code same; fs::equivalent(entry.path(), outCanonical, same)) continue;
+    if (cleanText(name) != name) {
+      unnameable.push_back(cleanText(name));
+      continue;
+    }
+    found.push_back({name, fs::absolute(entry.path()).lexically_normal(), ManifestOrigin::Own, {}, {}, {}, {}});
+  }
+  if (ec) {
+    std::cerr << "phongcheck: error: " << classFolder.string() << ": " << ec.message() << "\n";
+    failed = true;
+    return {};
+  }
+  if (!unnameable.empty()) {
+    std::cerr << "phongcheck: error: " << unnameable.size() << " submission folder(s) have names with control characters or bytes that are not UTF-8 ("
+              << unnameable.front() << "); rename them and grade again\n";
+    failed = true;
+    return {};
+  }
+  std::sort(found.begin(), found.end(), [](const Submission& a, const Submission& b) { return naturalLess(a.name, b.name); });
+  return found;
+}
+
+// The own manifests loaded; the others read in workers by `init`, whose
+// manifest is written to OUT/submissions/NAME/phongcheck.toml.
+void findManifests(std::vector<Submission>& submissions, const Suite& suite, const fs::path& outFolder, const CommonOptions& common) {
+  std::vector<Submission*> reading;
+  for (auto& s : submissions) {
+    std::error_code ec;
+    if (!fs::exists(s.folder / kManifestName, ec)) {
+      s.origin = ManifestOrigin::Init;
+      reading.push_back(&s);
+      continue;
+    }
+    auto loaded = loadManifest(s.folder, suite);
+    if (!loaded.errors.empty()) {
+      s.unusable = "its " + std::string(kManifestName) + " cannot be used: " + loaded.errors.front().message;
+      s.unusableBecause = std::move(loaded.errors);
+    } else {
+      s.manifest = std::move(loaded.manifest);
+    }
+  }
+  if (reading.empty()) return;
+  const WorkerJob job = [&](std::size_t i) { return discoverInWorker(reading[i]->folder, reading[i]->folder, suite); };
+  PoolOptions pool = poolOptions(common, reading.size());
+  pool.timeoutSeconds = std::max(kInitSeconds, common.timeoutSeconds);
+  ProgressLine progress("reading submissions without a manifest", reading.size());
+  const auto results = runJobs(reading.size(), job, [](std::size_t) { return std::string("init"); }, pool,
+                               [&](std::size_t, const JobResult&) { progress.advance(); });
+  for (std::size_t i = 0; i < reading.size(); ++i) {
+    Submission& s = *reading[i];
+    const JobResult& r = results[i];
+    const auto& e = r.extra;
+    const std::string none = "no " + std::string(kManifestName);
+    if (r.step.status == Status::Timeout) {
+      s.unusable = fmt::format("{}, and reading the folder to write one took longer than {:g} s", none, pool.timeoutSeconds);
+    } else if (r.step.status != Status::Pass) {
+      s.unusable = none + ", and reading the folder to write one was stopped: " + r.step.reason;
+    } else if (e.value("programs", 0) == 0) {
+      s.unusable = none + fmt::format(", and no vertex and fragment shader pair was found ({} stages)", e.value("stages", 0));
+    } else if (e.value("verified", 0) + e.value("guessed", 0) == 0) {
+      s.unusable = none + fmt::format(", and none of the {} programs found serves a step of the ladder", e.value("programs", 0));
+    }
+    if (!s.unusable.empty()) {
+      s.origin = ManifestOrigin::None;
+      continue;
+    }
+    const fs::path written = outFolder / submissionFolder(s.name) / kManifestName;
+    std::error_code ec;
+    fs::create_directories(written.parent_path(), ec);
+    if (auto error = writeOutputFile(written, e.value("manifest", std::string())); !error.empty()) {
+      s.origin = ManifestOrigin::None;
+      s.unusable = none + ", and the one init wrote could not be kept: " + error;
+      continue;
+    }
+    auto loaded = loadManifest(written, suite, s.folder);
+    if (!loaded.errors.empty()) {
+      s.origin = ManifestOrigin::None;
+      s.unusable = none + ", and the one init wrote cannot be used: " + loaded.errors.front().message;
+      s.unusableBecause = std::move(loaded.errors);
+      continue;
+    }
+    s.manifest = std::move(loaded.manifest);
+    const int guessed = e.value("guessed", 0);
+    s.note = fmt::format("{}: init wrote {}/{}: {} steps verified by rendering, {} guessed", none, submissionFolder(s.name), kManifestName,
+                         e.value("verified", 0), guessed);
+  }
+}
+
+// Where a row's result comes from.
+struct Row {
+  PlannedStep own;
+  std::string digest;                  // empty: decided without a program
+  std::optional<std::size_t> job;      // an index into the programs checked now
+  std::optional<CachedStep> cached;
+};
+
+// Nothing of a previous grading stays under OUT/submissions but what this one writes.
+void clearSubmissionsFolder(const fs::path& outFolder, const std::vector<Submission>& submissions) {
+  std::error_code ec;
+  const fs::path root = outFolder / "submissions";
+  for (const auto& s : submissions) fs::remove_all(root / s.name, ec);
+  std::set<std::string> names;
+  for (const auto& s : submissions) names.insert(s.name);
+  for (const auto& entry : fs::directory_iterator(root, ec))
+    if (!names.count(entry.path().filename().string())) fs::remove_all(entry.path(), ec);
+}
+
+}  // namespace
+
+int runGrade(const GradeCommand& command) {
+  const auto suite = loadSuiteOrReport(command.common.suiteFile);
+  if (!suite) return int(ExitCode::BadUsage);
+  CoursePoints points;
+  if (!command.pointsFile.empty()) {
+    auto loaded = loadCoursePoints(command.pointsFile, *suite);
+    for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+    if (!loaded.errors.empty()) return usageError("--points " + command.pointsFile + " cannot be used; nothing was graded");
+    points = loaded.points;
+  }
+  const auto [shardIndex, shardCount] = command.shard.empty() ? std::pair{1, 1} : parseShard(command.shard);
+  if (shardCount == 0) return usageError("--shard " + command.shard + ": K/N with 1 ≤ K ≤ N ≤ 1000, e.g. 2/4");
+  std::error_code ec;
+  const fs::path classFolder = command.classFolder, outFolder = fs::absolute(command.outFolder, ec).lexically_normal();
+  if (!fs::is_directory(classFolder, ec)) return usageError(command.classFolder + ": not a folder (grade takes a folder with a subfolder per submission)");
+  if (fs::exists(outFolder, ec) && !fs::is_directory(outFolder, ec)) return usageError("--out " + command.outFolder + ": not a folder");
+  if (fs::equivalent(classFolder, outFolder, ec)) return usageError("--out must not be the class folder itself (its reports would look like submissions)");
+  fs::create_directories(outFolder / "submissions", ec);
+  if (ec) return usageError("--out " + command.outFolder + ": " + ec.message());
+
+  std::optional<std::set<std::string>> only;
+  std::string error;
+  if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
+  std::vector<const StepSpec*> steps;
+  std::set<std::string> required;
+  for (const auto& spec : suite->steps)
+    if (!only || only->count(spec.id)) steps.push_back(&spec), required.insert(spec.id);
+
+  bool failed = false;
+  std::vector<Submission> all = listSubmissions(classFolder, outFolder, failed);
+  if (failed) return int(ExitCode::BadUsage);
+  if (all.empty()) return usageError(command.classFolder + ": no submission folders in it (grade takes a folder with a subfolder per submission)");
+  std::vector<Submission> submissions;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (int(i % std::size_t(shardCount)) == shardIndex - 1) submissions.push_back(std::move(all[i]));
+  std::cout << "grading " << submissions.size() << " submission" << (submissions.size() == 1 ? "" : "s") << " of " << command.classFolder
+            << (command.shard.empty() ? "" : fmt::format(" (shard {}/{} of {})", shardIndex, shardCount, all.size())) << "\n";
+  clearSubmissionsFolder(outFolder, submissions);
+
+  CommonOptions common = command.common;
+  common.keepSources = true;  // each submission's page shows its sources
+  findManifests(submissions, *suite, outFolder, common);
+
+  // Every row planned; a program checked once, whoever shares it, and only if the cache lacks it.
+  const ResultCache cache(outFolder / ".cache", *suite);
+  SourceBytes bytes;
+  std::vector<std::vector<Row>> rows(submissions.size());
+  std::vector<PlannedStep> programs;
+  std::vector<std::string> programDigests;
+  std::map<std::string, std::size_t> programByDigest;
+  std::map<std::string, std::optional<CachedStep>> looked;
+  std::size_t fromCache = 0, shared = 0;
+  for (std::size_t i = 0; i < submissions.size(); ++i) {
+    const Submission& s = submissions[i];
+    if (!s.manifest) {
+      for (const StepSpec* spec : steps) {
+        Row row;
+        row.own.spec = spec;
+        row.own.decided = decidedStep(spec->id, Status::Invalid, s.unusable, s.unusableBecause);
+        rows[i].push_back(std::move(row));
+      }
+      continue;
+    }
+    for (auto& planned : planSteps(steps, &*s.manifest, required, common)) {
+      Row row;
+      row.own = std::move(planned);
+      // One wording for the class, where grouping counts it (run's names the manifest's path).
+      if (row.own.decided) row.own.decided->reason = "the manifest maps no shaders to this step";
+      else {
+        row.digest = cache.digestOf(programKey(row.own, bytes));
+        auto [hit, lookedUp] = looked.try_emplace(row.digest);
+        if (lookedUp && !command.fresh) hit->second = cache.find(row.digest);
+        if (hit->second) {
+          row.cached = hit->second;
+          ++fromCache;
+        } else if (auto it = programByDigest.find(row.digest); it != programByDigest.end()) {
+          row.job = it->second;
+          ++shared;
+        } else {
+          row.job = programs.size();
+          programByDigest.emplace(row.digest, programs.size());
+          PlannedStep program = row.own;
+          program.options.artifactsDirectory = cache.imagesFolder(row.digest).string();
+          fs::remove_all(program.options.artifactsDirectory, ec);  // a previous entry's images are not this one's
+          programs.push_back(std::move(program));
+          programDigests.push_back(row.digest);
+        }
+      }
+      rows[i].push_back(std::move(row));
+    }
+  }
+  std::cout << fmt::format("{} program{} to check, {} step{} from the cache, {} the same program as another submission's\n", programs.size(),
+                           programs.size() == 1 ? "" : "s", fromCache, fromCache == 1 ? "" : "s", shared);
+
+  RunResult checked;
+  {
+    ProgressLine progress("checking programs", programs.size());
+    checked = checkInWorkers(std::move(programs), common, [&](const StepResult&, const std::string&) { progress.advance(); });
+  }
+  bool cacheWarned = false;
+  for (std::size_t j = 0; j < checked.steps.size(); ++j)
+    if (auto problem = cache.store(programDigests[j], checked.steps[j], checked.renderer); !problem.empty() && !cacheWarned) {
+      std::cerr << "phongcheck: warning: the cache under " << (outFolder / ".cache").string() << " could not be written (" << problem
+                << "): the next grading checks these again\n";
+      cacheWarned = true;
+    }
+
+  ClassGrade grade;
+  for (const StepSpec* spec : steps) grade.stepIds.push_back(spec->id);
+  bool written = true, anyError = false;
+  for (std::size_t i = 0; i < submissions.size(); ++i) {
+    const Submission& s = submissions[i];
+    RunResult run;
+    std::size_t checkedNow = 0, cached = 0;
+    for (const Row& row : rows[i]) {
+      checkedNow += row.job.has_value(), cached += row.cached.has_value();
+      StepResult step = row.own.decided ? *row.own.decided : row.cached ? row.cached->step : checked.steps[*row.job];
+      if (run.renderer.empty()) run.renderer = row.cached ? row.cached->renderer : row.job ? checked.renderer : "";
+      run.steps.push_back(row.own.decided ? std::move(step) : stampedWithSources(std::move(step), row.own));
+    }
+    run.status = worstOf(run.steps);
+    anyError = anyError || std::any_of(run.steps.begin(), run.steps.end(), [](const StepResult& st) { return st.status == Status::Error; });
+    const fs::path folder = outFolder / submissionFolder(s.name);
+    const std::string json = jsonText(toJson(run), 2);
+    takeScenePictures(run, false);
+    for (const auto& [file, contents] : {std::pair{folder / "report.json", json},
+                                         std::pair{folder / "report.html", toHtml(run, {"phongcheck grade", s.name})}}) {
+      fs::create_directories(folder, ec);
+      if (auto problem = writeOutputFile(file, contents); !problem.empty()) {
+        std::cerr << "phongcheck: error: " << problem << "\n";
+        written = false;
+      }
+    }
+    grade.submissions.push_back(gradedSubmission(s.name, s.origin, s.note.empty() ? s.unusable : s.note, run, points));
+    const auto& g = grade.submissions.back();
+    std::cout << fmt::format("{}: {:g} of {:g} points", s.name, g.total(), g.outOf());
+    std::map<Status, int> counts;
+    for (const auto& st : g.steps) ++counts[st.status];
+    std::string tally;
+    for (Status st : kAllStatuses)
+      if (counts[st]) tally += (tally.empty() ? "" : ", ") + std::to_string(counts[st]) + " " + std::string(statusName(st));
+    std::cout << " (" << tally << ")" << fmt::format(" [{} checked now, {} from the cache]", checkedNow, cached)
+              << (s.origin == ManifestOrigin::Init ? "; manifest written by init" : "") << (s.unusable.empty() ? "" : "; " + s.unusable) << "\n";
+  }
+  std::cout << "\n";
+  printClassSummary(std::cout, grade);
+  written = writeClassFiles(outFolder, grade, command.shard.empty() ? "" : fmt::format("{}/{}", shardIndex, shardCount)) && written;
+  if (!written) return int(ExitCode::InternalError);
+  std::cout << "\nwrote " << (outFolder / "class.csv").string() << ", class.json, class.html and under submissions/ a report.json and report.html each\n";
+  if (anyError) {
+    std::cerr << "phongcheck: error: some steps ended in `error` (the machine, not the submission): their points may be wrong; grade again\n";
+    return int(ExitCode::InternalError);
+  }
+  return 0;
+}
+
+}  // namespace phongcheck

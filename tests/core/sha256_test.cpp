@@ -1,0 +1,31 @@
+#include "harness/core/sha256.h"
+
+#include <gtest/gtest.h>
+
+namespace phongcheck {
+namespace {
+
+// The examples of FIPS 180-4's companion (NIST CSRC "SHA256.pdf") and the empty message.
+TEST(Sha256, KnownDigests) {
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Sha256, PiecesGiveTheDigestOfTheWhole) {
+  const std::string text(200, 'x');
+  for (std::size_t cut : {0, 1, 55, 56, 63, 64, 65, 128, 199}) {
+    Sha256 h;
+    h.add(std::string_view(text).substr(0, cut)).add(std::string_view(text).substr(cut));
+    EXPECT_EQ(h.hex(), sha256Hex(text)) << cut;
+  }
+}
+
+TEST(Sha256, FieldsAreDelimited) {
+  EXPECT_NE(Sha256().field("ab").field("c").hex(), Sha256().field("a").field("bc").hex());
+}
+
+}  // namespace
+}  // namespace phongcheck

@@ -1,0 +1,10 @@
+// Step 1, second try: the normal flipped by mistake (1 - N instead of N + 1).
+uniform mat4 u_MvpMatrix;
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+varying vec4 v_Color;
+
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_Color = vec4((1.0 - a_Normal.xyz) * 0.5, 1.0);
+}

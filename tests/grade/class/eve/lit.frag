@@ -1,0 +1,6 @@
+precision mediump float;
+varying vec3 v_Shade;
+
+void main() {
+  gl_FragColor = vec4(v_Shade, 1.0);
+}
