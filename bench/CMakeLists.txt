@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(phongcheck_bench stages_bench.cpp init_bench.cpp cli_bench.cpp)
+add_executable(phongcheck_bench stages_bench.cpp init_bench.cpp cli_bench.cpp grade_bench.cpp)
 target_link_libraries(phongcheck_bench PRIVATE phongcheck_glslang phongcheck_render benchmark::benchmark)
 target_compile_definitions(phongcheck_bench PRIVATE
   PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders"

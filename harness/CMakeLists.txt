@@ -22,6 +22,7 @@ add_library(phongcheck_core STATIC
   pipeline/arrival.cpp
   pipeline/check_step.cpp
   pipeline/precision_check.cpp
+  pipeline/reference_cache.cpp
   study/study.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
@@ -35,6 +36,7 @@ add_library(phongcheck_core STATIC
   grade/class_grade.cpp
   grade/course_points.cpp
   grade/result_cache.cpp
+  report/ci_annotations.cpp
   report/class_report.cpp
   report/gradescope_report.cpp
   report/html_report.cpp

@@ -46,6 +46,7 @@ struct LightingOptions {
   bool emissiveAttenuated = false;     // Ke multiplied by the (first) light's Att
   bool halfFromUnnormalisedL = false;  // H = normalize((light − P) + V), L not normalised first
   bool lightMovedByModel = false;      // the light position turned by the model matrix, as if part of the object
+  bool operator==(const LightingOptions&) const = default;  // whole: the reference cache's key
 };
 
 // One point light in eye space, with its world position kept for the

@@ -34,6 +34,7 @@ struct ShadingModel {
   bool renormalisePerPixel = true;    // wrong model when false
   bool modelMatrixForNormals = false; // wrong model: N by the model-view matrix, not its inverse transpose
   bool directionsPerVertex = false;   // per pixel: L and V made unit at the vertices and interpolated (accepted)
+  bool operator==(const ShadingModel&) const = default;  // whole: the reference cache's key
 };
 
 

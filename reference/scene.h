@@ -15,6 +15,7 @@ struct Camera {
   double fovyDegrees = 45.0;
   double nearPlane = 1.0;
   double farPlane = 10.0;
+  bool operator==(const Camera&) const = default;  // whole: the reference cache's key
 };
 
 // worldFromModel = translate · rotate · scale (scale applied first).
@@ -23,6 +24,7 @@ struct ModelPlacement {
   glm::dvec3 rotationAxis{0.0, 1.0, 0.0};
   double rotationDegrees = 0.0;
   glm::dvec3 scale{1.0};
+  bool operator==(const ModelPlacement&) const = default;  // whole: the reference cache's key
 };
 
 enum class Attenuation { None, InverseDistance, InverseSquare, OpenGL };
@@ -34,6 +36,7 @@ struct Light {
   glm::dvec3 specular{0.0};  // Is
   Attenuation attenuation = Attenuation::None;
   glm::dvec3 attenuationCoefficients{1.0, 0.0, 0.0};  // c1, c2, c3
+  bool operator==(const Light&) const = default;  // whole: the reference cache's key
 };
 
 // Neutral values (DESIGN.md): a term a scene does not use contributes nothing.
@@ -43,6 +46,7 @@ struct Material {
   glm::dvec3 diffuse{0.0};   // Kd
   glm::dvec3 specular{0.0};  // Ks
   double shininess = 1.0;    // Se, as delivered to the shader
+  bool operator==(const Material&) const = default;  // whole: the reference cache's key
 };
 
 struct Scene {
@@ -53,6 +57,7 @@ struct Scene {
   ModelPlacement model;
   std::vector<Light> lights;
   Material material;
+  bool operator==(const Scene&) const = default;  // whole: the reference cache's key
 };
 
 }  // namespace reference

@@ -26,6 +26,7 @@ add_executable(harness_tests
   report/html_report_test.cpp
   report/versions_report_test.cpp
   report/class_report_test.cpp
+  report/ci_annotations_test.cpp
   grade/course_points_test.cpp
   grade/result_cache_test.cpp
   report/output_file_test.cpp

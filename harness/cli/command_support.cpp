@@ -71,7 +71,8 @@ StepResult decidedStep(const std::string& id, Status status, std::string reason,
 }
 
 std::optional<int> prepareOutputs(const CommonOptions& common) {
-  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}, {"--html", common.htmlFile}, {"--gradescope", common.gradescopeFile}});
+  const auto problems = checkOutputPaths({{"--json", common.jsonFile}, {"--junit", common.junitFile}, {"--html", common.htmlFile},
+                                          {"--gradescope", common.gradescopeFile}, {"--codequality", common.codeQualityFile}});
   for (const auto& p : problems) std::cerr << "phongcheck: error: " << p << "\n";
   std::error_code ec;
   if (!common.artifactsDirectory.empty() && std::filesystem::exists(common.artifactsDirectory, ec) &&
@@ -81,9 +82,9 @@ std::optional<int> prepareOutputs(const CommonOptions& common) {
   }
   if (!problems.empty()) return int(ExitCode::BadUsage);
   if (isStandardOutput(common.jsonFile) || isStandardOutput(common.junitFile) || isStandardOutput(common.htmlFile) ||
-      isStandardOutput(common.gradescopeFile))
+      isStandardOutput(common.gradescopeFile) || isStandardOutput(common.codeQualityFile))
     std::cout.rdbuf(std::cerr.rdbuf());
-  for (const auto* file : {&common.jsonFile, &common.junitFile, &common.htmlFile, &common.gradescopeFile}) {
+  for (const auto* file : {&common.jsonFile, &common.junitFile, &common.htmlFile, &common.gradescopeFile, &common.codeQualityFile}) {
     if (auto error = removeStaleOutput(*file); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";
       return int(ExitCode::BadUsage);
@@ -104,6 +105,17 @@ TemporaryFolder::TemporaryFolder(const std::string& prefix) {
 TemporaryFolder::~TemporaryFolder() {
   std::error_code ec;
   if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+}
+
+std::optional<CoursePoints> loadPointsOrReport(const std::string& file, const Suite& suite) {
+  if (file.empty()) return CoursePoints{};
+  auto loaded = loadCoursePoints(file, suite);
+  for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
+  if (!loaded.errors.empty()) {
+    std::cerr << "phongcheck: error: --points " << file << " cannot be used; nothing was checked\n";
+    return std::nullopt;
+  }
+  return loaded.points;
 }
 
 PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {

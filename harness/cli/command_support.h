@@ -30,6 +30,8 @@ int usageError(const std::string& message);
 [[nodiscard]] std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error);
 [[nodiscard]] StepResult decidedStep(const std::string& id, Status status, std::string reason,
                                      std::vector<Diagnostic> diagnostics = {});
+// The course file's points (`file` empty: 1 a step), or nothing after printing why it cannot be used.
+[[nodiscard]] std::optional<CoursePoints> loadPointsOrReport(const std::string& file, const Suite& suite);
 [[nodiscard]] PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs);
 
 // Output paths are looked at before any work: a run never ends with its
@@ -58,6 +60,7 @@ class TemporaryFolder {
 struct WorkerState {
   std::unique_ptr<Validator> validator;
   std::optional<RendererOrError> renderer;
+  ReferenceCache references;  // kept from job to job (a class asks for the same images again and again)
 };
 
 // Explicit bindings (--bind) first, then `shared` (a manifest's [bind]),

@@ -59,19 +59,25 @@ std::string termsUsed(const StepSpec& step) {
 int runCheck(const CheckCommand& command) {
   PairCommand prepared = preparePairCommand(command);
   if (prepared.exitCode) return *prepared.exitCode;
+  CommonOptions common = command.common;
+  if (auto points = loadPointsOrReport(common.pointsFile, *prepared.suite)) common.points = *points;
+  else return int(ExitCode::BadUsage);
   PlannedStep p;
   p.spec = prepared.step;
   p.sources = std::move(prepared.sources);
-  p.options = optionsFor(command.common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
+  p.options = optionsFor(common, *p.spec, prepared.assignments.bindings, {}, prepared.assignments.constants);
   std::vector<PlannedStep> planned;
   planned.push_back(std::move(p));
-  return checkAndReport(std::move(planned), command.common,
+  return checkAndReport(std::move(planned), common,
                         {"phongcheck check", command.step + ": " + command.vertexFile + " + " + command.fragmentFile});
 }
 
 int runRun(const RunCommand& command) {
   const auto suite = loadSuiteOrReport(command.common.suiteFile);
   if (!suite) return int(ExitCode::BadUsage);
+  CommonOptions common = command.common;
+  if (auto points = loadPointsOrReport(common.pointsFile, *suite)) common.points = *points;
+  else return int(ExitCode::BadUsage);
   std::string error;
   std::optional<std::set<std::string>> only, required = std::set<std::string>{};
   if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
@@ -80,12 +86,17 @@ int runRun(const RunCommand& command) {
   std::optional<Manifest> manifest;
   if (!loadSubmission(command.submission, *suite, manifest)) return int(ExitCode::BadUsage);
 
+  if (manifest) {
+    std::error_code ec;
+    const auto relative = std::filesystem::relative(manifest->directory, std::filesystem::current_path(ec), ec);
+    common.annotationRoot = ec || relative == "." ? "" : relative.string();
+  }
   std::vector<const StepSpec*> steps;
   for (const auto& spec : suite->steps)  // suite order: the report's order
     if (!only || only->count(spec.id)) steps.push_back(&spec);
-  std::vector<PlannedStep> planned = planSteps(steps, manifest ? &*manifest : nullptr, *required, command.common);
+  std::vector<PlannedStep> planned = planSteps(steps, manifest ? &*manifest : nullptr, *required, common);
   if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
-  return checkAndReport(std::move(planned), command.common,
+  return checkAndReport(std::move(planned), common,
                         {"phongcheck run", command.submission.empty() ? "the bundled shaders" : command.submission});
 }
 

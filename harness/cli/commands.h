@@ -2,6 +2,8 @@
 // these and main() print or decide exit codes.
 #pragma once
 
+#include "harness/grade/course_points.h"
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -14,6 +16,11 @@ struct CommonOptions {
   std::string junitFile;   // empty: no JUnit report
   std::string htmlFile;    // empty: no HTML report
   std::string gradescopeFile;  // empty: no Gradescope results.json
+  std::string codeQualityFile;  // empty: no GitLab code-quality report
+  std::string annotations;     // "github": workflow-command annotations and a job summary; "none"; "": github under GitHub Actions
+  std::string annotationRoot;  // the submission's folder relative to where the command runs: what the CI's paths start with
+  std::string pointsFile;      // --points: a course file (grade/course_points.h); empty: 1 a step
+  CoursePoints points;         // what it says, once loaded (run, check, grade)
   std::string artifactsDirectory;
   bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
   bool keepSources = false;  // workers send back each step's source lines: set with --html (main), and by versions for its diffs
@@ -73,10 +80,9 @@ struct WatchCommand {
 };
 
 struct GradeCommand {
-  CommonOptions common;      // suite, precision, time and memory limits, workers
+  CommonOptions common;      // suite, points, precision, time and memory limits, workers
   std::string classFolder;   // a subfolder per submission
   std::string outFolder;     // class.csv, class.json, class.html, submissions/NAME/, .cache/
-  std::string pointsFile;    // a course file's [points] (grade/course_points.h); empty: 1 a step
   std::string shard;         // "K/N": only every N-th submission from the K-th (natural order)
   std::string steps;         // comma-separated ids; empty: every step of the ladder
   bool fresh = false;        // check everything again (the cache is rewritten, not read)

@@ -173,13 +173,8 @@ void clearSubmissionsFolder(const fs::path& outFolder, const std::vector<Submiss
 int runGrade(const GradeCommand& command) {
   const auto suite = loadSuiteOrReport(command.common.suiteFile);
   if (!suite) return int(ExitCode::BadUsage);
-  CoursePoints points;
-  if (!command.pointsFile.empty()) {
-    auto loaded = loadCoursePoints(command.pointsFile, *suite);
-    for (const auto& d : loaded.errors) std::cerr << formatDiagnostic(d) << "\n";
-    if (!loaded.errors.empty()) return usageError("--points " + command.pointsFile + " cannot be used; nothing was graded");
-    points = loaded.points;
-  }
+  const auto points = loadPointsOrReport(command.common.pointsFile, *suite);
+  if (!points) return int(ExitCode::BadUsage);
   const auto [shardIndex, shardCount] = command.shard.empty() ? std::pair{1, 1} : parseShard(command.shard);
   if (shardCount == 0) return usageError("--shard " + command.shard + ": K/N with 1 ≤ K ≤ N ≤ 1000, e.g. 2/4");
   std::error_code ec;
@@ -303,7 +298,7 @@ int runGrade(const GradeCommand& command) {
         written = false;
       }
     }
-    grade.submissions.push_back(gradedSubmission(s.name, s.origin, s.note.empty() ? s.unusable : s.note, run, points));
+    grade.submissions.push_back(gradedSubmission(s.name, s.origin, s.note.empty() ? s.unusable : s.note, run, *points));
     const auto& g = grade.submissions.back();
     std::cout << fmt::format("{}: {:g} of {:g} points", s.name, g.total(), g.outOf());
     std::map<Status, int> counts;

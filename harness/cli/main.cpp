@@ -44,6 +44,9 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
                  "write an HTML report to this file: images, findings and the source side by side (whole or not at all)");
   app.add_option("--gradescope", common.gradescopeFile,
                  "write Gradescope's autograder results.json here (a test per step, 1 point each)");
+  app.add_option("--codequality", common.codeQualityFile, "write GitLab's code-quality JSON here: diagnostics and findings at their lines");
+  app.add_option("--annotations", common.annotations, "github: print GitHub Actions annotations and append a job summary (the default when GITHUB_ACTIONS=true); none")
+      ->check(CLI::IsMember({"github", "none"}));
   app.add_option("--artifacts", common.artifactsDirectory,
                  "for each failing scene, write the rendered and expected images and an error map (PNG) here");
   app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
@@ -65,6 +68,7 @@ int dispatch(int argc, char** argv) {
   checkApp->add_option("FRAG", check.fragmentFile, "fragment shader file")->required();
   checkApp->add_option("--bind", check.binds, "NAME=QUANTITY: what the shader's input NAME receives")->take_all();
   checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all();
+  checkApp->add_option("--points", check.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*checkApp, check.common);
 
   phongcheck::RunCommand run;
@@ -73,6 +77,7 @@ int dispatch(int argc, char** argv) {
   runApp->add_option("--steps", run.steps, "only these steps, comma-separated");
   runApp->add_option("--require", run.require,
                      "STEPS|all: a listed step the manifest does not map is `invalid` instead of left out (a course's CI gate)");
+  runApp->add_option("--points", run.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*runApp, run.common);
 
   phongcheck::StressCommand stress;
@@ -88,7 +93,7 @@ int dispatch(int argc, char** argv) {
   versionsApp->add_option("--steps", versions.steps, "only these steps, comma-separated");
   addCommon(*versionsApp, versions.common);
   versionsApp->remove_option(versionsApp->get_option("--junit"));
-  versionsApp->remove_option(versionsApp->get_option("--gradescope"));
+  for (const char* notHere : {"--gradescope", "--codequality", "--annotations"}) versionsApp->remove_option(versionsApp->get_option(notHere));
 
   phongcheck::WatchCommand watch;
   std::vector<std::string> watchTargets;
@@ -100,18 +105,18 @@ int dispatch(int argc, char** argv) {
   addCommon(*watchApp, watch.common);
   watchApp->remove_option(watchApp->get_option("--junit"));
   watchApp->remove_option(watchApp->get_option("--json"));
-  watchApp->remove_option(watchApp->get_option("--gradescope"));
+  for (const char* notHere : {"--gradescope", "--codequality", "--annotations"}) watchApp->remove_option(watchApp->get_option(notHere));
 
   phongcheck::GradeCommand grade;
   auto* gradeApp = app.add_subcommand("grade", "grade a class: every subfolder a submission; class.csv, class.html and a report each");
   gradeApp->add_option("CLASS", grade.classFolder, "a folder with a subfolder per submission")->required();
   gradeApp->add_option("--out", grade.outFolder, "where class.csv, class.json, class.html, submissions/NAME/ and the cache go")->required();
-  gradeApp->add_option("--points", grade.pointsFile, "a course file: [points] per step (default 1 each), partial_credit");
+  gradeApp->add_option("--points", grade.common.pointsFile, "a course file: [points] per step (default 1 each), partial_credit");
   gradeApp->add_option("--shard", grade.shard, "K/N: grade only every N-th submission from the K-th (a CI matrix job); `merge` joins them");
   gradeApp->add_option("--steps", grade.steps, "only these steps, comma-separated");
   gradeApp->add_flag("--fresh", grade.fresh, "check every program again instead of taking results from the cache");
   addCommon(*gradeApp, grade.common);
-  for (const char* notHere : {"--json", "--junit", "--html", "--gradescope", "--artifacts"})
+  for (const char* notHere : {"--json", "--junit", "--html", "--gradescope", "--artifacts", "--codequality", "--annotations"})
     gradeApp->remove_option(gradeApp->get_option(notHere));
 
   phongcheck::MergeCommand merge;

@@ -1,6 +1,7 @@
 #include "harness/cli/step_plan.h"
 
 #include "harness/cli/command_support.h"
+#include "harness/report/ci_annotations.h"
 #include "harness/report/json_text.h"
 #include "harness/report/output_file.h"
 #include "harness/report/json_report.h"
@@ -12,6 +13,8 @@
 #include "harness/source/read_source.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -104,7 +107,9 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources) {
     ShaderPair shaders;
     if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
     if (!state->validator) state->validator = makeGlslangValidator();
-    JobResult checked{checkStep(*p.spec, shaders, p.options, *state->validator, *state->renderer->renderer),
+    CheckOptions options = p.options;
+    options.references = &state->references;
+    JobResult checked{checkStep(*p.spec, shaders, options, *state->validator, *state->renderer->renderer),
                       state->renderer->renderer->describe(), {}};
     if (keepSources)
       for (Stage stage : {Stage::Vertex, Stage::Fragment}) checked.step.checkedSources.push_back(checkedSource(stage, shaders.of(stage)));
@@ -151,14 +156,33 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
   return run;
 }
 
+bool annotatesForGithub(const CommonOptions& common) {
+  if (!common.annotations.empty()) return common.annotations == "github";
+  const char* actions = std::getenv("GITHUB_ACTIONS");
+  return actions && std::string(actions) == "true";
+}
+
+void printGithubAnnotations(const RunResult& run, const CommonOptions& common) {
+  std::cout << githubAnnotations(locatedClaims(run, common.annotationRoot));
+  const char* summary = std::getenv("GITHUB_STEP_SUMMARY");
+  if (!summary || !*summary) return;
+  std::ofstream out(summary, std::ios::app);  // GitHub's file, shared by the job's steps: appended to
+  out << githubStepSummary(run);
+  if (!out) std::cerr << "phongcheck: warning: GITHUB_STEP_SUMMARY " << summary << " could not be appended to\n";
+}
+
 bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page) {
   bool ok = true;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - common.started).count();
   const std::pair<std::string, std::string> reports[] = {
-      {common.gradescopeFile, common.gradescopeFile.empty() ? "" : jsonText(toGradescope(run, seconds), 2)},
+      {common.gradescopeFile, common.gradescopeFile.empty() ? "" : jsonText(toGradescope(run, seconds, common.points), 2)},
       {common.jsonFile, json},
       {common.junitFile, common.junitFile.empty() ? "" : toJunitXml(run, "phongcheck")},
-      {common.htmlFile, common.htmlFile.empty() ? "" : toHtml(run, page)}};
+      {common.htmlFile, common.htmlFile.empty() ? "" : toHtml(run, page)},
+      {common.codeQualityFile, common.codeQualityFile.empty() ? ""
+                                                           : jsonText(toCodeQuality(locatedClaims(run, common.annotationRoot),
+                                                                                    (std::filesystem::path(common.annotationRoot) / kManifestName).lexically_normal().string()),
+                                                                      2)}};
   for (const auto& [file, contents] : reports) {
     if (file.empty()) continue;
     if (auto error = writeOutputFile(file, contents); !error.empty()) {
@@ -185,6 +209,7 @@ int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common
   // A CI gate must not go green on a run that judged nothing.
   const bool nothingChecked = std::none_of(run.steps.begin(), run.steps.end(), [](const StepResult& s) { return s.status != Status::Skipped; });
   if (nothingChecked) std::cout << "nothing was checked: " << (run.steps.empty() ? "no step to check" : "every step was skipped") << "\n";
+  if (annotatesForGithub(common)) printGithubAnnotations(run, common);
   const bool written = writeReportFiles(run, common, common.jsonFile.empty() ? "" : jsonText(toJson(run), 2), page);
   if (!written) return int(ExitCode::InternalError);
   return nothingChecked && run.status != Status::Error ? int(ExitCode::SomeDidNotPass) : int(exitCodeFor(run.status));

@@ -69,7 +69,11 @@ using StepDone = std::function<void(const StepResult& step, const std::string& r
 // Checks the steps, printing each as it is final (a long run is never
 // silent until its end), then the summary and the report files; the exit code.
 [[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page);
-// --json, --junit, --html and --gradescope (each whole or not at all); false after printing why.
+// Whether GitHub annotations are asked for (--annotations, else GITHUB_ACTIONS=true).
+[[nodiscard]] bool annotatesForGithub(const CommonOptions& common);
+// The annotations on standard output and, under GitHub Actions, the job summary appended to $GITHUB_STEP_SUMMARY.
+void printGithubAnnotations(const RunResult& run, const CommonOptions& common);
+// --json, --junit, --html, --gradescope and --codequality (each whole or not at all); false after printing why.
 [[nodiscard]] bool writeReportFiles(const RunResult& run, const CommonOptions& common, const std::string& json, const HtmlPage& page);
 
 }  // namespace phongcheck

@@ -337,7 +337,8 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   std::pair<reference::ReferenceImage, int> lecture;  // the lecture's model's image and failing pixels, once a variant is closer
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
-    auto image = reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
+    auto image = options.references ? options.references->imageFor(spec, delivered, mesh, candidate.model)
+                                    : reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
     result.referenceMs += msSince(referenceStart);
     if (!image.ok()) {
       result.status = Status::Error;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "harness/bind/binding_plan.h"
+#include "harness/pipeline/reference_cache.h"
 #include "harness/pipeline/step_result.h"
 #include "harness/render/renderer.h"
 #include "harness/source/shader_source.h"
@@ -36,6 +37,9 @@ struct CheckOptions {
   // False: a failing scene gets its verdict and nothing more (no probes,
   // no term fit): init asks only whether a program passes.
   bool diagnose = true;
+  // The worker's reference images, kept from step to step (not owned);
+  // null: each is computed afresh.
+  ReferenceCache* references = nullptr;
 };
 
 // A step's options from a submission: its explicit bindings, the shared

@@ -7,8 +7,6 @@
 namespace phongcheck {
 namespace {
 
-constexpr double kPointsPerStep = 1.0;
-
 // Markdown for the student: the status, why, the best findings and the
 // errors at their lines. Text from the submission goes in code spans or
 // blocks where it could hold Markdown of its own.
@@ -31,17 +29,17 @@ std::string stepOutput(const StepResult& step) {
 
 }  // namespace
 
-nlohmann::ordered_json toGradescope(const RunResult& run, double executionSeconds) {
+nlohmann::ordered_json toGradescope(const RunResult& run, double executionSeconds, const CoursePoints& coursePoints) {
   using ojson = nlohmann::ordered_json;
   auto tests = ojson::array();
   double score = 0.0;
   for (const auto& step : run.steps) {
     const bool passedIt = step.status == Status::Pass;
-    const double points = passedIt ? kPointsPerStep : 0.0;
+    const double points = coursePoints.earned(step);
     score += points;
     tests.push_back({{"name", step.id},
                      {"score", points},
-                     {"max_score", kPointsPerStep},
+                     {"max_score", coursePoints.of(step.id)},
                      {"status", passedIt ? "passed" : "failed"},
                      {"output", stepOutput(step)},
                      {"output_format", "md"},

@@ -628,6 +628,8 @@ class Grade : public ::testing::Test {
     fs::create_directories(scratch_);
     fs::copy(PHONGCHECK_TESTS_DIR "/grade/class", scratch_ / "class", fs::copy_options::recursive);
     fs::remove(scratch_ / "class" / "README.md");
+    unsetenv("GITHUB_ACTIONS");  // a test run under GitHub Actions sees what any other does
+    unsetenv("GITHUB_STEP_SUMMARY");
   }
   void TearDown() override { fs::remove_all(scratch_); }
   // dan's endless loop costs one timeout per grading that checks it.
@@ -714,6 +716,38 @@ TEST_F(Grade, TwoShardsMergedAreTheUnshardedOutputByteForByte) {
   };
   EXPECT_EQ(reports(scratch_ / "merged"), reports(scratch_ / "whole"));
   EXPECT_EQ(reports(scratch_ / "merged").size(), 5u + 11u);  // five folders, two reports each, eve's manifest
+}
+
+// Under GitHub Actions a run annotates the student's line and appends a job
+// summary; --codequality writes GitLab's report; --points weighs the
+// Gradescope tests. cleo's vertex shader lacks a semicolon at line 8.
+TEST_F(Grade, CiAnnotationsCodeQualityAndPointsOnRun) {
+  std::ofstream(scratch_ / "summary.md") << "earlier step's summary\n";
+  std::ofstream(scratch_ / "course.toml") << "[points]\n\"b-normals\" = 2\n";
+  const std::string suite = PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml";
+  const std::string env = "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=" + quoted((scratch_ / "summary.md").string()) + " ";
+  const std::string command = "cd " + quoted(scratch_.string()) + " && env " + env + quoted(PHONGCHECK_BINARY) + " run class/cleo --require all --suite " +
+                              quoted(suite) + " --codequality cq.json --gradescope gs.json --points course.toml >stdout 2>stderr";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string out = slurp(scratch_ / "stdout");
+  EXPECT_NE(out.find("\n::error file=class/cleo/shader.vert,line=8,"), std::string::npos) << out;
+  EXPECT_NE(out.find("\n::error title=phongcheck b-normals::invalid: the manifest maps no shaders to this step"), std::string::npos) << out;
+  const std::string summary = slurp(scratch_ / "summary.md");
+  EXPECT_EQ(summary.rfind("earlier step's summary\n", 0), 0u) << summary;
+  EXPECT_NE(summary.find("| a-normals | invalid | the shaders do not compile or link (glslang) |"), std::string::npos) << summary;
+  const auto cq = nlohmann::json::parse(slurp(scratch_ / "cq.json"));
+  ASSERT_TRUE(cq.is_array());
+  ASSERT_GE(cq.size(), 2u);
+  EXPECT_EQ(cq[0]["location"]["path"], "class/cleo/shader.vert");
+  EXPECT_EQ(cq[0]["location"]["lines"]["begin"], 8);
+  const auto gs = nlohmann::json::parse(slurp(scratch_ / "gs.json"));
+  ASSERT_EQ(gs["tests"].size(), 2u);
+  EXPECT_EQ(gs["tests"][0]["max_score"], 1.0);
+  EXPECT_EQ(gs["tests"][1]["max_score"], 2.0);
+  // Outside GitHub Actions, nothing of it.
+  const Outcome plain = runInFolder(scratch_, {"run", "class/cleo", "--suite", suite}, scratch_, nullptr);
+  EXPECT_EQ(plain.out.find("::error"), std::string::npos) << plain.out;
 }
 
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
