@@ -17,6 +17,7 @@ add_library(phongcheck_core STATIC
   core/plugin_path.cpp
   core/natural_order.cpp
   core/sha256.cpp
+  core/terminal.cpp
   core/text_diff.cpp
   core/status.cpp
   pipeline/arrival.cpp

@@ -3,12 +3,14 @@
 #include "harness/cli/commands.h"
 #include "harness/core/clean_text.h"
 #include "harness/core/status.h"
+#include "harness/core/terminal.h"
 #include "harness/core/version.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <malloc.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -226,6 +228,8 @@ int main(int argc, char** argv) {
     phongcheck::CleaningStreambuf cleanOut(rawOut), cleanErr(rawErr);
     std::cout.rdbuf(&cleanOut);
     std::cerr.rdbuf(&cleanErr);
+    if (phongcheck::wantsColour(STDOUT_FILENO)) phongcheck::enableColour(std::cout, STDOUT_FILENO);
+    if (phongcheck::wantsColour(STDERR_FILENO)) phongcheck::enableColour(std::cerr, STDERR_FILENO);
     code = dispatch(argc, argv);
     std::cout.flush();
     std::cerr.flush();

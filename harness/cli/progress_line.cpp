@@ -1,5 +1,7 @@
 #include "harness/cli/progress_line.h"
 
+#include "harness/core/terminal.h"
+
 #include <fmt/format.h>
 
 #include <unistd.h>
@@ -7,44 +9,37 @@
 #include <iostream>
 
 namespace phongcheck {
-namespace {
-
-void writeRaw(const std::string& text) {
-  std::cerr.flush();  // what was printed before comes first
-  for (std::size_t at = 0; at < text.size();) {
-    const ssize_t n = ::write(STDERR_FILENO, text.data() + at, text.size() - at);
-    if (n <= 0) return;
-    at += std::size_t(n);
-  }
-}
-
-}  // namespace
 
 ProgressLine::ProgressLine(std::string what, std::size_t total)
     : what_(std::move(what)), total_(total), onTerminal_(isatty(STDERR_FILENO) == 1), started_(std::chrono::steady_clock::now()) {}
 
 ProgressLine::~ProgressLine() {
-  if (shown_) writeRaw("\r\033[K");
+  // Blanks over the line, not an erase sequence: a dumb terminal knows only the carriage return.
+  if (shown_) writeRaw(std::cerr, STDERR_FILENO, "\r" + std::string(width_, ' ') + "\r");
 }
 
 void ProgressLine::advance(std::size_t done) {
   done_ += done;
-  draw(false);
+  draw();
 }
 
-void ProgressLine::draw(bool force) {
+void ProgressLine::draw() {
   if (!onTerminal_ || total_ == 0) return;
   const auto now = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(now - started_).count();
   // Nothing for work that ends within a second; then ten updates a second at most.
-  if (!force && (seconds < 1.0 || now - lastDrawn_ < std::chrono::milliseconds(100))) return;
+  if (seconds < 1.0 || now - lastDrawn_ < std::chrono::milliseconds(100)) return;
   lastDrawn_ = now;
-  const double rate = seconds > 0 ? double(done_) / seconds : 0.0;
+  const double rate = double(done_) / seconds;
   const std::string left = done_ > 0 && done_ < total_ ? fmt::format(", about {:.0f} s left", double(total_ - done_) / rate) : "";
   constexpr int kBar = 20;
   const int filled = int(kBar * double(done_) / double(total_));
-  writeRaw(fmt::format("\r\033[K[{}{}] {}: {}/{}, {:.1f}/s{}", std::string(filled, '#'), std::string(kBar - filled, ' '), what_, done_,
-                       total_, rate, left));
+  std::string line = fmt::format("[{}{}] {}: {}/{}, {:.1f}/s{}", std::string(filled, '#'), std::string(kBar - filled, ' '), what_, done_,
+                                 total_, rate, left);
+  const std::size_t shownWidth = line.size();
+  if (line.size() < width_) line += std::string(width_ - line.size(), ' ');  // over a longer line before it
+  width_ = std::max(width_, shownWidth);
+  writeRaw(std::cerr, STDERR_FILENO, "\r" + line);
   shown_ = true;
 }
 

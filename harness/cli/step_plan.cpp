@@ -205,7 +205,7 @@ int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common
   const RunResult run = checkInWorkers(std::move(planned), common, show);
   if (!headerShown) printReportHeader(std::cout, run.renderer);
   else if (!rendererShown && !run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
-  std::cout << summaryLine(run) << "\n";
+  printSummaryLine(std::cout, run);
   // A CI gate must not go green on a run that judged nothing.
   const bool nothingChecked = std::none_of(run.steps.begin(), run.steps.end(), [](const StepResult& s) { return s.status != Status::Skipped; });
   if (nothingChecked) std::cout << "nothing was checked: " << (run.steps.empty() ? "no step to check" : "every step was skipped") << "\n";

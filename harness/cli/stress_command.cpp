@@ -3,6 +3,7 @@
 // pixels and pixels with no defined answer. It passes when every scene does
 // what the catalogue expects of a correct shader.
 #include "harness/report/json_text.h"
+#include "harness/cli/progress_line.h"
 #include "harness/cli/command_support.h"
 #include "harness/cli/step_plan.h"
 #include "harness/pipeline/precision_check.h"
@@ -124,7 +125,9 @@ std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned,
             {{"step", p.spec->id}, {"scene", d.scene}, {"drifting_pixels", d.driftingPixels}, {"max_drift", d.maxDrift},
              {"x", d.x}, {"y", d.y}, {"error", d.error}}};
   };
-  auto results = runJobs(rows.size(), job, [&](std::size_t i) { return rows[i]->spec->id; }, poolOptions(common, rows.size()));
+  ProgressLine progress("precision: mediump as fp16", rows.size());
+  auto results = runJobs(rows.size(), job, [&](std::size_t i) { return rows[i]->spec->id; }, poolOptions(common, rows.size()),
+                         [&](std::size_t, const JobResult&) { progress.advance(); });
   std::vector<nlohmann::json> out;
   for (std::size_t i = 0; i < results.size(); ++i) {
     auto extra = results[i].extra;
@@ -174,7 +177,11 @@ int runStress(const StressCommand& command) {
   auto planned = planSteps(steps, manifest ? &*manifest : nullptr, {}, command.common);
   for (auto& p : planned) p.options.explainHiddenNan = true;
   const std::vector<nlohmann::json> drifts = precisionOf(planned, *suite, command.common);
-  const RunResult run = checkInWorkers(std::move(planned), command.common);
+  RunResult run;
+  {
+    ProgressLine progress("stress scenes", planned.size());
+    run = checkInWorkers(std::move(planned), command.common, [&](const StepResult&, const std::string&) { progress.advance(); });
+  }
 
   std::vector<StressRow> rows;
   std::string leftOut;

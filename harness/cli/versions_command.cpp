@@ -7,6 +7,7 @@
 #include "harness/cli/command_support.h"
 #include "harness/cli/commands.h"
 #include "harness/cli/program_key.h"
+#include "harness/cli/progress_line.h"
 #include "harness/core/natural_order.h"
 #include "harness/report/json_text.h"
 #include "harness/report/output_file.h"
@@ -191,7 +192,11 @@ int runVersions(const VersionsCommand& command) {
   }
   std::cout << "\n" << unique.size() << " distinct programs to check, " << reused << " the same as in an earlier version (not checked again)\n\n";
 
-  const RunResult checked = checkInWorkers(std::move(unique), common);
+  RunResult checked;
+  {
+    ProgressLine progress("checking programs", unique.size());
+    checked = checkInWorkers(std::move(unique), common, [&](const StepResult&, const std::string&) { progress.advance(); });
+  }
   std::vector<VersionRun> runs;
   for (std::size_t v = 0; v < versions.size(); ++v) {
     VersionRun run{versions[v].name, {}};

@@ -1,5 +1,7 @@
 #include "harness/report/terminal_report.h"
 
+#include "harness/core/terminal.h"
+
 #include <fmt/format.h>
 
 #include <map>
@@ -28,6 +30,20 @@ std::string failingOf(const StepResult& step) {
   return any ? fmt::format("{}/{}", failing, compared) : "-";
 }
 
+// The status padded to `width`, coloured where `out` takes colour (core/terminal.h).
+void writeStatus(std::ostream& out, Status s, int width) {
+  const std::string text = fmt::format("{:<{}}", statusName(s), width);
+  switch (s) {
+    case Status::Pass: return writeColoured(out, Colour::Green, text);
+    case Status::Fail: return writeColoured(out, Colour::Red, text);
+    case Status::Invalid:
+    case Status::Timeout:
+    case Status::Crash: return writeColoured(out, Colour::Magenta, text);
+    case Status::Error: return writeColoured(out, Colour::Yellow, text);
+    case Status::Skipped: return writeColoured(out, Colour::Dim, text);
+  }
+}
+
 }  // namespace
 
 std::string summaryLine(const RunResult& run) {
@@ -42,6 +58,13 @@ std::string summaryLine(const RunResult& run) {
                      parts.empty() ? "none checked" : parts);
 }
 
+void printSummaryLine(std::ostream& out, const RunResult& run) {
+  const std::string line = summaryLine(run);
+  const std::size_t status = statusName(run.status).size();
+  writeStatus(out, run.status, 0);
+  out << line.substr(status) << "\n";
+}
+
 void printReportHeader(std::ostream& out, const std::string& renderer) {
   if (!renderer.empty()) out << "renderer: " << renderer << "\n";
   out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", "STEP", "STATUS", "MAX ERR", "FAILING PX",
@@ -52,17 +75,19 @@ void printTerminalReport(std::ostream& out, const RunResult& run) {
   printReportHeader(out, run.renderer);
   std::set<std::string> warningsShown;
   for (const auto& step : run.steps) printStep(out, step, warningsShown);
-  out << summaryLine(run) << "\n";
+  printSummaryLine(out, run);
 }
 
 void printStep(std::ostream& out, const StepResult& step, std::set<std::string>& warningsShown) {
-  out << fmt::format("{:<24} {:<8} {:>9} {:>15} {:>10} {:>10} {:>11}\n", step.id, statusName(step.status),
-                     maxErrorOf(step), failingOf(step), ms(step.timings.validateMs), ms(step.timings.compileMs),
-                     ms(step.timings.firstDrawMs));
+  out << fmt::format("{:<24} ", step.id);
+  writeStatus(out, step.status, 8);
+  out << fmt::format(" {:>9} {:>15} {:>10} {:>10} {:>11}\n", maxErrorOf(step), failingOf(step), ms(step.timings.validateMs),
+                     ms(step.timings.compileMs), ms(step.timings.firstDrawMs));
   if (!step.vertexSource.empty()) out << "  checked " << step.vertexSource << " + " << step.fragmentSource << "\n";
   for (const auto& scene : step.scenes) {
-    out << fmt::format("  {:<22} {:<8} {:>9} {:>15}   draw {}, reference {}, compare {}\n", scene.name,
-                       statusName(scene.status),
+    out << fmt::format("  {:<22} ", scene.name);
+    writeStatus(out, scene.status, 8);
+    out << fmt::format(" {:>9} {:>15}   draw {}, reference {}, compare {}\n",
                        scene.comparison ? fmt::format("{:.5f}", scene.comparison->maxError) : "-",
                        scene.comparison ? fmt::format("{}/{}", scene.comparison->failingPixels,
                                                       scene.comparison->comparedPixels + scene.comparison->edgePixels)

@@ -19,5 +19,7 @@ void printReportHeader(std::ostream& out, const std::string& renderer);
 // share programs, and the same unbound input is said once); it is added.
 void printStep(std::ostream& out, const StepResult& step, std::set<std::string>& warningsShown);
 [[nodiscard]] std::string summaryLine(const RunResult& run);
+// The summary line, its status coloured where `out` takes colour (core/terminal.h).
+void printSummaryLine(std::ostream& out, const RunResult& run);
 
 }  // namespace phongcheck

@@ -633,9 +633,9 @@ class Grade : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(scratch_); }
   // dan's endless loop costs one timeout per grading that checks it.
+  static constexpr const char* kTimeout = phongcheck::kAddressSanitizer ? "8" : "2";
   Outcome grade(std::vector<std::string> extra) {
-    std::vector<std::string> args = {"grade", "class", "--suite", PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml", "--timeout",
-                                     phongcheck::kAddressSanitizer ? "8" : "2"};
+    std::vector<std::string> args = {"grade", "class", "--suite", PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml", "--timeout", kTimeout};
     args.insert(args.end(), extra.begin(), extra.end());
     return runInFolder(scratch_, args, scratch_, nullptr);
   }
@@ -748,6 +748,33 @@ TEST_F(Grade, CiAnnotationsCodeQualityAndPointsOnRun) {
   // Outside GitHub Actions, nothing of it.
   const Outcome plain = runInFolder(scratch_, {"run", "class/cleo", "--suite", suite}, scratch_, nullptr);
   EXPECT_EQ(plain.out.find("::error"), std::string::npos) << plain.out;
+}
+
+// On a terminal (a pseudo-terminal made by script(1)) statuses are coloured
+// and a grading longer than a second shows a progress line; NO_COLOR turns
+// the colour off; in a pipe (every other test) there is neither.
+TEST_F(Grade, ColourAndProgressOnATerminalOnly) {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) to make a terminal";
+  auto onTerminal = [&](const std::string& env, const std::string& args) {
+    const std::string inner = "env " + env + " " + quoted(PHONGCHECK_BINARY) + " " + args;
+    const std::string command = "cd " + quoted(scratch_.string()) + " && script -qec " + quoted(inner) + " /dev/null >terminal 2>&1";
+    (void)std::system(command.c_str());
+    return slurp(scratch_ / "terminal");
+  };
+  const std::string suite = quoted(PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml");
+  const std::string coloured = onTerminal("TERM=xterm", "run class/ben --suite " + suite);
+  EXPECT_NE(coloured.find("\033[32mpass    \033[0m"), std::string::npos) << coloured;
+  EXPECT_NE(coloured.find("\033[31mfail    \033[0m"), std::string::npos) << coloured;
+  const std::string plain = onTerminal("TERM=xterm NO_COLOR=1", "run class/ben --suite " + suite);
+  EXPECT_EQ(plain.find('\033'), std::string::npos) << plain;
+  EXPECT_NE(plain.find("fail"), std::string::npos) << plain;
+  // dan's endless loop holds the grading past a second: the progress line shows, then is blanked.
+  const std::string grading = onTerminal("TERM=xterm", "grade class --out graded --suite " + suite + " --jobs 1 --timeout " + kTimeout);
+  EXPECT_NE(grading.find("\r[#"), std::string::npos) << grading;
+  EXPECT_NE(grading.find("checking programs: "), std::string::npos) << grading;
+  const Outcome piped = grade({"--out", "graded"});
+  EXPECT_EQ(piped.err.find('\r'), std::string::npos) << piped.err;
+  EXPECT_EQ(piped.out.find('\033'), std::string::npos);
 }
 
 // A loop of symbolic links and a 300-byte file name in a manifest threw out
