@@ -1,14 +1,17 @@
 // Opens phongcheck's HTML reports in a real browser (Debian's Chromium,
 // driven by playwright-core) and checks what a student would see:
-//   node check_pages.mjs OUT_DIR PAGE:KIND ...   (KIND: passing, failing, hostile, versions)
+//   node check_pages.mjs OUT_DIR PAGE:KIND ...   (KIND: passing, failing, hostile, versions, class)
 // For every page: no console error (a CSP violation is one), no request
 // but the page itself, every image decoded, the status badges there. A
 // failing page has findings, three images per failing scene and the worst
 // pixel framed; the hostile page ran nothing; the versions page has its
-// table and the diff of the break. A full-page screenshot of each
+// table and the diff of the break; the class page its causes and grid, every
+// link to a submission's report a file that is there. A full-page screenshot of each
 // goes to OUT_DIR, for CI to keep.
 import { chromium } from 'playwright-core';
+import fs from 'node:fs';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { pathToFileURL } from 'node:url';
 
 const [outDir, ...pages] = process.argv.slice(2);
@@ -36,7 +39,9 @@ try {
       title: document.title,
       scripts: document.scripts.length,
       images: [...document.images].map((i) => ({ ok: i.complete && i.naturalWidth > 0, alt: i.alt })),
-      statuses: [...document.querySelectorAll('summary .status, table.versions .status')].map((s) => s.textContent),
+      statuses: [...document.querySelectorAll('summary .status, table.versions .status, table.grid .status')].map((s) => s.textContent),
+      reportLinks: [...document.querySelectorAll('table.grid a, table.index li a')].map((a) => a.href),
+      causes: document.querySelectorAll('table.index li').length,
       diffLines: [...document.querySelectorAll('pre.diff span')].map((s) => s.className),
       findings: document.querySelectorAll('li.finding').length,
       figures: [...document.querySelectorAll('.pictures')].map((p) => p.querySelectorAll('img').length),
@@ -50,7 +55,12 @@ try {
     expect(seen.images.every((i) => i.ok), `${name}: images not decoded: ${seen.images.filter((i) => !i.ok).length}`);
     expect(seen.statuses.length > 0, `${name}: no step status shown`);
     expect(seen.scripts === 0 && dialogs.length === 0 && !seen.pwned, `${name}: something ran: ${JSON.stringify({ scripts: seen.scripts, dialogs, title: seen.title })}`);
-    if (kind === 'versions') {
+    if (kind === 'class') {
+      for (const s of ['pass', 'fail', 'invalid']) expect(seen.statuses.includes(s), `${name}: no ${s} in the grid: ${seen.statuses}`);
+      expect(seen.causes > 0, `${name}: no cause listed`);
+      const targets = seen.reportLinks.map((href) => fileURLToPath(href.split('#')[0]));
+      expect(targets.length > 0 && targets.every((t) => fs.existsSync(t)), `${name}: links to reports that are not there: ${targets.filter((t) => !fs.existsSync(t))}`);
+    } else if (kind === 'versions') {
       expect(seen.statuses.includes('pass') && seen.statuses.includes('fail'), `${name}: statuses ${seen.statuses}`);
       expect(seen.diffLines.includes('removed') && seen.diffLines.includes('added'), `${name}: no diff of the break shown`);
     } else if (kind === 'passing') {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The browser test (CTest `browser`): makes the HTML pages of a passing run,
-# a failing check, a check whose shader comment holds a script and a
-# versions run, then
+# a failing check, a check whose shader comment holds a script, a
+# versions run and a class graded, then
 # opens them in Debian's Chromium (check_pages.mjs). Screenshots go to OUT.
 #   run.sh PHONGCHECK SHADERS_DIR OUT
 # Where Chromium or playwright-core is missing it is skipped (exit 77),
@@ -34,5 +34,9 @@ sed 's|reflect(-lightDirection, normal);|reflect(lightDirection, normal); // </s
 # Three saved versions, the middle one bad (an e2e case's folders).
 (cd "$here/../e2e/cases/versions-say-which-version-broke-a-step" && "$phongcheck" versions --timeout 120 ver1 ver2BAD ver10 --html "$out/versions.html" >/dev/null) ||
   { echo "versions did not run"; exit 1; }
+# The class of five, less dan (his endless loop would hold the test for the whole timeout).
+cp -r "$here/../grade/class" "$out/class" && rm -rf "$out/class/dan" "$out/class/README.md"
+"$phongcheck" grade "$out/class" --out "$out/graded" --suite "$here/../e2e/suites/two-steps.toml" --timeout 120 >/dev/null ||
+  { echo "grade did not run"; exit 1; }
 cd "$here" && node check_pages.mjs "$out" "$out/passing.html:passing" "$out/failing.html:failing" "$out/hostile.html:hostile" \
-  "$out/versions.html:versions"
+  "$out/versions.html:versions" "$out/graded/class.html:class"
