@@ -3,6 +3,8 @@
 // of the whole bundled ladder, with Mesa's shader cache warm (one run first,
 // not timed). Issue 13's budgets on 2 cores: check ≤ 120 ms, ladder ≤ 0.2 s.
 // And `watch`: a save of the fragment shader to the verdict line, p50 ≤ 100 ms.
+#include "bench/run_quietly.h"
+
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -24,23 +26,7 @@ extern char** environ;
 
 namespace {
 
-// Runs the command with its output thrown away; its exit status.
-int runQuietly(std::vector<std::string> args) {
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using bench::runQuietly;
 
 void timeCommand(benchmark::State& state, const std::vector<std::string>& args) {
   if (runQuietly(args) != 0) state.SkipWithError("the command did not pass");  // also warms the shader cache
