@@ -152,10 +152,112 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
 // Where a row's result comes from.
 struct Row {
   PlannedStep own;
-  std::string digest;                  // empty: decided without a program
-  std::optional<std::size_t> job;      // an index into the programs checked now
+  std::optional<std::size_t> job;  // an index into the programs checked now
   std::optional<CachedStep> cached;
 };
+
+// Every submission's rows, and the programs to check: each once, whoever
+// shares it, and only if the cache lacks it.
+struct GradingPlan {
+  std::vector<std::vector<Row>> rows;  // per submission, in the ladder's order
+  std::vector<PlannedStep> programs;
+  std::vector<std::string> programDigests;
+  std::size_t fromCache = 0, shared = 0;
+};
+
+GradingPlan planGrading(const std::vector<Submission>& submissions, const std::vector<const StepSpec*>& steps, const CommonOptions& common,
+                        const ResultCache& cache, bool fresh) {
+  std::set<std::string> every;
+  for (const StepSpec* spec : steps) every.insert(spec->id);
+  GradingPlan plan;
+  plan.rows.resize(submissions.size());
+  SourceBytes bytes;
+  std::map<std::string, std::size_t> programByDigest;
+  std::map<std::string, std::optional<CachedStep>> looked;
+  for (std::size_t i = 0; i < submissions.size(); ++i) {
+    const Submission& s = submissions[i];
+    if (!s.manifest) {
+      for (const StepSpec* spec : steps) {
+        Row row;
+        row.own.spec = spec;
+        row.own.decided = decidedStep(spec->id, Status::Invalid, s.unusable, s.unusableBecause);
+        plan.rows[i].push_back(std::move(row));
+      }
+      continue;
+    }
+    for (auto& planned : planSteps(steps, &*s.manifest, every, common)) {
+      Row row{std::move(planned), {}, {}};
+      // One wording for the class, where grouping counts it (run's names the manifest's path).
+      if (row.own.decided) row.own.decided->reason = "the manifest maps no shaders to this step";
+      else {
+        const std::string digest = cache.digestOf(programKey(row.own, bytes));
+        auto [hit, lookedUp] = looked.try_emplace(digest);
+        if (lookedUp && !fresh) hit->second = cache.find(digest);
+        if (hit->second) {
+          row.cached = hit->second;
+          ++plan.fromCache;
+        } else if (auto it = programByDigest.find(digest); it != programByDigest.end()) {
+          row.job = it->second;
+          ++plan.shared;
+        } else {
+          row.job = plan.programs.size();
+          programByDigest.emplace(digest, plan.programs.size());
+          PlannedStep program = row.own;
+          program.options.artifactsDirectory = cache.imagesFolder(digest).string();
+          std::error_code ec;
+          fs::remove_all(program.options.artifactsDirectory, ec);  // a previous entry's images are not this one's
+          plan.programs.push_back(std::move(program));
+          plan.programDigests.push_back(digest);
+        }
+      }
+      plan.rows[i].push_back(std::move(row));
+    }
+  }
+  return plan;
+}
+
+// A submission's run: each row's result, named by its own sources.
+RunResult runOf(const std::vector<Row>& rows, const RunResult& checked) {
+  RunResult run;
+  for (const Row& row : rows) {
+    if (row.own.decided) {
+      run.steps.push_back(*row.own.decided);
+      continue;
+    }
+    run.steps.push_back(stampedWithSources(row.cached ? row.cached->step : checked.steps[*row.job], row.own));
+    if (run.renderer.empty()) run.renderer = row.cached ? row.cached->renderer : checked.renderer;
+  }
+  run.status = worstOf(run.steps);
+  return run;
+}
+
+// report.json and report.html (its failing scenes' images read from the cache); false after printing why not.
+bool writeSubmissionReports(const fs::path& folder, const std::string& name, RunResult run) {
+  const std::string json = jsonText(toJson(run), 2);
+  takeScenePictures(run, false);
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  bool ok = true;
+  for (const auto& [file, contents] : {std::pair{folder / "report.json", json}, std::pair{folder / "report.html", toHtml(run, {"phongcheck grade", name})}})
+    if (auto problem = writeOutputFile(file, contents); !problem.empty()) {
+      std::cerr << "phongcheck: error: " << problem << "\n";
+      ok = false;
+    }
+  return ok;
+}
+
+// "ben: 1 of 2 points (1 fail, 1 pass) [1 checked now, 1 from the cache]".
+void printSubmissionLine(const Submission& s, const GradedSubmission& g, const std::vector<Row>& rows) {
+  std::map<Status, int> counts;
+  for (const auto& st : g.steps) ++counts[st.status];
+  std::string tally;
+  for (Status st : kAllStatuses)
+    if (counts[st]) tally += (tally.empty() ? "" : ", ") + std::to_string(counts[st]) + " " + std::string(statusName(st));
+  const auto checkedNow = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.job.has_value(); });
+  const auto cached = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.cached.has_value(); });
+  std::cout << fmt::format("{}: {:g} of {:g} points ({}) [{} checked now, {} from the cache]", s.name, g.total(), g.outOf(), tally, checkedNow, cached)
+            << (s.origin == ManifestOrigin::Init ? "; manifest written by init" : "") << (s.unusable.empty() ? "" : "; " + s.unusable) << "\n";
+}
 
 // Nothing of a previous grading stays under OUT/submissions but what this one writes.
 void clearSubmissionsFolder(const fs::path& outFolder, const std::vector<Submission>& submissions) {
@@ -189,9 +291,8 @@ int runGrade(const GradeCommand& command) {
   std::string error;
   if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
   std::vector<const StepSpec*> steps;
-  std::set<std::string> required;
   for (const auto& spec : suite->steps)
-    if (!only || only->count(spec.id)) steps.push_back(&spec), required.insert(spec.id);
+    if (!only || only->count(spec.id)) steps.push_back(&spec);
 
   bool failed = false;
   std::vector<Submission> all = listSubmissions(classFolder, outFolder, failed);
@@ -207,69 +308,21 @@ int runGrade(const GradeCommand& command) {
   CommonOptions common = command.common;
   common.keepSources = true;  // each submission's page shows its sources
   findManifests(submissions, *suite, outFolder, common);
-
-  // Every row planned; a program checked once, whoever shares it, and only if the cache lacks it.
   const ResultCache cache(outFolder / ".cache", *suite);
-  SourceBytes bytes;
-  std::vector<std::vector<Row>> rows(submissions.size());
-  std::vector<PlannedStep> programs;
-  std::vector<std::string> programDigests;
-  std::map<std::string, std::size_t> programByDigest;
-  std::map<std::string, std::optional<CachedStep>> looked;
-  std::size_t fromCache = 0, shared = 0;
-  for (std::size_t i = 0; i < submissions.size(); ++i) {
-    const Submission& s = submissions[i];
-    if (!s.manifest) {
-      for (const StepSpec* spec : steps) {
-        Row row;
-        row.own.spec = spec;
-        row.own.decided = decidedStep(spec->id, Status::Invalid, s.unusable, s.unusableBecause);
-        rows[i].push_back(std::move(row));
-      }
-      continue;
-    }
-    for (auto& planned : planSteps(steps, &*s.manifest, required, common)) {
-      Row row;
-      row.own = std::move(planned);
-      // One wording for the class, where grouping counts it (run's names the manifest's path).
-      if (row.own.decided) row.own.decided->reason = "the manifest maps no shaders to this step";
-      else {
-        row.digest = cache.digestOf(programKey(row.own, bytes));
-        auto [hit, lookedUp] = looked.try_emplace(row.digest);
-        if (lookedUp && !command.fresh) hit->second = cache.find(row.digest);
-        if (hit->second) {
-          row.cached = hit->second;
-          ++fromCache;
-        } else if (auto it = programByDigest.find(row.digest); it != programByDigest.end()) {
-          row.job = it->second;
-          ++shared;
-        } else {
-          row.job = programs.size();
-          programByDigest.emplace(row.digest, programs.size());
-          PlannedStep program = row.own;
-          program.options.artifactsDirectory = cache.imagesFolder(row.digest).string();
-          fs::remove_all(program.options.artifactsDirectory, ec);  // a previous entry's images are not this one's
-          programs.push_back(std::move(program));
-          programDigests.push_back(row.digest);
-        }
-      }
-      rows[i].push_back(std::move(row));
-    }
-  }
-  std::cout << fmt::format("{} program{} to check, {} step{} from the cache, {} the same program as another submission's\n", programs.size(),
-                           programs.size() == 1 ? "" : "s", fromCache, fromCache == 1 ? "" : "s", shared);
+  GradingPlan plan = planGrading(submissions, steps, common, cache, command.fresh);
+  std::cout << fmt::format("{} program{} to check, {} step{} from the cache, {} the same program as another submission's\n",
+                           plan.programs.size(), plan.programs.size() == 1 ? "" : "s", plan.fromCache, plan.fromCache == 1 ? "" : "s", plan.shared);
 
   RunResult checked;
   {
-    ProgressLine progress("checking programs", programs.size());
-    checked = checkInWorkers(std::move(programs), common, [&](const StepResult&, const std::string&) { progress.advance(); });
+    ProgressLine progress("checking programs", plan.programs.size());
+    checked = checkInWorkers(std::move(plan.programs), common, [&](const StepResult&, const std::string&) { progress.advance(); });
   }
-  bool cacheWarned = false;
   for (std::size_t j = 0; j < checked.steps.size(); ++j)
-    if (auto problem = cache.store(programDigests[j], checked.steps[j], checked.renderer); !problem.empty() && !cacheWarned) {
+    if (auto problem = cache.store(plan.programDigests[j], checked.steps[j], checked.renderer); !problem.empty()) {
       std::cerr << "phongcheck: warning: the cache under " << (outFolder / ".cache").string() << " could not be written (" << problem
                 << "): the next grading checks these again\n";
-      cacheWarned = true;
+      break;
     }
 
   ClassGrade grade;
@@ -277,37 +330,11 @@ int runGrade(const GradeCommand& command) {
   bool written = true, anyError = false;
   for (std::size_t i = 0; i < submissions.size(); ++i) {
     const Submission& s = submissions[i];
-    RunResult run;
-    std::size_t checkedNow = 0, cached = 0;
-    for (const Row& row : rows[i]) {
-      checkedNow += row.job.has_value(), cached += row.cached.has_value();
-      StepResult step = row.own.decided ? *row.own.decided : row.cached ? row.cached->step : checked.steps[*row.job];
-      if (run.renderer.empty()) run.renderer = row.cached ? row.cached->renderer : row.job ? checked.renderer : "";
-      run.steps.push_back(row.own.decided ? std::move(step) : stampedWithSources(std::move(step), row.own));
-    }
-    run.status = worstOf(run.steps);
+    const RunResult run = runOf(plan.rows[i], checked);
     anyError = anyError || std::any_of(run.steps.begin(), run.steps.end(), [](const StepResult& st) { return st.status == Status::Error; });
-    const fs::path folder = outFolder / submissionFolder(s.name);
-    const std::string json = jsonText(toJson(run), 2);
-    takeScenePictures(run, false);
-    for (const auto& [file, contents] : {std::pair{folder / "report.json", json},
-                                         std::pair{folder / "report.html", toHtml(run, {"phongcheck grade", s.name})}}) {
-      fs::create_directories(folder, ec);
-      if (auto problem = writeOutputFile(file, contents); !problem.empty()) {
-        std::cerr << "phongcheck: error: " << problem << "\n";
-        written = false;
-      }
-    }
+    written = writeSubmissionReports(outFolder / submissionFolder(s.name), s.name, run) && written;
     grade.submissions.push_back(gradedSubmission(s.name, s.origin, s.note.empty() ? s.unusable : s.note, run, *points));
-    const auto& g = grade.submissions.back();
-    std::cout << fmt::format("{}: {:g} of {:g} points", s.name, g.total(), g.outOf());
-    std::map<Status, int> counts;
-    for (const auto& st : g.steps) ++counts[st.status];
-    std::string tally;
-    for (Status st : kAllStatuses)
-      if (counts[st]) tally += (tally.empty() ? "" : ", ") + std::to_string(counts[st]) + " " + std::string(statusName(st));
-    std::cout << " (" << tally << ")" << fmt::format(" [{} checked now, {} from the cache]", checkedNow, cached)
-              << (s.origin == ManifestOrigin::Init ? "; manifest written by init" : "") << (s.unusable.empty() ? "" : "; " + s.unusable) << "\n";
+    printSubmissionLine(s, grade.submissions.back(), plan.rows[i]);
   }
   std::cout << "\n";
   printClassSummary(std::cout, grade);
