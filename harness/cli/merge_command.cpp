@@ -64,6 +64,9 @@ int runMerge(const MergeCommand& command) {
     if (!merged.stepIds.empty() && part.stepIds != merged.stepIds) return usageError(folder + ": its steps are not the other shards' (another --suite or --steps?)");
     merged.stepIds = part.stepIds;
     for (auto& s : part.submissions) {
+      // A name is one folder's, as grade lists them: never a path that leaves the output.
+      if (s.name.empty() || s.name == "." || s.name == ".." || s.name.find('/') != std::string::npos || s.name.find('\0') != std::string::npos)
+        return usageError(file.string() + ": '" + s.name + "' is not a submission folder's name; was this file edited?");
       if (!names.insert(s.name).second) return usageError(s.name + " is in two shards");
       copies.emplace_back(s.name, fs::path(folder) / submissionFolder(s.name));
       merged.submissions.push_back(std::move(s));

@@ -716,6 +716,14 @@ TEST_F(Grade, TwoShardsMergedAreTheUnshardedOutputByteForByte) {
   };
   EXPECT_EQ(reports(scratch_ / "merged"), reports(scratch_ / "whole"));
   EXPECT_EQ(reports(scratch_ / "merged").size(), 5u + 11u);  // five folders, two reports each, eve's manifest
+  // A shard's class.json edited to name a path: refused, nothing copied out of the output.
+  std::string edited = slurp(scratch_ / "s1" / "class.json");
+  ASSERT_NE(edited.find("\"name\": \"ana\""), std::string::npos);
+  edited.replace(edited.find("\"name\": \"ana\""), 13, "\"name\": \"../x\"");
+  std::ofstream(scratch_ / "s1" / "class.json") << edited;
+  o = runInFolder(scratch_, {"merge", "s1", "s2", "--out", "edited"}, scratch_, nullptr);
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("'../x' is not a submission folder's name"), std::string::npos) << o.err;
 }
 
 // Under GitHub Actions a run annotates the student's line and appends a job
