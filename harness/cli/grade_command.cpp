@@ -119,7 +119,9 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
     } else if (r.step.status != Status::Pass) {
       s.unusable = none + ", and reading the folder to write one was stopped: " + r.step.reason;
     } else if (e.value("programs", 0) == 0) {
-      s.unusable = none + fmt::format(", and no vertex and fragment shader pair was found ({} stages)", e.value("stages", 0));
+      const int stages = e.value("stages", 0);
+      s.unusable = none + (stages == 0 ? std::string(", and no shader was found in the folder")
+                                       : fmt::format(", and of the {} shader stages found no vertex and fragment pair links", stages));
     } else if (e.value("verified", 0) + e.value("guessed", 0) == 0) {
       s.unusable = none + fmt::format(", and none of the {} programs found serves a step of the ladder", e.value("programs", 0));
     }
