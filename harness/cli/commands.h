@@ -23,6 +23,11 @@ struct CommonOptions {
   CoursePoints points;         // what it says, once loaded (run, check, grade)
   std::string artifactsDirectory;
   bool artifactsTemporary = false;  // the folder is the run's own, for --html only (removed after)
+  // Workers keep the reference images they compute for the next job that
+  // asks (grade, versions, watch: the same scenes again and again). Off for
+  // one ladder, whose scenes all differ: there the memory it holds costs
+  // more in fresh pages than it saves (measured: run 0.38 s → 0.69 s).
+  bool keepReferences = false;
   bool keepSources = false;  // workers send back each step's source lines: set with --html (main), and by versions for its diffs
   bool strict = false;
   double timeoutSeconds = 5.0;

@@ -308,7 +308,8 @@ int runGrade(const GradeCommand& command) {
   clearSubmissionsFolder(outFolder, submissions);
 
   CommonOptions common = command.common;
-  common.keepSources = true;  // each submission's page shows its sources
+  common.keepSources = true;     // each submission's page shows its sources
+  common.keepReferences = true;  // a class asks for the same images again and again
   findManifests(submissions, *suite, outFolder, common);
   const ResultCache cache(outFolder / ".cache", *suite);
   GradingPlan plan = planGrading(submissions, steps, common, cache, command.fresh);

@@ -97,9 +97,9 @@ StepResult stampedWithSources(StepResult step, const PlannedStep& planned) {
   return step;
 }
 
-WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources) {
+WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common) {
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
-  return [jobs = std::move(jobs), state, keepSources](std::size_t index) -> JobResult {
+  return [jobs = std::move(jobs), state, keepSources = common.keepSources, keepReferences = common.keepReferences](std::size_t index) -> JobResult {
     const PlannedStep& p = *jobs[index];
     injectFaultFor(p.spec->id);
     if (!state->renderer) state->renderer = makeRenderer({});
@@ -108,7 +108,7 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources) {
     if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
     if (!state->validator) state->validator = makeGlslangValidator();
     CheckOptions options = p.options;
-    options.references = &state->references;
+    if (keepReferences) options.references = &state->references;
     JobResult checked{checkStep(*p.spec, shaders, options, *state->validator, *state->renderer->renderer),
                       state->renderer->renderer->describe(), {}};
     if (keepSources)
@@ -140,7 +140,7 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
 
   std::vector<const PlannedStep*> jobs;
   for (std::size_t row : jobRows) jobs.push_back(&planned[row]);
-  const WorkerJob job = checkJob(std::move(jobs), common.keepSources);
+  const WorkerJob job = checkJob(std::move(jobs), common);
   auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
                          poolOptions(common, jobRows.size()), onJob);
 

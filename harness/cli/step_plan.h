@@ -58,8 +58,9 @@ struct PlannedStep {
 using StepDone = std::function<void(const StepResult& step, const std::string& renderer)>;
 
 // What a worker does for job i: check *jobs[i] (its sources read afresh each
-// time), keeping its renderer and validator for the next job.
-[[nodiscard]] WorkerJob checkJob(std::vector<const PlannedStep*> jobs, bool keepSources);
+// time), keeping its renderer and validator (and, with keepReferences, its
+// reference images) for the next job.
+[[nodiscard]] WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common);
 // A worker's result, naming the sources as the plan shows them.
 [[nodiscard]] StepResult stampedWithSources(StepResult step, const PlannedStep& planned);
 

@@ -168,7 +168,8 @@ int runVersions(const VersionsCommand& command) {
     if (!only || only->count(spec.id)) steps.push_back(&spec);
 
   CommonOptions common = command.common;
-  common.keepSources = true;  // the diff between versions is of the lines each checked
+  common.keepSources = true;     // the diff between versions is of the lines each checked
+  common.keepReferences = true;  // each version asks for the same images
   std::vector<PlannedStep> unique;
   std::map<std::string, std::size_t> byKey;
   SourceBytes bytes;

@@ -173,7 +173,8 @@ int runWatch(const WatchCommand& command) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
-  const CommonOptions& common = command.common;
+  CommonOptions common = command.common;
+  common.keepReferences = true;  // every save asks for the same step's images again
   bool first = true;
   while (!interrupted) {
     WatchPlan plan = makePlan(command, common);
@@ -213,7 +214,7 @@ int runWatch(const WatchCommand& command) {
     for (const auto& p : plan.planned) jobs.push_back(&p);
     PoolOptions options = poolOptions(common, plan.planned.size());
     options.interrupted = &interrupted;
-    WorkerPool pool(checkJob(std::move(jobs), common.keepSources),
+    WorkerPool pool(checkJob(std::move(jobs), common),
                     [&](std::size_t i) { return plan.planned[i % plan.planned.size()].spec->id; },  // i ≥ n: a diagnosis
                     options);
     std::vector<StepResult> results(plan.planned.size());

@@ -332,33 +332,36 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   // variants: the first that passes wins; else the closest is reported.
   const reference::Scene delivered = sceneAsDelivered(plan, spec.scene);
   std::optional<Comparison> best;
-  reference::ReferenceImage expected;
+  // Shared, not copied: a 256² image is megabytes, and the worker's cache keeps it too.
+  std::shared_ptr<const reference::ReferenceImage> closest;
   reference::ShadingModel matchedModel = step.model;
-  std::pair<reference::ReferenceImage, int> lecture;  // the lecture's model's image and failing pixels, once a variant is closer
+  std::pair<std::shared_ptr<const reference::ReferenceImage>, int> lecture;  // the lecture's model's image and failing pixels, once a variant is closer
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
-    auto image = options.references ? options.references->imageFor(spec, delivered, mesh, candidate.model)
-                                    : reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels);
+    auto image = options.references
+                     ? options.references->imageFor(spec, delivered, mesh, candidate.model)
+                     : std::make_shared<const reference::ReferenceImage>(reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels));
     result.referenceMs += msSince(referenceStart);
-    if (!image.ok()) {
+    if (!image->ok()) {
       result.status = Status::Error;
-      result.reason = "reference: " + image.error;
+      result.reason = "reference: " + image->error;
       return result;
     }
     const auto compareStart = Clock::now();
-    Comparison c = compareImages(drawn.image, image, settings);
+    Comparison c = compareImages(drawn.image, *image, settings);
     result.compareMs += msSince(compareStart);
     if (!best || c.failingPixels < best->failingPixels) {
       // The lecture's own image stays at hand for the term fit when a variant displaces it.
-      if (best && result.variant.empty()) lecture = {std::move(expected), best->failingPixels};
+      if (best && result.variant.empty()) lecture = {std::move(closest), best->failingPixels};
       best = std::move(c);
-      expected = std::move(image);
+      closest = std::move(image);
       result.variant = candidate.name;
       matchedModel = candidate.model;
     }
     if (best->passed(settings)) break;
   }
   Comparison comparison = std::move(*best);
+  const reference::ReferenceImage& expected = *closest;
   const bool closestIsAVariant = !result.variant.empty();
   if (comparison.alphaNotOnePixels > 0) {
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.alphaNotOnePixels) +
@@ -444,9 +447,9 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     std::vector<Finding> fitted = fitTerms({&drawn.image, &delivered, &mesh, &matchedModel, &expected, spec.edgeBandPixels, settings,
                                             comparison.failingPixels, spec.name},
                                            &termShares);
-    if (closestIsAVariant) {
+    if (closestIsAVariant && lecture.first) {
       std::map<std::string, double> lectureShares;
-      auto onLecture = fitTerms({&drawn.image, &delivered, &mesh, &step.model, &lecture.first, spec.edgeBandPixels, settings,
+      auto onLecture = fitTerms({&drawn.image, &delivered, &mesh, &step.model, lecture.first.get(), spec.edgeBandPixels, settings,
                                  lecture.second, spec.name},
                                 &lectureShares);
       const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };

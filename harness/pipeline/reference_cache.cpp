@@ -4,8 +4,8 @@
 
 namespace phongcheck {
 
-reference::ReferenceImage ReferenceCache::imageFor(const SceneSpec& spec, const reference::Scene& delivered, const reference::Mesh& mesh,
-                                                   const reference::ShadingModel& model) {
+std::shared_ptr<const reference::ReferenceImage> ReferenceCache::imageFor(const SceneSpec& spec, const reference::Scene& delivered,
+                                                                          const reference::Mesh& mesh, const reference::ShadingModel& model) {
   const auto same = [&](const Entry& e) {
     return e.slices == spec.slices && e.stacks == spec.stacks && e.zeroNormalEvery == spec.zeroNormalEvery &&
            e.edgeBandPixels == spec.edgeBandPixels && e.scene == delivered && e.model == model;
@@ -14,10 +14,11 @@ reference::ReferenceImage ReferenceCache::imageFor(const SceneSpec& spec, const 
     ++hits_;
     return it->image;
   }
-  reference::ReferenceImage image = reference::renderReference(delivered, mesh, model, spec.edgeBandPixels);
-  if (!image.ok()) return image;
-  const std::size_t bytes = image.raster.fragments.size() * sizeof(reference::Fragment) + image.raster.coverage.size() * sizeof(reference::Coverage) +
-                            (image.colour.size() + image.spread.size()) * sizeof(glm::dvec3) + image.undefined.size() * sizeof(reference::Undefined);
+  auto image = std::make_shared<const reference::ReferenceImage>(reference::renderReference(delivered, mesh, model, spec.edgeBandPixels));
+  if (!image->ok()) return image;
+  const std::size_t bytes = image->raster.fragments.size() * sizeof(reference::Fragment) +
+                            image->raster.coverage.size() * sizeof(reference::Coverage) +
+                            (image->colour.size() + image->spread.size()) * sizeof(glm::dvec3) + image->undefined.size() * sizeof(reference::Undefined);
   if (bytes > kMostBytes) return image;
   while (!entries_.empty() && bytes_ + bytes > kMostBytes) {
     bytes_ -= entries_.front().bytes;

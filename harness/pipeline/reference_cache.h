@@ -12,15 +12,17 @@
 
 #include <cstddef>
 #include <deque>
+#include <memory>
 
 namespace phongcheck {
 
 class ReferenceCache {
  public:
   // What renderReference(delivered, mesh, model, spec.edgeBandPixels) gives;
-  // `mesh` must be meshFor(spec).
-  [[nodiscard]] reference::ReferenceImage imageFor(const SceneSpec& spec, const reference::Scene& delivered,
-                                                   const reference::Mesh& mesh, const reference::ShadingModel& model);
+  // `mesh` must be meshFor(spec). Shared, never copied: an image is megabytes
+  // (copying each one cost a single `run` more than the cache saved it).
+  [[nodiscard]] std::shared_ptr<const reference::ReferenceImage> imageFor(const SceneSpec& spec, const reference::Scene& delivered,
+                                                                         const reference::Mesh& mesh, const reference::ShadingModel& model);
   [[nodiscard]] std::size_t hits() const { return hits_; }
 
  private:
@@ -29,7 +31,7 @@ class ReferenceCache {
     double edgeBandPixels;
     reference::Scene scene;
     reference::ShadingModel model;
-    reference::ReferenceImage image;
+    std::shared_ptr<const reference::ReferenceImage> image;
     std::size_t bytes;
   };
   // A worker's memory limit is 4 GiB by default; the images stay well inside it.
