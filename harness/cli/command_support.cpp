@@ -61,6 +61,15 @@ std::optional<std::set<std::string>> stepIds(const std::string& list, const Suit
   return ids;
 }
 
+std::optional<std::vector<const StepSpec*>> selectedSteps(const std::string& list, const Suite& suite, std::string& error) {
+  std::optional<std::set<std::string>> only;
+  if (!list.empty() && !(only = stepIds(list, suite, error))) return std::nullopt;
+  std::vector<const StepSpec*> steps;
+  for (const auto& spec : suite.steps)  // suite order: the report's order
+    if (!only || only->count(spec.id)) steps.push_back(&spec);
+  return steps;
+}
+
 StepResult decidedStep(const std::string& id, Status status, std::string reason, std::vector<Diagnostic> diagnostics) {
   StepResult r;
   r.id = id;

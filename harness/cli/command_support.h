@@ -28,6 +28,8 @@ int usageError(const std::string& message);
 [[nodiscard]] std::string unknownStepMessage(const std::string& id, const Suite& suite);
 // "a,b,c" (or "all") → ids, each known to the suite; else nothing, with `error` saying why.
 [[nodiscard]] std::optional<std::set<std::string>> stepIds(const std::string& list, const Suite& suite, std::string& error);
+// The suite's steps that --steps LIST names, in the suite's order (LIST empty: all of them); else nothing, with `error` saying why.
+[[nodiscard]] std::optional<std::vector<const StepSpec*>> selectedSteps(const std::string& list, const Suite& suite, std::string& error);
 [[nodiscard]] StepResult decidedStep(const std::string& id, Status status, std::string reason,
                                      std::vector<Diagnostic> diagnostics = {});
 // The course file's points (`file` empty: 1 a step), or nothing after printing why it cannot be used.

@@ -79,8 +79,9 @@ int runRun(const RunCommand& command) {
   if (auto points = loadPointsOrReport(common.pointsFile, *suite)) common.points = *points;
   else return int(ExitCode::BadUsage);
   std::string error;
-  std::optional<std::set<std::string>> only, required = std::set<std::string>{};
-  if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
+  const auto steps = selectedSteps(command.steps, *suite, error);
+  if (!steps) return usageError(error);
+  std::optional<std::set<std::string>> required = std::set<std::string>{};
   if (!command.require.empty() && !(required = stepIds(command.require, *suite, error))) return usageError(error);
 
   std::optional<Manifest> manifest;
@@ -91,10 +92,7 @@ int runRun(const RunCommand& command) {
     const auto relative = std::filesystem::relative(manifest->directory, std::filesystem::current_path(ec), ec);
     common.annotationRoot = ec || relative == "." ? "" : relative.string();
   }
-  std::vector<const StepSpec*> steps;
-  for (const auto& spec : suite->steps)  // suite order: the report's order
-    if (!only || only->count(spec.id)) steps.push_back(&spec);
-  std::vector<PlannedStep> planned = planSteps(steps, manifest ? &*manifest : nullptr, *required, common);
+  std::vector<PlannedStep> planned = planSteps(*steps, manifest ? &*manifest : nullptr, *required, common);
   if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
   return checkAndReport(std::move(planned), common,
                         {"phongcheck run", command.submission.empty() ? "the bundled shaders" : command.submission});

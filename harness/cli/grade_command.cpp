@@ -289,12 +289,10 @@ int runGrade(const GradeCommand& command) {
   fs::create_directories(outFolder / "submissions", ec);
   if (ec) return usageError("--out " + command.outFolder + ": " + ec.message());
 
-  std::optional<std::set<std::string>> only;
   std::string error;
-  if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
-  std::vector<const StepSpec*> steps;
-  for (const auto& spec : suite->steps)
-    if (!only || only->count(spec.id)) steps.push_back(&spec);
+  const auto selected = selectedSteps(command.steps, *suite, error);
+  if (!selected) return usageError(error);
+  const std::vector<const StepSpec*>& steps = *selected;
 
   bool failed = false;
   std::vector<Submission> all = listSubmissions(classFolder, outFolder, failed);

@@ -160,12 +160,10 @@ int runVersions(const VersionsCommand& command) {
   for (std::size_t i = 1; i < versions.size(); ++i)
     if (versions[i].name == versions[i - 1].name) return usageError("two versions are both named " + versions[i].name);
 
-  std::optional<std::set<std::string>> only;
   std::string error;
-  if (!command.steps.empty() && !(only = stepIds(command.steps, *suite, error))) return usageError(error);
-  std::vector<const StepSpec*> steps;
-  for (const auto& spec : suite->steps)
-    if (!only || only->count(spec.id)) steps.push_back(&spec);
+  const auto selected = selectedSteps(command.steps, *suite, error);
+  if (!selected) return usageError(error);
+  const std::vector<const StepSpec*>& steps = *selected;
 
   CommonOptions common = command.common;
   common.keepSources = true;     // the diff between versions is of the lines each checked

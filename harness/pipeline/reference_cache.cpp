@@ -10,10 +10,7 @@ std::shared_ptr<const reference::ReferenceImage> ReferenceCache::imageFor(const 
     return e.slices == spec.slices && e.stacks == spec.stacks && e.zeroNormalEvery == spec.zeroNormalEvery &&
            e.edgeBandPixels == spec.edgeBandPixels && e.scene == delivered && e.model == model;
   };
-  if (const auto it = std::find_if(entries_.begin(), entries_.end(), same); it != entries_.end()) {
-    ++hits_;
-    return it->image;
-  }
+  if (const auto it = std::find_if(entries_.begin(), entries_.end(), same); it != entries_.end()) return it->image;
   auto image = std::make_shared<const reference::ReferenceImage>(reference::renderReference(delivered, mesh, model, spec.edgeBandPixels));
   if (!image->ok()) return image;
   const std::size_t bytes = image->raster.fragments.size() * sizeof(reference::Fragment) +

@@ -23,7 +23,6 @@ class ReferenceCache {
   // (copying each one cost a single `run` more than the cache saved it).
   [[nodiscard]] std::shared_ptr<const reference::ReferenceImage> imageFor(const SceneSpec& spec, const reference::Scene& delivered,
                                                                          const reference::Mesh& mesh, const reference::ShadingModel& model);
-  [[nodiscard]] std::size_t hits() const { return hits_; }
 
  private:
   struct Entry {
@@ -37,7 +36,7 @@ class ReferenceCache {
   // A worker's memory limit is 4 GiB by default; the images stay well inside it.
   static constexpr std::size_t kMostBytes = std::size_t(256) << 20;
   std::deque<Entry> entries_;  // oldest first
-  std::size_t bytes_ = 0, hits_ = 0;
+  std::size_t bytes_ = 0;
 };
 
 }  // namespace phongcheck
