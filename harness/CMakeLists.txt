@@ -60,6 +60,7 @@ add_library(phongcheck_core STATIC
   init/manifest_text.cpp
   init/program_reading.cpp
   init/step_mapping.cpp
+  init/webgl_version.cpp
   submission/manifest.cpp
   suite/scene_reader.cpp
   suite/stress.cpp
@@ -72,6 +73,7 @@ add_library(phongcheck_core STATIC
   validate/program_interface.cpp
   validate/remembering_validator.cpp
   validate/webgl_names.cpp
+  validate/webgl_text.cpp
   watch/file_watch.cpp
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
@@ -83,6 +85,9 @@ phongcheck_compile_options(phongcheck_core)
 add_library(phongcheck_glslang STATIC
   validate/glslang_facts.cpp
   validate/glslang_loop_check.cpp
+  validate/glslang_complexity.cpp
+  validate/glslang_global_init.cpp
+  validate/glslang_resource_limits.cpp
   validate/glslang_stage_io.cpp
   validate/glslang_validator.cpp)
 target_link_libraries(phongcheck_glslang PUBLIC phongcheck_core PRIVATE glslang::glslang glslang::glslang-default-resource-limits)

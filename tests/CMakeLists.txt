@@ -17,6 +17,8 @@ add_executable(harness_tests
   validate/info_log_test.cpp
   validate/glsl_facts_test.cpp
   validate/webgl_names_test.cpp
+  validate/complexity_test.cpp
+  validate/webgl_limits_test.cpp
   diagnose/undefined_ops_test.cpp
   diagnose/term_fit_test.cpp
   source/script_extract_test.cpp
@@ -94,3 +96,18 @@ set_tests_properties(init-projects PROPERTIES TIMEOUT 600)
 add_test(NAME browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:phongcheck>
          ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/browser-artifacts)
 set_tests_properties(browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The browser-agreement test: every pair of tests/browser_agreement/cases
+# validated by phongcheck and compared with Chromium's recorded answers
+# (tests/browser_agreement/record.mjs refreshes them; browser-recording below
+# checks they are current where Chromium is installed). Prints
+# "agree: A/N; phongcheck accepts what the browser rejects: X; rejects what it accepts: Y".
+add_executable(browser_agreement browser_agreement/agreement_test.cpp)
+target_link_libraries(browser_agreement PRIVATE phongcheck_glslang nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+phongcheck_compile_options(browser_agreement)
+add_test(NAME browser-agreement COMMAND browser_agreement ${CMAKE_CURRENT_SOURCE_DIR}/browser_agreement/cases
+         ${CMAKE_CURRENT_SOURCE_DIR}/browser_agreement/chromium_answers.json
+         ${CMAKE_CURRENT_SOURCE_DIR}/browser_agreement/known_differences.toml)
+add_test(NAME browser-recording COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_agreement/check_recording.sh
+         ${PROJECT_BINARY_DIR}/browser-recording)
+set_tests_properties(browser-recording PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

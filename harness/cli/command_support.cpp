@@ -170,6 +170,7 @@ PairCommand preparePairCommand(const CheckCommand& command) {
     }
     *stage = plainSourceRef(ref.path, ref.selector);
   }
+  out.sources.webgl = command.webgl;
   return out;
 }
 

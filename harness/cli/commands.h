@@ -3,6 +3,7 @@
 #pragma once
 
 #include "harness/grade/course_points.h"
+#include "harness/source/webgl_target.h"
 
 #include <chrono>
 #include <string>
@@ -43,6 +44,7 @@ struct CheckCommand {
   std::string fragmentFile;
   std::vector<std::string> binds;
   std::vector<std::string> sets;
+  WebglTarget webgl;  // --webgl, --extension: what the page compiles the pair for (a manifest's [webgl])
 };
 
 struct RunCommand {

@@ -46,7 +46,7 @@ std::vector<PlannedStep> planSteps(const std::vector<const StepSpec*>& steps, co
                               "the manifest maps no shaders to this step, which --require asks for; add [step.\"" + spec->id +
                                   "\"] to " + manifest->file.string());
     } else {
-      p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment, mapped->defines}
+      p.sources = mapped ? PairSource{mapped->vertex, mapped->fragment, mapped->defines, manifest->webgl}
                          : PairSource{plainSourceRef(spec->vertexShader), plainSourceRef(spec->fragmentShader)};
       p.options = manifest ? optionsFor(common, *spec, {}, manifest->bindings, mapped->constants) : optionsFor(common, *spec, {}, {}, {});
       if (manifest) p.options.manifestName = manifest->file.filename().string();
@@ -87,6 +87,7 @@ std::optional<StepResult> readPair(const StepSpec& spec, const PairSource& sourc
     }
     *out = withDefines(read.source, sources.defines);
   }
+  pair.target = sources.webgl;
   if (problems.empty()) return std::nullopt;
   return decidedStep(spec.id, Status::Invalid, "this step's shader sources cannot be used", std::move(problems));
 }

@@ -23,6 +23,7 @@ namespace phongcheck {
 struct PairSource {
   SourceRef vertex, fragment;
   std::vector<Define> defines;  // the manifest's, put into both stages
+  WebglTarget webgl;            // the manifest's [webgl]: what the page compiles them for
 };
 
 // A stage from a file given as is (the bundled shaders, check's arguments).

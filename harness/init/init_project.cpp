@@ -1,6 +1,7 @@
 #include "harness/init/init_project.h"
 
 #include "harness/init/manifest_text.h"
+#include "harness/init/webgl_version.h"
 #include "harness/validate/remembering_validator.h"
 
 #include <algorithm>
@@ -22,7 +23,8 @@ MacroChoice macroChoice(const Suite& suite) {
 
 InitOutcome initProject(const std::filesystem::path& folderOrFile, const std::filesystem::path& folder, const Suite& suite,
                         Validator& validator, const RendererWhenNeeded& renderer) {
-  RememberingValidator remembered(validator);
+  ContextOfTheShaders forTheirContext(validator);
+  RememberingValidator remembered(forTheirContext);
   InitOutcome out;
   out.found = discoverPrograms(folderOrFile, folder, remembered, macroChoice(suite));
   out.mapping = mapSteps(out.found, suite, remembered, out.found.programs.empty() ? nullptr : renderer());

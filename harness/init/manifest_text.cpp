@@ -1,5 +1,7 @@
 #include "harness/init/manifest_text.h"
 
+#include "harness/init/webgl_version.h"
+
 #include "harness/bind/conventions.h"
 #include "harness/bind/quantity.h"
 #include "harness/validate/validator.h"
@@ -111,6 +113,13 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
          "# `phongcheck run` on this folder. `phongcheck steps` lists the ladder.\n";
   for (std::size_t i = 0; i < found.programs.size(); ++i)
     out << "#\n# " << pairName(found.programs[i]) << ":\n#   read from its code: " << mapping.programs[i].reading.describe() << "\n";
+  const bool webgl2 = std::any_of(mapping.steps.begin(), mapping.steps.end(), [&](const auto& m) {
+    const auto& p = found.programs[m.chosen.program];
+    return isGlslEs300(p.vertex.source) || isGlslEs300(p.fragment.source);
+  });
+  if (webgl2)
+    out << "\n# read from the shaders: they are GLSL ES 3.00 (#version 300 es), which only a WebGL 2 context compiles\n"
+           "[webgl]\nversion = 2\n";
   for (const auto& m : mapping.steps) {
     if (!suite.find(m.step)) continue;
     const auto& p = found.programs[m.chosen.program];

@@ -117,7 +117,8 @@ void addFinding(StepResult& step, Finding f) {
 // diagnostics are the ones to show) and the watch is dropped, saying so.
 bool watchedProgramCompiles(const WatchedProgram& watch, const ShaderPair& shaders, Validator& validator, Renderer& renderer,
                             StepResult& result, std::vector<std::string>& activeAttributes) {
-  const ValidationResult again = validator.validate({{shaders.vertex.file, watch.vertexText}, {shaders.fragment.file, watch.fragmentText}});
+  const ValidationResult again = validator.validate({{shaders.vertex.file, watch.vertexText}, {shaders.fragment.file, watch.fragmentText},
+                                                      withoutLimits(shaders.target)});
   if (!again.ok()) {
     result.warnings.push_back("phongcheck could not watch this program for undefined operations (its rewrite did not validate: " +
                               (again.diagnostics.empty() ? std::string("?") : again.diagnostics.front().message) +

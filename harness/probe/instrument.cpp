@@ -92,6 +92,7 @@ bool insertAt(ShaderSource& source, std::optional<int> afterLine, const std::str
 std::optional<ShaderPair> instrumentForTypeQuery(const ShaderPair& pair, const ProbeSite& site, const std::string& glslType,
                                                  std::string& error) {
   ShaderPair out = pair;
+  out.target = withoutLimits(pair.target);
   ShaderSource& target = site.stage == Stage::Vertex ? out.vertex : out.fragment;
   if (!insertAt(target, site.afterLine, glslType + " pc_probe_type = (" + site.expression + ");", "", error)) return std::nullopt;
   return out;
@@ -100,6 +101,7 @@ std::optional<ShaderPair> instrumentForTypeQuery(const ShaderPair& pair, const P
 std::optional<ShaderPair> instrumentForProbe(const ShaderPair& pair, const ProbeSite& site, const std::string& glslType,
                                              std::string& error) {
   ShaderPair out = pair;
+  out.target = withoutLimits(pair.target);
   const std::string value = asVec4(glslType, site.expression);
   const std::string colour = colourOutput(out.fragment.text);
   if (site.stage == Stage::Fragment) {

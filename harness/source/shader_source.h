@@ -4,6 +4,8 @@
 // the user's file and line, so diagnostics point where the user edits.
 #pragma once
 
+#include "harness/source/webgl_target.h"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +49,7 @@ struct LineOriginWriter {
 struct ShaderPair {
   ShaderSource vertex;
   ShaderSource fragment;
+  WebglTarget target;  // what the page compiles them for
   [[nodiscard]] const ShaderSource& of(Stage s) const { return s == Stage::Vertex ? vertex : fragment; }
 };
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <tuple>
 
 namespace phongcheck {
 namespace {
@@ -134,6 +135,57 @@ std::vector<Define> readDefines(Reader& r, const toml::node* node, std::vector<D
   return base;
 }
 
+// [webgl]: the page's context version, the extensions it enables, and the
+// device limits a course targets instead of WebGL's guaranteed minimums.
+WebglTarget readWebgl(Reader& r, const toml::node* node) {
+  WebglTarget target;
+  if (!node) return target;
+  const auto* table = node->as_table();
+  if (!table) {
+    r.error(node, "[webgl] is a table: version = 1 or 2, extensions = [\"OES_standard_derivatives\"], max_varying_vectors = 8, …");
+    return target;
+  }
+  r.allowOnly(*table, {"version", "extensions", "max_varying_vectors", "max_vertex_uniform_vectors", "max_fragment_uniform_vectors",
+                       "max_vertex_attribs"});
+  if (const auto* version = table->get("version")) {
+    const auto* v = version->as_integer();
+    if (!v || (v->get() != 1 && v->get() != 2)) r.error(version, "[webgl] version is 1 (GLSL ES 1.00 only) or 2 (a WebGL 2 context: GLSL ES 3.00 too)");
+    else target.webgl = int(v->get());
+  }
+  std::vector<std::string> known;
+  for (const auto& e : kShaderExtensions) known.push_back(e.webgl);
+  if (const auto* extensions = table->get("extensions")) {
+    for (const auto& name : r.strings(extensions)) {
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        const auto guesses = closestNames(name, known, 1);
+        std::string all;
+        for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+        r.error(extensions, "[webgl] extensions: '" + name + "' is no WebGL 1 extension a shader uses" +
+                                (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)") + "; those are " + all);
+      } else {
+        target.extensions.push_back(name);
+      }
+    }
+  }
+  const WebglLimits guaranteed;
+  for (auto [key, field, least] : {std::tuple{"max_varying_vectors", &WebglLimits::maxVaryingVectors, guaranteed.maxVaryingVectors},
+                                   std::tuple{"max_vertex_uniform_vectors", &WebglLimits::maxVertexUniformVectors, guaranteed.maxVertexUniformVectors},
+                                   std::tuple{"max_fragment_uniform_vectors", &WebglLimits::maxFragmentUniformVectors, guaranteed.maxFragmentUniformVectors},
+                                   std::tuple{"max_vertex_attribs", &WebglLimits::maxVertexAttribs, guaranteed.maxVertexAttribs}}) {
+    const auto* limit = table->get(key);
+    if (!limit) continue;
+    const auto* n = limit->as_integer();
+    constexpr long long kMost = 1 << 20;
+    if (!n || n->get() < least || n->get() > kMost) {
+      r.error(limit, std::string("[webgl] ") + key + " is a whole number from " + std::to_string(least) +
+                         " (what every WebGL 1 device has) to " + std::to_string(kMost));
+    } else {
+      target.limits.*field = int(n->get());
+    }
+  }
+  return target;
+}
+
 }  // namespace
 
 const ManifestStep* Manifest::find(const std::string& id) const {
@@ -160,7 +212,8 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite, const fs:
     out.errors = r.errors();
     return out;
   }
-  r.allowOnly(*root, {"step", "bind", "set", "defines"});
+  r.allowOnly(*root, {"step", "bind", "set", "defines", "webgl"});
+  m.webgl = readWebgl(r, root->get("webgl"));
   if (const auto* bind = root->get("bind")) {
     if (const auto* t = bind->as_table()) {
       for (const auto& [name, node] : *t) {

@@ -39,6 +39,7 @@ struct Manifest {
   std::map<std::string, std::string> bindings;
   std::map<std::string, std::vector<double>> constants;
   std::vector<Define> defines;  // macros the page's JavaScript puts in (`[defines]`), for every step
+  WebglTarget webgl;             // what the page compiles for (`[webgl]`): version, extensions, device limits
   [[nodiscard]] const ManifestStep* find(const std::string& id) const;
 };
 

@@ -2,6 +2,8 @@
 
 #include "harness/validate/info_log.h"
 
+#include <algorithm>
+
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
@@ -59,9 +61,24 @@ const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node) {
 
 namespace {
 
+int vectorsOf(const glslang::TType& type) {
+  const int elements = type.isArray() && type.getArraySizes()->getNumDims() > 0 ? std::max(1, type.getOuterArraySize()) : 1;
+  int each = 1;
+  if (type.isStruct()) {
+    each = 0;
+    for (const auto& member : *type.getStruct()) each += vectorsOf(*member.type);
+  } else if (type.getBasicType() == glslang::EbtSampler) {
+    each = 0;
+  } else if (type.isMatrix()) {
+    each = type.getMatrixCols();
+  }
+  return elements * each;
+}
+
 class IoCollector : public glslang::TIntermTraverser {
  public:
-  IoCollector(StageIo& io, glslang::TStorageQualifier varyingStorage) : io_(io), varyingStorage_(varyingStorage) {}
+  IoCollector(StageIo& io, glslang::TStorageQualifier varyingStorage, bool invariantAll)
+      : io_(io), varyingStorage_(varyingStorage), invariantAll_(invariantAll) {}
 
   void visitSymbol(glslang::TIntermSymbol* symbol) override {
     if (auto* v = find(*symbol)) v->read = true;
@@ -108,8 +125,14 @@ class IoCollector : public glslang::TIntermTraverser {
     auto& table = tableFor(symbol->getQualifier().storage);
     if (&table == &none_) return;
     StageVariable& v = table[symbol->getName().c_str()];
-    v.type = typeName(symbol->getType());
-    v.precision = precisionName(symbol->getType());
+    const glslang::TType& type = symbol->getType();
+    v.type = typeName(type);
+    v.precision = precisionName(type);
+    v.invariant = type.getQualifier().invariant || (varyingStorage_ == glslang::EvqVaryingOut && invariantAll_);
+    v.columns = type.isMatrix() ? type.getMatrixRows() : type.getVectorSize();
+    v.vectors = vectorsOf(type);
+    v.rows = (type.isMatrix() ? type.getMatrixCols() : 1) *
+             (type.isArray() && type.getArraySizes()->getNumDims() > 0 ? std::max(1, type.getOuterArraySize()) : 1);
   }
   void markWritten(const TIntermNode* node) {
     if (const auto* symbol = baseSymbol(node)) {
@@ -124,6 +147,7 @@ class IoCollector : public glslang::TIntermTraverser {
 
   StageIo& io_;
   glslang::TStorageQualifier varyingStorage_;  // out in a vertex shader, in in a fragment shader
+  bool invariantAll_;                          // #pragma STDGL invariant(all): every output invariant
   std::map<std::string, StageVariable> none_;
 };
 
@@ -135,10 +159,10 @@ Diagnostic at(const PreparedSource& source, const std::string& name, std::string
 
 }  // namespace
 
-StageIo collectStageIo(const glslang::TIntermediate& intermediate) {
+StageIo collectStageIo(const glslang::TIntermediate& intermediate, bool invariantAll) {
   StageIo io;
   const bool vertex = intermediate.getStage() == EShLangVertex;
-  IoCollector collector(io, vertex ? glslang::EvqVaryingOut : glslang::EvqVaryingIn);
+  IoCollector collector(io, vertex ? glslang::EvqVaryingOut : glslang::EvqVaryingIn, invariantAll || intermediate.isInvariantAll());
   // Declarations first (the linker-objects node is last in the tree), then uses.
   if (auto* root = intermediate.getTreeRoot()) {
     if (auto* sequence = root->getAsAggregate()) {
@@ -149,6 +173,22 @@ StageIo collectStageIo(const glslang::TIntermediate& intermediate) {
     root->traverse(&collector);
   }
   return io;
+}
+
+void forgetUnusedMismatchedUniforms(glslang::TIntermediate& self, const StageIo& selfIo, const StageIo& otherIo) {
+  auto* root = self.getTreeRoot() ? self.getTreeRoot()->getAsAggregate() : nullptr;
+  if (!root) return;
+  const auto forgotten = [&](TIntermNode* node) {
+    const auto* symbol = node->getAsSymbolNode();
+    if (!symbol || symbol->getQualifier().storage != glslang::EvqUniform) return false;
+    const auto mine = selfIo.uniforms.find(symbol->getName().c_str());
+    const auto theirs = otherIo.uniforms.find(symbol->getName().c_str());
+    return mine != selfIo.uniforms.end() && !mine->second.read && theirs != otherIo.uniforms.end() &&
+           theirs->second.precision != mine->second.precision;
+  };
+  for (TIntermNode* child : root->getSequence())
+    if (auto* objects = child->getAsAggregate(); objects && objects->getOp() == glslang::EOpLinkerObjects)
+      std::erase_if(objects->getSequence(), forgotten);
 }
 
 InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, const PreparedSource& vertexSource,
@@ -166,6 +206,11 @@ InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, co
       out.push_back(at(fragmentSource, name,
                        "varying '" + name + "' is " + in.type + " here but " + out_->second.type +
                            " in the vertex shader; both stages must declare the same type"));
+    } else if (out_->second.invariant != in.invariant) {
+      out.push_back(at(fragmentSource, name,
+                       "varying '" + name + "' is " + (in.invariant ? "invariant here but not" : "not invariant here but invariant") +
+                           " in the vertex shader (where #pragma STDGL invariant(all) counts too)"
+                           "; WebGL links a varying only if both stages agree (declare it `invariant varying` in both, or in neither)"));
     } else if (!out_->second.written) {
       Diagnostic d = at(vertexSource, name,
                         "varying '" + name +
@@ -182,7 +227,8 @@ InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, co
       out.push_back(at(fragmentSource, name,
                        "uniform '" + name + "' is " + fu.type + " here but " + vu->second.type +
                            " in the vertex shader; a uniform shared by both stages needs one type"));
-    } else if (vu->second.precision != fu.precision && fu.type.find("sampler") == std::string::npos) {
+    } else if (vu->second.precision != fu.precision && fu.type.find("sampler") == std::string::npos && vu->second.read && fu.read) {
+      // Precision the browser compares only where both stages use the uniform; types always.
       out.push_back(at(fragmentSource, name,
                        "uniform '" + name + "' is " + (fu.precision.empty() ? "without precision" : fu.precision) +
                            " here but " + vu->second.precision +

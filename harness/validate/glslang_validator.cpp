@@ -3,16 +3,21 @@
 // indexing) only when the resource limits switch the general forms off.
 #include "harness/validate/character_set.h"
 #include "harness/validate/glsl_text.h"
+#include "harness/validate/glslang_complexity.h"
 #include "harness/validate/glslang_facts.h"
+#include "harness/validate/glslang_global_init.h"
 #include "harness/validate/glslang_loop_check.h"
+#include "harness/validate/glslang_resource_limits.h"
 #include "harness/validate/glslang_stage_io.h"
 #include "harness/validate/info_log.h"
 #include "harness/validate/validator.h"
 #include "harness/validate/webgl_names.h"
+#include "harness/validate/webgl_text.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <algorithm>
 #include <mutex>
 
 namespace phongcheck {
@@ -35,17 +40,48 @@ TBuiltInResource webglResources(int esVersion) {
   return resources;
 }
 
+// WebGL 1 compiles GLSL ES 1.00 only; WebGL 2 either, but one version for both stages.
+std::vector<Diagnostic> checkVersions(const PreparedSource& vertex, const PreparedSource& fragment, const WebglTarget& target) {
+  std::vector<Diagnostic> out;
+  const auto versionLine = [](const PreparedSource& source) {
+    const std::size_t at = source.text.find("#version");
+    const auto before = source.text.begin() + std::ptrdiff_t(at == std::string::npos ? 0 : at);
+    return source.map(1 + int(std::count(source.text.begin(), before, '\n')));
+  };
+  for (const PreparedSource* source : {&vertex, &fragment}) {
+    if (source->esVersion == 100 || target.webgl == 2) continue;
+    const SourceLine where = versionLine(*source);
+    out.push_back({where.file, where.line, 1, Severity::Error,
+                   "#version 300 es is GLSL ES 3.00, which a WebGL 1 page cannot compile; write GLSL ES 1.00 (no #version line, "
+                   "attribute/varying, gl_FragColor), or, if the page makes a WebGL 2 context, say so: [webgl] version = 2 in "
+                   "phongcheck.toml (`check --webgl 2`)",
+                   "phongcheck"});
+  }
+  if (out.empty() && vertex.esVersion != fragment.esVersion) {
+    const SourceLine where = versionLine(fragment.esVersion == 300 ? fragment : vertex);
+    out.push_back({where.file, where.line, 1, Severity::Error,
+                   "the vertex shader is GLSL ES " + std::string(vertex.esVersion == 300 ? "3.00" : "1.00") + " and the fragment shader " +
+                       (fragment.esVersion == 300 ? "3.00" : "1.00") + "; a browser links only two of one version",
+                   "phongcheck"});
+  }
+  return out;
+}
+
 EShLanguage language(Stage stage) { return stage == Stage::Vertex ? EShLangVertex : EShLangFragment; }
 
 constexpr auto kMessages = static_cast<EShMessages>(EShMsgCascadingErrors);
 
-bool parseStage(glslang::TShader& shader, const PreparedSource& source, std::vector<Diagnostic>& diagnostics) {
-  // What WebGL accepts and glslang's ES 1.00 check does not: `++i` as a loop's step.
-  const std::string accepted = source.esVersion == 100 ? glsl_text::withPostfixLoopSteps(source.text) : source.text;
-  const char* text = accepted.c_str();
-  const int length = int(accepted.size());
-  const char* name = "shader";  // locations come back through the line map, not this name
-  shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+bool parseStage(glslang::TShader& shader, const PreparedSource& source, const WebglTarget& target, std::vector<Diagnostic>& diagnostics) {
+  // What the browser accepts (or only warns about) and glslang's ES 1.00 front end does not.
+  GlslangText accepted = webglTextForGlslang(source, target);
+  diagnostics.insert(diagnostics.end(), accepted.diagnostics.begin(), accepted.diagnostics.end());
+  const char* text = accepted.text.c_str();
+  const int length = int(accepted.text.size());
+  // No name: locations come back through the line map, and __FILE__ is 0 as in the browser.
+  shader.setStringsWithLengths(&text, &length, 1);
+  // A global initialised from a uniform or another global: WebGL 1 allows it
+  // for old content, with a warning (checkGlobalInitialisers); glslang only with this extension.
+  if (source.esVersion == 100) shader.setPreamble("#extension GL_EXT_shader_non_constant_global_initializers : enable\n");
   const TBuiltInResource resources = webglResources(source.esVersion);
   const bool ok = shader.parse(&resources, 100, EEsProfile, false, false, kMessages);
   auto parsed = parseGlslangLog(shader.getInfoLog(), source);
@@ -97,22 +133,26 @@ class GlslangValidator final : public Validator {
       result.diagnostics.insert(result.diagnostics.end(), outside.begin(), outside.end());
     }
     if (!result.ok()) return result;  // glslang would only echo the stray bytes
+    auto versions = checkVersions(result.vertex, result.fragment, pair.target);
+    result.diagnostics.insert(result.diagnostics.end(), versions.begin(), versions.end());
+    if (!result.ok()) return result;
     for (const PreparedSource* source : {&result.vertex, &result.fragment}) {
       if (source->esVersion != 100) continue;  // WebGL 1's rules
-      auto names = checkWebglNames(*source);
+      auto names = checkWebglNames(*source, pair.target);
       result.diagnostics.insert(result.diagnostics.end(), names.begin(), names.end());
     }
 
     glslang::TShader vertex(language(Stage::Vertex));
     glslang::TShader fragment(language(Stage::Fragment));
-    const bool vertexOk = parseStage(vertex, result.vertex, result.diagnostics);
-    const bool fragmentOk = parseStage(fragment, result.fragment, result.diagnostics);
+    const bool vertexOk = parseStage(vertex, result.vertex, pair.target, result.diagnostics);
+    const bool fragmentOk = parseStage(fragment, result.fragment, pair.target, result.diagnostics);
     if (!vertexOk || !fragmentOk) return result;
 
     // The cross-stage rules, checked by us with the user's lines and names.
     // glslang's linker catches some of them too, but says neither where nor
     // which variable; its words are kept only when ours find nothing.
-    const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate());
+    // glslang does not mark the outputs for the pragma; GLSL ES 1.00 makes every vertex output invariant with it.
+    const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate(), hasPragmaInvariantAll(result.vertex.text));
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
     result.writesColour = fragmentIo.writesColour;
     result.vertexFacts = glslang_detail::collectFacts(*vertex.getIntermediate(), result.vertex.text);
@@ -124,8 +164,14 @@ class GlslangValidator final : public Validator {
     for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {
       auto loops = glslang_detail::checkLoopBounds(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), loops.begin(), loops.end());
+      auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
+      result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());
+      auto globals = glslang_detail::checkGlobalInitialisers(*shader->getIntermediate(), *source);
+      result.diagnostics.insert(result.diagnostics.end(), globals.begin(), globals.end());
     }
 
+    glslang_detail::forgetUnusedMismatchedUniforms(*vertex.getIntermediate(), vertexIo, fragmentIo);
+    glslang_detail::forgetUnusedMismatchedUniforms(*fragment.getIntermediate(), fragmentIo, vertexIo);
     glslang::TProgram program;
     program.addShader(&vertex);
     program.addShader(&fragment);
@@ -140,6 +186,8 @@ class GlslangValidator final : public Validator {
       return result;
     }
     program.buildReflection(EShReflectionBasicArraySuffix);
+    auto limits = glslang_detail::checkResourceLimits(program, vertexIo, fragmentIo, result.vertex, result.fragment, pair.target.limits);
+    result.diagnostics.insert(result.diagnostics.end(), limits.begin(), limits.end());
     result.interface.uniforms = reflectUniforms(program);
     result.interface.attributes = reflectAttributes(program);
     return result;

@@ -1,6 +1,7 @@
 #include "harness/validate/webgl_names.h"
 
 #include "harness/validate/glsl_text.h"
+#include "harness/validate/source_place.h"
 
 #include <fmt/format.h>
 
@@ -14,28 +15,14 @@ using glsl_text::identifierChar;
 
 bool identifierStart(char c) { return identifierChar(c) && !std::isdigit(static_cast<unsigned char>(c)); }
 
-// The user's file, line and column of an offset in the prepared text.
-struct Place {
-  const PreparedSource& source;
-  const std::string& text;
-  int line = 1;
-  std::size_t lineStart = 0, scanned = 0;
-  Diagnostic at(std::size_t offset, std::string message) {
-    for (; scanned < offset; ++scanned)
-      if (text[scanned] == '\n') ++line, lineStart = scanned + 1;
-    const SourceLine where = source.map(line);
-    return {where.file, where.line, int(offset - lineStart) + 1 + where.columnOffset, Severity::Error, std::move(message), "phongcheck"};
-  }
-};
-
 }  // namespace
 
-std::vector<Diagnostic> checkWebglNames(const PreparedSource& source) {
+std::vector<Diagnostic> checkWebglNames(const PreparedSource& source, const WebglTarget& target) {
   std::vector<Diagnostic> out;
   const std::string code = glsl_text::codeOnly(source.text);
-  // With the draw-buffers extension enabled more outputs exist: whether the page enables it, a shader cannot tell.
-  const bool drawBuffers = source.text.find("GL_EXT_draw_buffers") != std::string::npos;
-  Place place{source, source.text};
+  // With the page's draw-buffers extension more outputs exist.
+  const bool drawBuffers = target.enables("WEBGL_draw_buffers");
+  SourcePlace place{source};
   for (std::size_t i = 0; i < code.size();) {
     // A number's digits and suffixes (1.0e5, 0x1F) are no identifier.
     if (std::isdigit(static_cast<unsigned char>(code[i])) || (code[i] == '.' && i + 1 < code.size() && std::isdigit(static_cast<unsigned char>(code[i + 1])))) {
@@ -64,7 +51,8 @@ std::vector<Diagnostic> checkWebglNames(const PreparedSource& source) {
         if (!index.empty() && index.find_first_not_of('0') != std::string_view::npos && glsl_text::skipSpace(code, end) < code.size() &&
             code[glsl_text::skipSpace(code, end)] == ']')
           out.push_back(place.at(begin, "gl_FragData[" + std::string(index) +
-                                            "]: WebGL 1 has only gl_FragData[0] without the WEBGL_draw_buffers extension; write gl_FragColor"));
+                                            "]: WebGL 1 has only gl_FragData[0] unless the page enables WEBGL_draw_buffers; write gl_FragColor, or, if the page enables it, "
+                                            "add it to phongcheck.toml: [webgl] extensions = [\"WEBGL_draw_buffers\"]"));
       }
     }
   }

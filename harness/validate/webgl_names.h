@@ -15,6 +15,6 @@ namespace phongcheck {
 
 inline constexpr std::size_t kWebglMaxIdentifierLength = 256;
 
-[[nodiscard]] std::vector<Diagnostic> checkWebglNames(const PreparedSource& source);
+[[nodiscard]] std::vector<Diagnostic> checkWebglNames(const PreparedSource& source, const WebglTarget& target);
 
 }  // namespace phongcheck

@@ -10,15 +10,7 @@
 set -uo pipefail
 phongcheck=$(realpath "$1") shaders=$(realpath "$2") out=$(realpath -m "$3")
 here=$(cd "$(dirname "$0")" && pwd)
-missing=""
-command -v node >/dev/null || missing="node"
-[ -x "${PHONGCHECK_CHROMIUM:-/usr/bin/chromium}" ] || missing="$missing chromium"
-[ -d "$here/node_modules/playwright-core" ] || missing="$missing playwright-core (npm ci --prefix tests/browser)"
-if [ -n "$missing" ]; then
-  echo "browser test: missing $missing"
-  [ "${CI:-}" = "true" ] && exit 1
-  exit 77
-fi
+source "$here/require_browser.sh" && require_browser "browser test"
 rm -rf "$out" && mkdir -p "$out"
 "$phongcheck" run --timeout 120 --html "$out/passing.html" >/dev/null
 [ $? -eq 0 ] || { echo "the bundled run did not pass"; exit 1; }

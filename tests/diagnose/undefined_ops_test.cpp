@@ -30,8 +30,10 @@ const char* kFragment =
 
 int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
-ValidationResult validate(Validator& v, const std::string& vertex, const std::string& fragment) {
-  return v.validate({{"a.vert", vertex}, {"a.frag", fragment}});
+ValidationResult validate(Validator& v, const std::string& vertex, const std::string& fragment, int webgl = 1) {
+  ShaderPair pair{{"a.vert", vertex}, {"a.frag", fragment}};
+  pair.target.webgl = webgl;
+  return v.validate(pair);
 }
 
 TEST(UndefinedOps, TheWatchedProgramIsValidGlslWithTheSameLines) {
@@ -82,12 +84,12 @@ TEST(UndefinedOps, EsThreeHundredWritesItsOwnOutput) {
   auto validator = makeGlslangValidator();
   const auto validated = validate(*validator, "#version 300 es\nin vec4 p;\nout float v;\nvoid main() { v = sqrt(p.x); gl_Position = p; }\n",
                                   "#version 300 es\nprecision mediump float;\nin float v;\nout vec4 colour;\n"
-                                  "void main() { colour = vec4(log(v)); }\n");
+                                  "void main() { colour = vec4(log(v)); }\n", 2);
   ASSERT_TRUE(validated.ok());
   const auto watched = watchUndefinedOperations(validated);
   ASSERT_TRUE(watched);
   EXPECT_NE(watched->fragmentText.find("colour.a = 4.0 * pc_ubbits"), std::string::npos);
-  const auto again = validator->validate({{"w.vert", watched->vertexText}, {"w.frag", watched->fragmentText}});
+  const auto again = validate(*validator, watched->vertexText, watched->fragmentText, 2);
   for (const auto& d : again.diagnostics) ADD_FAILURE() << d.message;
 }
 

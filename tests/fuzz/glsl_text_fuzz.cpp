@@ -7,7 +7,9 @@
 #include "harness/validate/character_set.h"
 #include "harness/validate/glsl_text.h"
 #include "harness/validate/webgl_names.h"
+#include "harness/validate/webgl_text.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -21,9 +23,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& d : phongcheck::checkCharacterSet(prepared)) {
     if (d.line < 1 || d.column < 1) std::abort();  // every error is located
   }
-  for (const auto& d : phongcheck::checkWebglNames(prepared)) {
+  for (const auto& d : phongcheck::checkWebglNames(prepared, {})) {
     if (d.line < 1 || d.column < 1) std::abort();
   }
+  // What glslang is given keeps every line; every warning is located.
+  phongcheck::WebglTarget page;
+  page.extensions = {"OES_standard_derivatives"};
+  const auto forGlslang = phongcheck::webglTextForGlslang(prepared, page);
+  if (std::count(forGlslang.text.begin(), forGlslang.text.end(), '\n') != std::count(prepared.text.begin(), prepared.text.end(), '\n')) std::abort();
+  for (const auto& d : forGlslang.diagnostics)
+    if (d.line < 1 || d.column < 1) std::abort();
   (void)prepared.map(-5), (void)prepared.map(1 << 30), (void)prepared.userLine(7);
 
   namespace text = phongcheck::glsl_text;

@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
         auto v = readShaderRef(ms->vertex.file, ms->vertex.selector, ms->vertex.shownFile);
         auto f = readShaderRef(ms->fragment.file, ms->fragment.selector, ms->fragment.shownFile);
         if (v.error.empty() && f.error.empty()) {
-          pair = {withDefines(v.source, ms->defines), withDefines(f.source, ms->defines)};
+          pair = {withDefines(v.source, ms->defines), withDefines(f.source, ms->defines), loadedManifest.manifest.webgl};
           const auto* spec = suite.find(m.step);
           const auto r = checkStep(*spec, pair, checkOptionsFor(*spec, {}, loadedManifest.manifest.bindings, ms->constants), *validator,
                                    *made.renderer);

@@ -1,0 +1,54 @@
+// What the page compiles a shader pair for: the WebGL version of its
+// context, the extensions it enables with getExtension, and the device limits
+// its shaders must fit. A manifest's [webgl] table sets it; by default WebGL 1
+// with no extension, at the limits every WebGL 1 device guarantees.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace phongcheck {
+
+// The WebGL 1 extensions a shader names with #extension: its GLSL name, and
+// the name the page enables it by (gl.getExtension).
+struct ShaderExtension {
+  const char* glsl;
+  const char* webgl;
+};
+inline constexpr std::array<ShaderExtension, 4> kShaderExtensions{{
+    {"GL_OES_standard_derivatives", "OES_standard_derivatives"},
+    {"GL_EXT_frag_depth", "EXT_frag_depth"},
+    {"GL_EXT_shader_texture_lod", "EXT_shader_texture_lod"},
+    {"GL_EXT_draw_buffers", "WEBGL_draw_buffers"},
+}};
+
+struct WebglLimits {
+  // WebGL 1.0's guaranteed minimums (GLSL ES 1.00 Appendix A.7, OpenGL ES 2.0 table 6.20).
+  int maxVaryingVectors = 8;
+  int maxVertexUniformVectors = 128;
+  int maxFragmentUniformVectors = 16;
+  int maxVertexAttribs = 8;
+  friend bool operator==(const WebglLimits&, const WebglLimits&) = default;
+};
+
+struct WebglTarget {
+  int webgl = 1;                        // 1: GLSL ES 1.00 only; 2: GLSL ES 1.00 or 3.00
+  std::vector<std::string> extensions;  // as the page names them: "OES_standard_derivatives"
+  WebglLimits limits;
+  [[nodiscard]] bool enables(const std::string& extension) const {
+    return std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+  }
+  friend bool operator==(const WebglTarget&, const WebglTarget&) = default;
+};
+
+// phongcheck's own rewrites of a program (a probe, the undefined-operation
+// watch) add variables of their own: they are held to no device limit.
+[[nodiscard]] inline WebglTarget withoutLimits(WebglTarget target) {
+  constexpr int kAny = 1 << 20;
+  target.limits = {kAny, kAny, kAny, kAny};
+  return target;
+}
+
+}  // namespace phongcheck

@@ -1,0 +1,161 @@
+#include "harness/validate/glslang_resource_limits.h"
+
+#include "harness/validate/info_log.h"
+
+#include <glslang/Public/ShaderLang.h>
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+
+namespace phongcheck::glslang_detail {
+namespace {
+
+constexpr int kColumns = 4;
+
+// §A.7: four-column variables take whole rows from the top; three-column
+// ones the next rows; two-column ones columns 0–1 downwards, then 2–3 from
+// the bottom; each one-column one the column with the smallest free run
+// that holds it.
+class Grid {
+ public:
+  explicit Grid(int rows) : used_(std::size_t(std::max(rows, 0))) {}
+  [[nodiscard]] int rows() const { return int(used_.size()); }
+  void fill(int top, int count, int column, int width) {
+    for (int r = top; r < top + count; ++r)
+      for (int c = column; c < column + width; ++c) used_[std::size_t(r)][std::size_t(c)] = true;
+  }
+  // The top of the smallest free run of at least `count` rows in `column`, and its size.
+  [[nodiscard]] std::pair<int, int> smallestRun(int column, int count) const {
+    int bestTop = -1, bestSize = rows() + 1;
+    for (int r = 0; r < rows();) {
+      if (used_[std::size_t(r)][std::size_t(column)]) {
+        ++r;
+        continue;
+      }
+      int end = r;
+      while (end < rows() && !used_[std::size_t(end)][std::size_t(column)]) ++end;
+      if (end - r >= count && end - r < bestSize) bestTop = r, bestSize = end - r;
+      r = end;
+    }
+    return {bestTop, bestSize};
+  }
+
+ private:
+  std::vector<std::array<bool, kColumns>> used_;
+};
+
+int rowsPerElement(int glType) {
+  switch (glType) {
+    case 0x8B5A: return 2;  // GL_FLOAT_MAT2
+    case 0x8B5B: return 3;  // GL_FLOAT_MAT3
+    case 0x8B5C: return 4;  // GL_FLOAT_MAT4
+    default: return 1;
+  }
+}
+
+Diagnostic atDeclaration(const PreparedSource& source, const std::string& name, std::string message) {
+  const int line = name.empty() ? 0 : declarationLine(source, name);
+  const std::string file = source.origin.empty() ? std::string() : source.origin.front().file;
+  return {file, line, line > 0 ? columnOf(source.userLine(line), name) : 0, Severity::Error, std::move(message), "phongcheck"};
+}
+
+}  // namespace
+
+std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows) {
+  long long rows = 0;
+  for (const auto& v : varyings) rows += v.rows;
+  if (rows <= maxRows) return "";  // a row each fits whatever the packing (and no grid is drawn up for a limit of millions)
+  std::stable_sort(varyings.begin(), varyings.end(), [](const PackedVarying& a, const PackedVarying& b) {
+    return a.columns != b.columns ? a.columns > b.columns : a.rows > b.rows;
+  });
+  Grid grid(maxRows);
+  int top = 0;
+  std::size_t i = 0;
+  for (; i < varyings.size() && varyings[i].columns == 4; ++i) {
+    if (top + varyings[i].rows > maxRows) return varyings[i].name;
+    grid.fill(top, varyings[i].rows, 0, 4);
+    top += varyings[i].rows;
+  }
+  for (; i < varyings.size() && varyings[i].columns == 3; ++i) {
+    if (top + varyings[i].rows > maxRows) return varyings[i].name;
+    grid.fill(top, varyings[i].rows, 0, 3);
+    top += varyings[i].rows;
+  }
+  const int twoColumnRows = maxRows - top;
+  int free01 = twoColumnRows, free23 = twoColumnRows;
+  for (; i < varyings.size() && varyings[i].columns == 2; ++i) {
+    const int rows = varyings[i].rows;
+    if (rows <= free01) {
+      grid.fill(top + (twoColumnRows - free01), rows, 0, 2);
+      free01 -= rows;
+    } else if (rows <= free23) {
+      grid.fill(maxRows - (twoColumnRows - free23) - rows, rows, 2, 2);
+      free23 -= rows;
+    } else {
+      return varyings[i].name;
+    }
+  }
+  for (; i < varyings.size(); ++i) {
+    int bestColumn = -1, bestTop = -1, bestSize = maxRows + 1;
+    for (int column = 0; column < kColumns; ++column) {
+      const auto [runTop, size] = grid.smallestRun(column, varyings[i].rows);
+      if (runTop >= 0 && size < bestSize) bestColumn = column, bestTop = runTop, bestSize = size;
+    }
+    if (bestColumn < 0) return varyings[i].name;
+    grid.fill(bestTop, varyings[i].rows, bestColumn, 1);
+  }
+  return "";
+}
+
+std::vector<Diagnostic> checkResourceLimits(const glslang::TProgram& program, const StageIo& vertexIo, const StageIo& fragmentIo, const PreparedSource& vertex,
+                                            const PreparedSource& fragment, const WebglLimits& limits) {
+  std::vector<Diagnostic> out;
+  const std::string raise = " (a course that targets more capable devices can raise it in phongcheck.toml's [webgl] table)";
+
+  std::vector<PackedVarying> varyings;
+  for (const auto& [name, v] : fragmentIo.varyings)
+    if (v.read) varyings.push_back({name, std::clamp(v.columns, 1, 4), std::max(v.rows, 1)});
+  if (const std::string unplaced = firstUnpacked(varyings, limits.maxVaryingVectors); !unplaced.empty()) {
+    out.push_back(atDeclaration(fragment, unplaced,
+                                "the varyings the fragment shader uses do not fit in " + std::to_string(limits.maxVaryingVectors) +
+                                    " rows of four (MAX_VARYING_VECTORS, packed by GLSL ES 1.00 §A.7): '" + unplaced +
+                                    "' has no room, and the browser will not link; pass fewer or smaller varyings" + raise));
+  }
+
+  for (const auto& [io, limit, source, stage, glName] :
+       {std::tuple{&vertexIo, limits.maxVertexUniformVectors, &vertex, "vertex", "MAX_VERTEX_UNIFORM_VECTORS"},
+        std::tuple{&fragmentIo, limits.maxFragmentUniformVectors, &fragment, "fragment", "MAX_FRAGMENT_UNIFORM_VECTORS"}}) {
+    int vectors = 0, largest = 0;
+    std::string largestName;
+    for (const auto& [name, u] : io->uniforms) {
+      if (!u.read) continue;
+      vectors += u.vectors;
+      if (u.vectors > largest) largest = u.vectors, largestName = name;
+    }
+    if (vectors <= limit) continue;
+    out.push_back(atDeclaration(*source, largestName,
+                                std::string("the ") + stage + " shader uses " + std::to_string(vectors) +
+                                    " uniform vectors (one per float, vector or array element, N per matN; '" + largestName + "' takes " +
+                                    std::to_string(largest) + "), more than " + glName + " = " + std::to_string(limit) +
+                                    ", and the browser will not link; use fewer or smaller uniforms" + raise));
+  }
+
+  int slots = 0, largest = 0;
+  std::string largestName;
+  for (int i = 0; i < program.getNumPipeInputs(); ++i) {
+    const auto& a = program.getPipeInput(i);
+    if (a.name.compare(0, 3, "gl_") == 0) continue;
+    const int n = rowsPerElement(a.glDefineType);
+    slots += n;
+    if (n > largest) largest = n, largestName = a.name;
+  }
+  if (slots > limits.maxVertexAttribs) {
+    out.push_back(atDeclaration(vertex, largestName,
+                                "the vertex shader uses " + std::to_string(slots) + " attribute slots (N per matN), more than MAX_VERTEX_ATTRIBS = " +
+                                    std::to_string(limits.maxVertexAttribs) + ", and the browser will not link; use fewer attributes" + raise));
+  }
+  return out;
+}
+
+}  // namespace phongcheck::glslang_detail

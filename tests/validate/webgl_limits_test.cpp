@@ -1,0 +1,90 @@
+// WebGL's device limits at their defaults, the minimums every WebGL 1 device
+// guarantees (the browser-agreement test checks them at Chromium's own,
+// much larger limits), and the GLSL ES 1.00 §A.7 packing they rest on.
+#include "harness/validate/glslang_resource_limits.h"
+#include "harness/validate/validator.h"
+#include "harness/validate/webgl_text.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace phongcheck;
+using glslang_detail::firstUnpacked;
+
+TEST(VaryingPacking, AppendixA7) {
+  // Four vec4 rows, then a vec3 and a float share a row, vec2s pair up.
+  EXPECT_EQ(firstUnpacked({{"a", 4, 1}, {"b", 3, 1}, {"c", 1, 1}, {"d", 2, 1}, {"e", 2, 1}}, 3), "");
+  // 8 rows hold 8 vec3 and 8 floats beside them, not a ninth float.
+  std::vector<glslang_detail::PackedVarying> vec3s;
+  for (int i = 0; i < 8; ++i) vec3s.push_back({"v" + std::to_string(i), 3, 1});
+  auto withFloats = vec3s;
+  for (int i = 0; i < 8; ++i) withFloats.push_back({"f" + std::to_string(i), 1, 1});
+  EXPECT_EQ(firstUnpacked(withFloats, 8), "");
+  withFloats.push_back({"f8", 1, 1});
+  EXPECT_EQ(firstUnpacked(withFloats, 8), "f8");
+  // A mat4 takes four whole rows: two fit in 8, with nothing beside them.
+  EXPECT_EQ(firstUnpacked({{"m", 4, 4}, {"n", 4, 4}, {"x", 1, 1}}, 8), "x");
+  // A float[3] array needs three rows of one column.
+  EXPECT_EQ(firstUnpacked({{"a", 4, 6}, {"w", 1, 3}}, 8), "w");
+}
+
+ValidationResult validate(const std::string& vertex, const std::string& fragment, WebglLimits limits = {}) {
+  auto validator = makeGlslangValidator();
+  ShaderPair pair{{"a.vert", vertex}, {"a.frag", fragment}};
+  pair.target.limits = limits;
+  return validator->validate(pair);
+}
+
+const std::string kVertex = "attribute vec4 a_Position;\nvoid main() { gl_Position = a_Position; }\n";
+
+TEST(WebglLimits, SixteenFragmentUniformVectorsByDefault) {
+  const auto fragment = [](int n) {
+    return "precision mediump float;\nuniform vec4 u_Table[" + std::to_string(n) + "];\nvoid main() { gl_FragColor = u_Table[" +
+           std::to_string(n - 1) + "]; }\n";
+  };
+  EXPECT_TRUE(validate(kVertex, fragment(16)).ok());
+  const auto over = validate(kVertex, fragment(17));
+  ASSERT_FALSE(over.ok());
+  EXPECT_EQ(over.diagnostics.front().line, 2);
+  EXPECT_NE(over.diagnostics.front().message.find("17 uniform vectors"), std::string::npos) << over.diagnostics.front().message;
+  EXPECT_NE(over.diagnostics.front().message.find("MAX_FRAGMENT_UNIFORM_VECTORS = 16"), std::string::npos);
+  WebglLimits course;
+  course.maxFragmentUniformVectors = 64;
+  EXPECT_TRUE(validate(kVertex, fragment(17), course).ok());
+  // Declared and never used counts nowhere.
+  EXPECT_TRUE(validate(kVertex, "precision mediump float;\nuniform vec4 u_Table[100];\nvoid main() { gl_FragColor = vec4(1.0); }\n").ok());
+}
+
+TEST(WebglLimits, EightAttributeSlotsByDefault) {
+  const auto vertex = [](int mats) {
+    std::string decl, sum = "vec4(0.0)";
+    for (int i = 0; i < mats; ++i) decl += "attribute mat4 a_M" + std::to_string(i) + ";\n", sum += " + a_M" + std::to_string(i) + "[0]";
+    return decl + "void main() { gl_Position = " + sum + "; }\n";
+  };
+  const std::string fragment = "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
+  EXPECT_TRUE(validate(vertex(2), fragment).ok());
+  const auto over = validate(vertex(3), fragment);
+  ASSERT_FALSE(over.ok());
+  EXPECT_NE(over.diagnostics.front().message.find("12 attribute slots"), std::string::npos) << over.diagnostics.front().message;
+}
+
+TEST(WebglText, EveryLineKeptAndTheBrowsersWarningsLocated) {
+  const std::string fragment =
+      "#extension GL_OES_standard_derivatives : enable\n"   // 1: not enabled by the page: a warning
+      "precision mediump float;\n"
+      "#define SHADE(c) \\\n"                               // 3: continued on 4
+      "  ((c) * 0.5)\n"
+      "#define LIGHT__GAIN 1.0\n"                          // 5: a warning
+      "void main() {\n"
+      "  float big = float(4294967296);\n"                 // 7: a warning
+      "  gl_FragColor = vec4(SHADE(vec3(big)) * LIGHT__GAIN, undeclared);\n"  // 8: glslang's error, at its line
+      "}\n";
+  const auto result = validate(kVertex, fragment);
+  std::vector<std::pair<int, Severity>> seen;
+  for (const auto& d : result.diagnostics) seen.emplace_back(d.line, d.severity);
+  const std::vector<std::pair<int, Severity>> expected{{1, Severity::Warning}, {5, Severity::Warning}, {7, Severity::Warning}, {8, Severity::Error}};
+  EXPECT_EQ(seen, expected);
+}
+
+}  // namespace
