@@ -95,6 +95,7 @@ phongcheck_compile_options(phongcheck_glslang)
 
 # The GL seam, linked in: for tests and benchmarks that draw in process.
 add_library(phongcheck_render STATIC
+  render/llvmpipe_text.cpp
   render/osmesa_renderer.cpp
   render/renderer_factory.cpp)
 target_link_libraries(phongcheck_render PUBLIC phongcheck_core PRIVATE PkgConfig::OSMESA)
@@ -102,7 +103,8 @@ phongcheck_compile_options(phongcheck_render)
 
 # The GL seam as a plug-in, for the executable: only the worker that draws
 # loads libOSMesa and libLLVM (render/renderer_plugin.h).
-add_library(phongcheck_render_plugin MODULE render/osmesa_renderer.cpp render/renderer_plugin.cpp core/glsl_type.cpp)
+add_library(phongcheck_render_plugin MODULE render/llvmpipe_text.cpp render/osmesa_renderer.cpp render/renderer_plugin.cpp
+            core/glsl_type.cpp)
 set_target_properties(phongcheck_render_plugin PROPERTIES PREFIX "lib" OUTPUT_NAME phongcheck_render)
 target_include_directories(phongcheck_render_plugin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phongcheck_render_plugin PRIVATE PkgConfig::OSMESA)

@@ -529,6 +529,12 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
                     "' is read by the fragment shader but the vertex shader never writes it, so what it holds is undefined; assign it in main()";
     return result;
   }
+  if (!validated.undrawable.empty()) {
+    // Neither pass nor fail would be true: the step is the harness's to answer for (DESIGN: error).
+    result.status = Status::Error;
+    result.reason = "phongcheck cannot judge this shader: " + validated.undrawable;
+    return result;
+  }
   if (!validated.writesColour) {
     // Nothing to compare: an unwritten output is undefined (GLSL ES 1.00 §7.2), so no image is a verdict.
     result.status = Status::Fail;

@@ -4,6 +4,8 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include "harness/render/osmesa_renderer.h"
 
+#include "harness/render/llvmpipe_text.h"
+
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -117,7 +119,7 @@ class OsmesaRenderer final : public Renderer {
     CompileResult result;
     const auto start = std::chrono::steady_clock::now();
     const GLuint vertex = compileStage(GL_VERTEX_SHADER, vertexText, result.vertexLog);
-    const GLuint fragment = compileStage(GL_FRAGMENT_SHADER, fragmentText, result.fragmentLog);
+    const GLuint fragment = compileStage(GL_FRAGMENT_SHADER, withHighpInts(fragmentText), result.fragmentLog);
     GLint vertexOk = GL_FALSE, fragmentOk = GL_FALSE, linked = GL_FALSE;
     glGetShaderiv(vertex, GL_COMPILE_STATUS, &vertexOk);
     glGetShaderiv(fragment, GL_COMPILE_STATUS, &fragmentOk);

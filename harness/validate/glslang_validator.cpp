@@ -162,8 +162,14 @@ class GlslangValidator final : public Validator {
     const bool interfaceErrors = hasErrors(interface.diagnostics);
     result.diagnostics.insert(result.diagnostics.end(), interface.diagnostics.begin(), interface.diagnostics.end());
     for (auto [shader, source] : {std::pair{&vertex, &result.vertex}, std::pair{&fragment, &result.fragment}}) {
-      auto loops = glslang_detail::checkLoopBounds(*shader->getIntermediate(), *source);
-      result.diagnostics.insert(result.diagnostics.end(), loops.begin(), loops.end());
+      const auto loops = glslang_detail::countLoopIterations(*shader->getIntermediate(), *source);
+      if (loops.overBudget && result.undrawable.empty()) {
+        result.diagnostics.push_back(*loops.overBudget);
+        result.undrawable = "its loops run " + std::to_string(loops.iterations) + " iterations or more per " +
+                            (shader == &vertex ? "vertex" : "pixel") + ", and Mesa's llvmpipe, which draws here, stops a shader after " +
+                            std::to_string(glslang_detail::kLlvmpipeLoopIterations) +
+                            ": phongcheck cannot draw it as a browser would, so it says neither pass nor fail";
+      }
       auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());
       auto globals = glslang_detail::checkGlobalInitialisers(*shader->getIntermediate(), *source);

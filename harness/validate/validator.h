@@ -35,6 +35,9 @@ struct ValidationResult {
   // False when the fragment shader assigns no colour output anywhere: the
   // canvas would show an undefined value (llvmpipe's differed run to run).
   bool writesColour = true;
+  // Why the renderer here cannot draw the pair as a browser would (a loop
+  // past llvmpipe's budget), or "": then no image of it is a verdict.
+  std::string undrawable;
   // Varyings the fragment shader reads and the vertex shader declares but
   // never writes: WebGL links the pair, and what they hold is undefined.
   std::vector<std::string> unwrittenVaryings;

@@ -1,7 +1,9 @@
 // Compiles and links every case of cases/*.pairs in Debian's Chromium
 // (WebGL through ANGLE on SwiftShader, driven by playwright-core) and writes
 // what the browser said, for agreement_test.cpp to compare with phongcheck:
-//   node record.mjs OUT.json        (refresh: node record.mjs chromium_answers.json)
+//   node record.mjs OUT.json [CASES_DIR]   (refresh: node record.mjs chromium_answers.json)
+// CASES_DIR (default cases/) measures agreement on pairs kept elsewhere:
+// agreement_test CASES_DIR OUT.json known_differences.toml then compares them.
 // Each case gets a fresh canvas, so an extension one page enables is not
 // enabled for the next.
 import { createRequire } from 'node:module';
@@ -13,9 +15,9 @@ import { readCorpus } from './corpus.mjs';
 const here = path.dirname(fileURLToPath(import.meta.url));
 // playwright-core is installed once, for the HTML report's browser test (tests/browser).
 const { chromium } = createRequire(path.join(here, '../browser/package.json'))('playwright-core');
-const out = process.argv[2];
-if (!out) { console.error('usage: node record.mjs OUT.json'); process.exit(2); }
-const cases = readCorpus(path.join(here, 'cases'));
+const [out, casesDir = path.join(here, 'cases')] = process.argv.slice(2);
+if (!out) { console.error('usage: node record.mjs OUT.json [CASES_DIR]'); process.exit(2); }
+const cases = readCorpus(casesDir);
 const names = new Set();
 for (const c of cases) {
   if (names.has(c.name)) throw new Error(`case ${c.name} given twice`);
