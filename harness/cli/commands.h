@@ -4,6 +4,7 @@
 
 #include "harness/grade/course_points.h"
 #include "harness/source/webgl_target.h"
+#include "harness/worker/worker_pool.h"
 
 #include <chrono>
 #include <string>
@@ -34,6 +35,7 @@ struct CommonOptions {
   double timeoutSeconds = 5.0;
   std::size_t memoryLimitMiB = 4096;
   int jobs = 0;            // workers; 0: one per core
+  FaultInjection fault;    // --fault-inject (tests only)
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();  // the run's start (Gradescope's execution_time)
 };
 
@@ -106,6 +108,7 @@ struct InitCommand {
   bool force = false;      // write over an existing phongcheck.toml
   double timeoutSeconds = 30.0;  // the worker that reads the submission
   std::size_t memoryLimitMiB = 4096;
+  FaultInjection fault;          // --fault-inject (tests only)
 };
 
 struct StudyCommand {

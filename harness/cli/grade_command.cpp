@@ -103,7 +103,7 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
     }
   }
   if (reading.empty()) return;
-  const WorkerJob job = [&](std::size_t i) { return discoverInWorker(reading[i]->folder, reading[i]->folder, suite); };
+  const WorkerJob job = [&](std::size_t i) { return discoverInWorker(reading[i]->folder, reading[i]->folder, suite, common.fault); };
   PoolOptions pool = poolOptions(common, reading.size());
   pool.timeoutSeconds = std::max(kInitSeconds, common.timeoutSeconds);
   ProgressLine progress("reading submissions without a manifest", reading.size());

@@ -32,7 +32,7 @@ int runInit(const InitCommand& command) {
   }
   if (auto problems = checkOutputPaths({{"the manifest", manifest.string()}}); !problems.empty()) return usageError(problems.front());
 
-  const WorkerJob job = [&](std::size_t) { return discoverInWorker(fs::absolute(target), folder, *suite); };
+  const WorkerJob job = [&](std::size_t) { return discoverInWorker(fs::absolute(target), folder, *suite, command.fault); };
   PoolOptions pool;
   pool.workers = 1;
   pool.timeoutSeconds = command.timeoutSeconds;

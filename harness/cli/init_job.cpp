@@ -7,8 +7,9 @@
 
 namespace phongcheck {
 
-JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite) {
-  injectFaultFor("init");
+JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite,
+                           const FaultInjection& fault) {
+  injectFaultFor(fault, "init");
   auto validator = makeGlslangValidator();
   // Drawing decides what each program serves; without a renderer every step is a guess.
   RendererOrError made;

@@ -13,6 +13,7 @@ namespace phongcheck {
 
 // `target` the folder or file to read; `folder` where the manifest will sit
 // (its paths are relative to it).
-[[nodiscard]] JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite);
+[[nodiscard]] JobResult discoverInWorker(const std::filesystem::path& target, const std::filesystem::path& folder, const Suite& suite,
+                                         const FaultInjection& fault);
 
 }  // namespace phongcheck

@@ -37,6 +37,16 @@ CLI::Validator secondsIn(double min, double max) {
 // Address space in MiB: at most 1 TiB, so that MiB << 20 cannot wrap.
 constexpr std::size_t kMaxMemoryLimitMiB = std::size_t(1) << 20;
 
+// --fault-inject KIND:STEP, for the tests that prove how each failure is
+// handled (worker_pool.h); hidden from --help.
+void addFaultInjection(CLI::App& app, phongcheck::FaultInjection& fault) {
+  app.add_option_function<std::string>("--fault-inject", [&fault](const std::string& spec) { fault = *phongcheck::parseFaultInjection(spec); })
+      ->check([](const std::string& spec) {
+        return phongcheck::parseFaultInjection(spec) ? std::string() : "--fault-inject takes KIND:STEP, KIND one of crash, abort, oom, hang, upload";
+      })
+      ->group("");
+}
+
 void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--suite", common.suiteFile, "the ladder to check against (default: the bundled shaders/ladder.toml)");
   app.add_option("--json", common.jsonFile, "write the JSON report to this file (whole or not at all)");
@@ -56,6 +66,7 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)")
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
   app.add_option("--jobs", common.jobs, "worker processes (default: one per core)")->check(CLI::Range(1, 64));
+  addFaultInjection(app, common.fault);
 }
 
 int dispatch(int argc, char** argv) {
@@ -170,6 +181,7 @@ int dispatch(int argc, char** argv) {
   initApp->add_option("--suite", init.suiteFile, "the ladder to match against");
   initApp->add_flag("--force", init.force, "write over an existing phongcheck.toml");
   initApp->add_option("--timeout", init.timeoutSeconds, "seconds reading the submission may take")->check(secondsIn(0.1, 3600.0));
+  addFaultInjection(*initApp, init.fault);
   initApp->add_option("--memory-limit", init.memoryLimitMiB, "MiB of address space the reading worker may use (0: no limit)")
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
 

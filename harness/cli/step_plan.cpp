@@ -100,9 +100,10 @@ StepResult stampedWithSources(StepResult step, const PlannedStep& planned) {
 
 WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common) {
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
-  return [jobs = std::move(jobs), state, keepSources = common.keepSources, keepReferences = common.keepReferences](std::size_t index) -> JobResult {
+  return [jobs = std::move(jobs), state, keepSources = common.keepSources, keepReferences = common.keepReferences,
+          fault = common.fault](std::size_t index) -> JobResult {
     const PlannedStep& p = *jobs[index];
-    injectFaultFor(p.spec->id);
+    injectFaultFor(fault, p.spec->id);
     if (!state->renderer) state->renderer = makeRenderer({});
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
     ShaderPair shaders;
@@ -110,6 +111,7 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& co
     if (!state->validator) state->validator = makeGlslangValidator();
     CheckOptions options = p.options;
     if (keepReferences) options.references = &state->references;
+    options.corruptUploads = fault.at("upload", p.spec->id);
     JobResult checked{checkStep(*p.spec, shaders, options, *state->validator, *state->renderer->renderer),
                       state->renderer->renderer->describe(), {}};
     if (keepSources)

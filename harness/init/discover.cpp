@@ -167,7 +167,14 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
 
   std::vector<bool> used(stages.size(), false);
   std::map<std::pair<std::string, std::string>, std::size_t> byTexts;  // (vertex, fragment) text → program
-  for (std::size_t v = 0; v < stages.size(); ++v) {
+  struct Linking {
+    bool links = false;
+    std::set<std::string> undeclared;
+  };
+  std::map<std::pair<std::string, std::string>, Linking> linksByText;
+  std::size_t validations = 0;
+  bool pairingCut = false;
+  for (std::size_t v = 0; v < stages.size() && !pairingCut; ++v) {
     if (!stages[v].found.vertex) continue;
     // Each fragment stage that links with this one: as written, or with the page's macros defined in both.
     struct Partner {
@@ -179,15 +186,27 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
     for (std::size_t f = 0; f < stages.size(); ++f) {
       if (stages[f].found.vertex || stages[f].group != stages[v].group) continue;
       ShaderPair pair{stages[v].found.source, stages[f].found.source};
-      const auto linked = validator.validate(pair);
-      if (linked.ok()) {
+      // The same two texts link or not wherever they sit: validated once (a page of
+      // a thousand copies of one program costs one validation, not a million).
+      const auto textKey = std::pair{pair.vertex.text, pair.fragment.text};
+      auto known = linksByText.find(textKey);
+      if (known == linksByText.end()) {
+        if (validations == kMostPairValidations) {
+          pairingCut = true;
+          break;
+        }
+        ++validations;
+        const auto linked = validator.validate(pair);
+        known = linksByText.emplace(textKey, Linking{linked.ok(), undeclared(linked.diagnostics)}).first;
+      }
+      if (known->second.links) {
         partners.push_back({f, {}, std::move(pair)});
         continue;
       }
       // Undeclared names the page's JavaScript mentions: defined, the pair may link.
       std::vector<PageMacro> macros;
       std::vector<Define> defines;
-      for (const auto& name : undeclared(linked.diagnostics)) {
+      for (const auto& name : known->second.undeclared) {
         if (const std::string page = macroStyle(name) ? pages.mentioning(name) : ""; !page.empty()) {
           macros.push_back({{name, macroValue.value}, page, macroValue.why});
           defines.push_back(macros.back().define);
@@ -213,6 +232,9 @@ Discovery discoverPrograms(const fs::path& target, const fs::path& folder, Valid
       out.programs.push_back(std::move(program));
     }
   }
+  if (pairingCut)
+    out.skipped.push_back("pairing stopped after " + std::to_string(kMostPairValidations) + " different vertex + fragment pairs were tried (" +
+                          std::to_string(out.stages) + " stages): point init at the files of one project");
   for (std::size_t i = 0; i < stages.size(); ++i) {
     if (used[i]) continue;
     out.unpaired.push_back(stages[i].found.ref + (stages[i].found.vertex ? " (vertex): no fragment shader beside it links with it"

@@ -50,6 +50,11 @@ struct FoundProgram {
   std::vector<Copy> copies;  // other pairs with the same two texts
 };
 
+// Pairing validates each different (vertex, fragment) text pair of a
+// folder, owner or page once; past this many it stops and says so, so that
+// a page of thousands of shaders costs init seconds, not hours.
+inline constexpr std::size_t kMostPairValidations = 2000;
+
 struct Discovery {
   std::vector<FoundProgram> programs;
   std::vector<std::string> unpaired;  // stages without a partner, and why

@@ -416,7 +416,7 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     if (!context.selfChecked && probeAt) {
       context.selfChecked = true;
       // The harness first: a value that did not arrive is our error, not the shader's.
-      for (const auto& p : uploadsThatDidNotArrive(step.id, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
+      for (const auto& p : uploadsThatDidNotArrive(options.corruptUploads, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
                                                    context.validator, renderer))
         context.selfCheckFailure += (context.selfCheckFailure.empty() ? "" : "; ") + p;
       context.program.restore(renderer);

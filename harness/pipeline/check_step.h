@@ -40,6 +40,9 @@ struct CheckOptions {
   // The worker's reference images, kept from step to step (not owned);
   // null: each is computed afresh.
   ReferenceCache* references = nullptr;
+  // The harness's upload corrupted (--fault-inject upload:STEP): proves that
+  // a value sent but not received is the harness's `error`, not the student's.
+  bool corruptUploads = false;
 };
 
 // A step's options from a submission: its explicit bindings, the shared

@@ -3,7 +3,6 @@
 #include "harness/bind/delivery.h"
 #include "harness/probe/instrument.h"
 #include "harness/probe/probe_draw.h"
-#include "harness/worker/worker_pool.h"
 
 #include <fmt/format.h>
 
@@ -61,13 +60,13 @@ std::vector<std::string> declaredUniforms(const ShaderSource& source) {
 
 }  // namespace
 
-std::vector<std::string> uploadsThatDidNotArrive(const std::string& stepId, const SceneSpec& spec, const ShaderPair& shaders,
+std::vector<std::string> uploadsThatDidNotArrive(bool corruptUploads, const SceneSpec& spec, const ShaderPair& shaders,
                                                  const BindingPlan& plan, const reference::Mesh& mesh, int x, int y,
                                                  Validator& validator, Renderer& renderer) {
   std::vector<std::string> problems;
   const Delivery sent = deliver(plan, spec.scene, mesh);
   Delivery uploaded = sent;
-  if (faultRequested("upload", stepId))
+  if (corruptUploads)
     for (auto& u : uploaded.uniforms)
       for (auto& f : u.floats) f += 0.25f;  // what a broken upload path would do
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &uploaded, &mesh.indices};

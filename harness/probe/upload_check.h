@@ -17,10 +17,9 @@
 namespace phongcheck {
 
 // Sentences, one per stage whose uniforms did not all arrive (naming them); leaves another program
-// current in `renderer`. (x, y) should be a covered pixel. The fault
-// injection PHONGCHECK_FAULT_INJECT=upload:STEP corrupts what is sent, to
-// show the check can fail.
-[[nodiscard]] std::vector<std::string> uploadsThatDidNotArrive(const std::string& stepId, const SceneSpec& spec,
+// current in `renderer`. (x, y) should be a covered pixel. `corruptUploads`
+// (--fault-inject upload:STEP) corrupts what is sent, to show the check can fail.
+[[nodiscard]] std::vector<std::string> uploadsThatDidNotArrive(bool corruptUploads, const SceneSpec& spec,
                                                                const ShaderPair& shaders, const BindingPlan& plan,
                                                                const reference::Mesh& mesh, int x, int y, Validator& validator,
                                                                Renderer& renderer);

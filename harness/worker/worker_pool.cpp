@@ -155,16 +155,20 @@ JobResult failedJob(std::string id, Status status, std::string reason) {
 
 }  // namespace
 
-bool faultRequested(const std::string& kind, const std::string& stepId) {
-  const char* spec = std::getenv("PHONGCHECK_FAULT_INJECT");
-  return spec && std::string(spec) == kind + ":" + stepId;
+std::optional<FaultInjection> parseFaultInjection(const std::string& spec) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string::npos || colon + 1 == spec.size()) return std::nullopt;
+  FaultInjection fault{spec.substr(0, colon), spec.substr(colon + 1)};
+  for (const char* kind : {"crash", "abort", "oom", "hang", "upload"})
+    if (fault.kind == kind) return fault;
+  return std::nullopt;
 }
 
-void injectFaultFor(const std::string& stepId) {
-  if (faultRequested("crash", stepId)) raise(SIGSEGV);
-  if (faultRequested("abort", stepId)) std::abort();
-  if (faultRequested("hang", stepId)) for (;;) pause();
-  if (faultRequested("oom", stepId)) {
+void injectFaultFor(const FaultInjection& fault, const std::string& stepId) {
+  if (fault.at("crash", stepId)) raise(SIGSEGV);
+  if (fault.at("abort", stepId)) std::abort();
+  if (fault.at("hang", stepId)) for (;;) pause();
+  if (fault.at("oom", stepId)) {
     // Address space runs out without touching the pages (touching 1 GiB
     // takes seconds here: page faults are slow on this kind of VM).
     std::vector<std::unique_ptr<char[]>> hog;

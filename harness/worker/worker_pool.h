@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,12 +77,16 @@ class WorkerPool {
                                              const std::function<std::string(std::size_t)>& fallbackId,
                                              const PoolOptions& options, const JobDone& onDone = {});
 
-// PHONGCHECK_FAULT_INJECT=crash:ID|abort:ID|oom:ID|hang:ID makes a worker fail
-// that way when it starts step ID. Tests use it to prove the parent's
-// handling of each failure; it does nothing unless set.
-void injectFaultFor(const std::string& stepId);
-// Whether PHONGCHECK_FAULT_INJECT asks for `kind` at this step ("kind:STEP"),
-// for faults injected elsewhere than a worker's start (upload:STEP).
-[[nodiscard]] bool faultRequested(const std::string& kind, const std::string& stepId);
+// A fault the tests ask for (`--fault-inject KIND:STEP`, a hidden option):
+// crash, abort, oom or hang makes the worker that starts step STEP fail that
+// way, to prove the parent's handling of each; upload corrupts what the
+// harness sends at that step (CheckOptions::corruptUploads). Empty: none.
+struct FaultInjection {
+  std::string kind, stepId;
+  [[nodiscard]] bool at(const std::string& k, const std::string& step) const { return kind == k && stepId == step; }
+};
+// "KIND:STEP" read, or nothing when it is not one.
+[[nodiscard]] std::optional<FaultInjection> parseFaultInjection(const std::string& spec);
+void injectFaultFor(const FaultInjection& fault, const std::string& stepId);
 
 }  // namespace phongcheck

@@ -57,13 +57,15 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Under AddressSanitizer everything runs several times slower: a step's
-// default 5 s would turn slow passes into timeouts. Commands about time set theirs.
+// A step's default 5 s holds its diagnosis too (separate budgets are still
+// to come, issue 15): beside the mutation test under ctest -j2 a failing
+// two-light step's diagnosis ran past it, and under AddressSanitizer
+// everything runs several times slower. Cases not about time get room;
+// commands about time set theirs.
 std::vector<std::string> withSanitizerTime(std::vector<std::string> args) {
   const std::set<std::string> timed = {"check", "run", "stress", "probe", "init", "versions"};
-  if (phongcheck::kAddressSanitizer && !args.empty() && timed.count(args.front()) &&
-      std::find(args.begin(), args.end(), "--timeout") == args.end())
-    args.insert(args.end(), {"--timeout", "60"});
+  if (!args.empty() && timed.count(args.front()) && std::find(args.begin(), args.end(), "--timeout") == args.end())
+    args.insert(args.end(), {"--timeout", phongcheck::kAddressSanitizer ? "60" : "30"});
   return args;
 }
 
