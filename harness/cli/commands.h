@@ -2,9 +2,9 @@
 // these and main() print or decide exit codes.
 #pragma once
 
+#include "harness/core/fault_injection.h"
 #include "harness/grade/course_points.h"
 #include "harness/source/webgl_target.h"
-#include "harness/worker/worker_pool.h"
 
 #include <chrono>
 #include <string>

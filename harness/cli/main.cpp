@@ -83,11 +83,9 @@ int dispatch(int argc, char** argv) {
   checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all();
   checkApp->add_option("--webgl", check.webgl.webgl, "1 (default) or 2: the page's context; GLSL ES 3.00 needs a WebGL 2 one")
       ->check(CLI::IsMember({1, 2}));
-  std::vector<std::string> extensionNames;
-  for (const auto& e : phongcheck::kShaderExtensions) extensionNames.push_back(e.webgl);
   checkApp->add_option("--extension", check.webgl.extensions, "an extension the page enables (OES_standard_derivatives, …)")
       ->take_all()
-      ->check(CLI::IsMember(extensionNames));
+      ->check(CLI::IsMember(phongcheck::shaderExtensionNames()));
   checkApp->add_option("--points", check.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*checkApp, check.common);
 

@@ -32,13 +32,7 @@ std::string programKey(const PlannedStep& p, SourceBytes& bytes) {
   // Each list starts with its length.
   put(std::to_string(p.sources.defines.size()));
   for (const auto& d : p.sources.defines) put(d.name), put(d.value);
-  const WebglTarget& page = p.sources.webgl;
-  put(std::to_string(page.webgl));
-  put(std::to_string(page.extensions.size()));
-  for (const auto& e : page.extensions) put(e);
-  for (int limit : {page.limits.maxVaryingVectors, page.limits.maxVertexUniformVectors, page.limits.maxFragmentUniformVectors,
-                    page.limits.maxVertexAttribs})
-    put(std::to_string(limit));
+  put(p.sources.webgl.key());
   put(std::to_string(p.options.bindings.size()));
   for (const auto& [name, quantity] : p.options.bindings) put(name), put(quantity);
   put(std::to_string(p.options.sharedBindings.size()));

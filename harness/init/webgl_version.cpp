@@ -2,7 +2,7 @@
 
 namespace phongcheck {
 
-bool isGlslEs300(const ShaderSource& source) { return prepareForCompile(source).esVersion == 300; }
+bool isGlslEs300(const ShaderSource& source) { return glslEsVersion(source.text) == 300; }
 
 ValidationResult ContextOfTheShaders::validate(const ShaderPair& pair) {
   if (!isGlslEs300(pair.vertex) && !isGlslEs300(pair.fragment)) return inner_.validate(pair);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <sstream>
 
 namespace phongcheck {
@@ -64,16 +65,35 @@ std::string PreparedSource::userLine(int line) const {
   return userLines && line >= 1 && std::size_t(line) <= userLines->size() ? (*userLines)[std::size_t(line) - 1] : std::string();
 }
 
+namespace {
+
+// Where the `#version` directive starts, if the text has one.
+std::optional<std::size_t> versionDirective(const std::string& text) {
+  std::size_t directiveAt = 0;
+  if (firstDirective(text, directiveAt) != "version") return std::nullopt;
+  return directiveAt;
+}
+
+int versionAt(const std::string& text, std::size_t directiveAt) {
+  const std::size_t eol = text.find('\n', directiveAt);
+  return versionNumber(text.substr(directiveAt, eol == std::string::npos ? std::string::npos : eol - directiveAt)) == 300 ? 300 : 100;
+}
+
+}  // namespace
+
+int glslEsVersion(const std::string& text) {
+  const auto at = versionDirective(text);
+  return at ? versionAt(text, *at) : 100;
+}
+
 PreparedSource prepareForCompile(const ShaderSource& source) {
   PreparedSource prepared;
   const bool extracted = !source.lineOrigins.empty();
   prepared.userLines = extracted && source.fileLines ? source.fileLines
                                                     : std::make_shared<const std::vector<std::string>>(splitLines(source.text));
-  std::size_t directiveAt = 0;
-  if (firstDirective(source.text, directiveAt) == "version") {
-    const std::size_t eol = source.text.find('\n', directiveAt);
-    const std::string versionLine = source.text.substr(directiveAt, eol == std::string::npos ? std::string::npos : eol - directiveAt);
-    if (versionNumber(versionLine) == 300) prepared.esVersion = 300;
+  if (const auto directiveAt = versionDirective(source.text)) {
+    prepared.esVersion = versionAt(source.text, *directiveAt);
+    prepared.versionLine = 1 + int(std::count(source.text.begin(), source.text.begin() + std::ptrdiff_t(*directiveAt), '\n'));
     prepared.text = source.text;
   } else {
     // One inserted line; its diagnostics (if any) belong to the user's line 1.

@@ -59,11 +59,16 @@ struct PreparedSource {
   std::shared_ptr<const std::vector<std::string>> userLines;  // the user's file, line by line (for columns)
   int esVersion = 100;              // 100 or 300
   bool versionInserted = false;
+  int versionLine = 1;              // the compiler line of the #version directive
   [[nodiscard]] SourceLine map(int compilerLine) const;
   [[nodiscard]] std::string userLine(int line) const;
 };
 
 [[nodiscard]] PreparedSource prepareForCompile(const ShaderSource& source);
+
+// The GLSL ES version a text states (300 for `#version 300 es`; 100 for
+// `#version 100` or none), read as prepareForCompile reads it, without preparing.
+[[nodiscard]] int glslEsVersion(const std::string& text);
 
 // The lines of the user's file that hold `source` (the HTML report shows
 // them): a plain file's every line; for text taken out of a .js or .html

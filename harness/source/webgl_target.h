@@ -24,6 +24,13 @@ inline constexpr std::array<ShaderExtension, 4> kShaderExtensions{{
     {"GL_EXT_draw_buffers", "WEBGL_draw_buffers"},
 }};
 
+// Their WebGL names, as a manifest and `check --extension` give them.
+[[nodiscard]] inline std::vector<std::string> shaderExtensionNames() {
+  std::vector<std::string> names;
+  for (const auto& e : kShaderExtensions) names.push_back(e.webgl);
+  return names;
+}
+
 struct WebglLimits {
   // WebGL 1.0's guaranteed minimums (GLSL ES 1.00 Appendix A.7, OpenGL ES 2.0 table 6.20).
   int maxVaryingVectors = 8;
@@ -39,6 +46,14 @@ struct WebglTarget {
   WebglLimits limits;
   [[nodiscard]] bool enables(const std::string& extension) const {
     return std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+  }
+  // Every field, for the keys of remembered results (program_key, RememberingValidator).
+  [[nodiscard]] std::string key() const {
+    std::string out = "webgl " + std::to_string(webgl) + "; extensions";
+    for (const auto& e : extensions) out += " " + e;  // names from kShaderExtensions: no spaces
+    for (int limit : {limits.maxVaryingVectors, limits.maxVertexUniformVectors, limits.maxFragmentUniformVectors, limits.maxVertexAttribs})
+      out += "; " + std::to_string(limit);
+    return out;
   }
   friend bool operator==(const WebglTarget&, const WebglTarget&) = default;
 };

@@ -152,8 +152,7 @@ WebglTarget readWebgl(Reader& r, const toml::node* node) {
     if (!v || (v->get() != 1 && v->get() != 2)) r.error(version, "[webgl] version is 1 (GLSL ES 1.00 only) or 2 (a WebGL 2 context: GLSL ES 3.00 too)");
     else target.webgl = int(v->get());
   }
-  std::vector<std::string> known;
-  for (const auto& e : kShaderExtensions) known.push_back(e.webgl);
+  const std::vector<std::string> known = shaderExtensionNames();
   if (const auto* extensions = table->get("extensions")) {
     for (const auto& name : r.strings(extensions)) {
       if (std::find(known.begin(), known.end(), name) == known.end()) {

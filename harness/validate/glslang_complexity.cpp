@@ -1,5 +1,7 @@
 #include "harness/validate/glslang_complexity.h"
 
+#include "harness/validate/glslang_stage_io.h"
+
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
@@ -12,7 +14,6 @@ namespace phongcheck::glslang_detail {
 namespace {
 
 using glslang::TIntermAggregate;
-
 
 struct Deepest {
   int depth = 0;
@@ -86,7 +87,7 @@ class TreeDepth {
         return;  // no node of ANGLE's
       case glslang::EOpSequence:
         // glslang wraps a for loop and its initialiser in a sequence of their own; ANGLE's loop holds both.
-        if (!forWrapper(*aggregate)) enter(aggregate, ++depth);
+        if (!forLoopIn(*aggregate)) enter(aggregate, ++depth);
         break;
       default:
         enter(aggregate, ++depth);  // a function, a call, a constructor, a built-in of several arguments
@@ -94,10 +95,6 @@ class TreeDepth {
     for (::TIntermNode* child : aggregate->getSequence()) walk(child, depth);
   }
 
-  static bool forWrapper(const TIntermAggregate& sequence) {
-    const auto& children = sequence.getSequence();
-    return children.size() == 2 && children[1]->getAsLoopNode() && children[1]->getAsLoopNode()->testFirst() && !children[0]->getAsLoopNode();
-  }
 };
 
 // The longest chain of calls from each function, in functions (itself included).

@@ -1,5 +1,7 @@
 #include "harness/validate/glslang_loop_check.h"
 
+#include "harness/validate/glslang_stage_io.h"
+
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
@@ -79,8 +81,7 @@ class Iterations : public glslang::TIntermTraverser {
 
   bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
     // glslang puts a for loop and its initialiser in a sequence of their own.
-    const auto& children = node->getSequence();
-    if (visit == glslang::EvPreVisit && children.size() == 2 && children[1]->getAsLoopNode()) wrappers_[children[1]->getAsLoopNode()] = node;
+    if (const auto* loop = visit == glslang::EvPreVisit ? forLoopIn(*node) : nullptr) wrappers_[loop] = node;
     return true;
   }
 

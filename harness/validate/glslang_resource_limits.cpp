@@ -1,9 +1,5 @@
 #include "harness/validate/glslang_resource_limits.h"
 
-#include "harness/validate/info_log.h"
-
-#include <glslang/Public/ShaderLang.h>
-
 #include <algorithm>
 #include <array>
 #include <tuple>
@@ -45,19 +41,13 @@ class Grid {
   std::vector<std::array<bool, kColumns>> used_;
 };
 
-int rowsPerElement(int glType) {
-  switch (glType) {
-    case 0x8B5A: return 2;  // GL_FLOAT_MAT2
-    case 0x8B5B: return 3;  // GL_FLOAT_MAT3
-    case 0x8B5C: return 4;  // GL_FLOAT_MAT4
+int attributeSlots(GlslType type) {
+  switch (type) {
+    case GlslType::Mat2: return 2;
+    case GlslType::Mat3: return 3;
+    case GlslType::Mat4: return 4;
     default: return 1;
   }
-}
-
-Diagnostic atDeclaration(const PreparedSource& source, const std::string& name, std::string message) {
-  const int line = name.empty() ? 0 : declarationLine(source, name);
-  const std::string file = source.origin.empty() ? std::string() : source.origin.front().file;
-  return {file, line, line > 0 ? columnOf(source.userLine(line), name) : 0, Severity::Error, std::move(message), "phongcheck"};
 }
 
 }  // namespace
@@ -72,14 +62,9 @@ std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows) {
   Grid grid(maxRows);
   int top = 0;
   std::size_t i = 0;
-  for (; i < varyings.size() && varyings[i].columns == 4; ++i) {
+  for (; i < varyings.size() && varyings[i].columns >= 3; ++i) {  // the four-column ones first: sorted so
     if (top + varyings[i].rows > maxRows) return varyings[i].name;
-    grid.fill(top, varyings[i].rows, 0, 4);
-    top += varyings[i].rows;
-  }
-  for (; i < varyings.size() && varyings[i].columns == 3; ++i) {
-    if (top + varyings[i].rows > maxRows) return varyings[i].name;
-    grid.fill(top, varyings[i].rows, 0, 3);
+    grid.fill(top, varyings[i].rows, 0, varyings[i].columns);
     top += varyings[i].rows;
   }
   const int twoColumnRows = maxRows - top;
@@ -108,9 +93,10 @@ std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows) {
   return "";
 }
 
-std::vector<Diagnostic> checkResourceLimits(const glslang::TProgram& program, const StageIo& vertexIo, const StageIo& fragmentIo, const PreparedSource& vertex,
-                                            const PreparedSource& fragment, const WebglLimits& limits) {
+std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
+                                            const PreparedSource& vertex, const PreparedSource& fragment, const WebglLimits& limits) {
   std::vector<Diagnostic> out;
+  // At the default limits what every WebGL device has: a device with more would link it.
   const std::string raise = " (a course that targets more capable devices can raise it in phongcheck.toml's [webgl] table)";
 
   std::vector<PackedVarying> varyings;
@@ -120,7 +106,7 @@ std::vector<Diagnostic> checkResourceLimits(const glslang::TProgram& program, co
     out.push_back(atDeclaration(fragment, unplaced,
                                 "the varyings the fragment shader uses do not fit in " + std::to_string(limits.maxVaryingVectors) +
                                     " rows of four (MAX_VARYING_VECTORS, packed by GLSL ES 1.00 §A.7): '" + unplaced +
-                                    "' has no room, and the browser will not link; pass fewer or smaller varyings" + raise));
+                                    "' has no room, and a browser on a device with no more will not link; pass fewer or smaller varyings" + raise));
   }
 
   for (const auto& [io, limit, source, stage, glName] :
@@ -138,22 +124,20 @@ std::vector<Diagnostic> checkResourceLimits(const glslang::TProgram& program, co
                                 std::string("the ") + stage + " shader uses " + std::to_string(vectors) +
                                     " uniform vectors (one per float, vector or array element, N per matN; '" + largestName + "' takes " +
                                     std::to_string(largest) + "), more than " + glName + " = " + std::to_string(limit) +
-                                    ", and the browser will not link; use fewer or smaller uniforms" + raise));
+                                    ", and a browser on a device with no more will not link; use fewer or smaller uniforms" + raise));
   }
 
   int slots = 0, largest = 0;
   std::string largestName;
-  for (int i = 0; i < program.getNumPipeInputs(); ++i) {
-    const auto& a = program.getPipeInput(i);
-    if (a.name.compare(0, 3, "gl_") == 0) continue;
-    const int n = rowsPerElement(a.glDefineType);
+  for (const auto& a : attributes) {
+    const int n = attributeSlots(a.type);
     slots += n;
     if (n > largest) largest = n, largestName = a.name;
   }
   if (slots > limits.maxVertexAttribs) {
     out.push_back(atDeclaration(vertex, largestName,
                                 "the vertex shader uses " + std::to_string(slots) + " attribute slots (N per matN), more than MAX_VERTEX_ATTRIBS = " +
-                                    std::to_string(limits.maxVertexAttribs) + ", and the browser will not link; use fewer attributes" + raise));
+                                    std::to_string(limits.maxVertexAttribs) + ", and a browser on a device with no more will not link; use fewer attributes" + raise));
   }
   return out;
 }

@@ -13,12 +13,9 @@
 #include "harness/core/diagnostic.h"
 #include "harness/source/shader_source.h"
 #include "harness/validate/glslang_stage_io.h"
+#include "harness/validate/validator.h"
 
 #include <vector>
-
-namespace glslang {
-class TProgram;
-}
 
 namespace phongcheck::glslang_detail {
 
@@ -29,8 +26,8 @@ struct PackedVarying {
 // The first varying §A.7's packing cannot place in `maxRows` rows, or "" when all fit.
 [[nodiscard]] std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows);
 
-// `program` linked, with its reflection built.
-[[nodiscard]] std::vector<Diagnostic> checkResourceLimits(const glslang::TProgram& program, const StageIo& vertexIo, const StageIo& fragmentIo,
+// `attributes`: the linked program's active ones.
+[[nodiscard]] std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
                                                           const PreparedSource& vertex, const PreparedSource& fragment,
                                                           const WebglLimits& limits);
 

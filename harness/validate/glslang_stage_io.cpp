@@ -61,8 +61,11 @@ const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node) {
 
 namespace {
 
+int elementsOf(const glslang::TType& type) {
+  return type.isArray() && type.getArraySizes()->getNumDims() > 0 ? std::max(1, type.getOuterArraySize()) : 1;
+}
+
 int vectorsOf(const glslang::TType& type) {
-  const int elements = type.isArray() && type.getArraySizes()->getNumDims() > 0 ? std::max(1, type.getOuterArraySize()) : 1;
   int each = 1;
   if (type.isStruct()) {
     each = 0;
@@ -72,7 +75,7 @@ int vectorsOf(const glslang::TType& type) {
   } else if (type.isMatrix()) {
     each = type.getMatrixCols();
   }
-  return elements * each;
+  return elementsOf(type) * each;
 }
 
 class IoCollector : public glslang::TIntermTraverser {
@@ -131,8 +134,7 @@ class IoCollector : public glslang::TIntermTraverser {
     v.invariant = type.getQualifier().invariant || (varyingStorage_ == glslang::EvqVaryingOut && invariantAll_);
     v.columns = type.isMatrix() ? type.getMatrixRows() : type.getVectorSize();
     v.vectors = vectorsOf(type);
-    v.rows = (type.isMatrix() ? type.getMatrixCols() : 1) *
-             (type.isArray() && type.getArraySizes()->getNumDims() > 0 ? std::max(1, type.getOuterArraySize()) : 1);
+    v.rows = (type.isMatrix() ? type.getMatrixCols() : 1) * elementsOf(type);
   }
   void markWritten(const TIntermNode* node) {
     if (const auto* symbol = baseSymbol(node)) {
@@ -151,13 +153,20 @@ class IoCollector : public glslang::TIntermTraverser {
   std::map<std::string, StageVariable> none_;
 };
 
-Diagnostic at(const PreparedSource& source, const std::string& name, std::string message) {
-  const int line = declarationLine(source, name);
+}  // namespace
+
+Diagnostic atDeclaration(const PreparedSource& source, const std::string& name, std::string message) {
+  const int line = name.empty() ? 0 : declarationLine(source, name);
   const std::string file = source.origin.empty() ? std::string() : source.origin.front().file;
   return {file, line, line > 0 ? columnOf(source.userLine(line), name) : 0, Severity::Error, std::move(message), "phongcheck"};
 }
 
-}  // namespace
+const glslang::TIntermLoop* forLoopIn(const glslang::TIntermAggregate& sequence) {
+  const auto& children = sequence.getSequence();
+  if (sequence.getOp() != glslang::EOpSequence || children.size() != 2 || children[0]->getAsLoopNode()) return nullptr;
+  const auto* loop = children[1]->getAsLoopNode();
+  return loop && loop->testFirst() ? loop : nullptr;
+}
 
 StageIo collectStageIo(const glslang::TIntermediate& intermediate, bool invariantAll) {
   StageIo io;
@@ -199,20 +208,20 @@ InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, co
     if (!in.read) continue;
     const auto out_ = vertex.varyings.find(name);
     if (out_ == vertex.varyings.end()) {
-      out.push_back(at(fragmentSource, name,
+      out.push_back(atDeclaration(fragmentSource, name,
                        "the fragment shader reads varying '" + name +
                            "', which the vertex shader never declares; declare it there and write it (WebGL will not link this)"));
     } else if (out_->second.type != in.type) {
-      out.push_back(at(fragmentSource, name,
+      out.push_back(atDeclaration(fragmentSource, name,
                        "varying '" + name + "' is " + in.type + " here but " + out_->second.type +
                            " in the vertex shader; both stages must declare the same type"));
     } else if (out_->second.invariant != in.invariant) {
-      out.push_back(at(fragmentSource, name,
+      out.push_back(atDeclaration(fragmentSource, name,
                        "varying '" + name + "' is " + (in.invariant ? "invariant here but not" : "not invariant here but invariant") +
                            " in the vertex shader (where #pragma STDGL invariant(all) counts too)"
                            "; WebGL links a varying only if both stages agree (declare it `invariant varying` in both, or in neither)"));
     } else if (!out_->second.written) {
-      Diagnostic d = at(vertexSource, name,
+      Diagnostic d = atDeclaration(vertexSource, name,
                         "varying '" + name +
                             "' is read by the fragment shader but the vertex shader never writes it, so its value is undefined; assign it in main()");
       d.severity = Severity::Warning;  // WebGL links it
@@ -224,12 +233,12 @@ InterfaceCheck checkInterface(const StageIo& vertex, const StageIo& fragment, co
     const auto vu = vertex.uniforms.find(name);
     if (vu == vertex.uniforms.end()) continue;
     if (vu->second.type != fu.type) {
-      out.push_back(at(fragmentSource, name,
+      out.push_back(atDeclaration(fragmentSource, name,
                        "uniform '" + name + "' is " + fu.type + " here but " + vu->second.type +
                            " in the vertex shader; a uniform shared by both stages needs one type"));
     } else if (vu->second.precision != fu.precision && fu.type.find("sampler") == std::string::npos && vu->second.read && fu.read) {
       // Precision the browser compares only where both stages use the uniform; types always.
-      out.push_back(at(fragmentSource, name,
+      out.push_back(atDeclaration(fragmentSource, name,
                        "uniform '" + name + "' is " + (fu.precision.empty() ? "without precision" : fu.precision) +
                            " here but " + vu->second.precision +
                            " in the vertex shader; WebGL refuses to link uniforms whose precisions differ (declare it highp in both)"));

@@ -47,6 +47,11 @@ struct StageIo {
 [[nodiscard]] const glslang::TIntermSymbol* baseSymbol(const TIntermNode* node);
 
 // `invariantAll`: the stage has `#pragma STDGL invariant(all)`, so every output is invariant.
+// An error at the line and column where `name` is declared (line 0 where it cannot be found).
+[[nodiscard]] Diagnostic atDeclaration(const PreparedSource& source, const std::string& name, std::string message);
+// The for loop of a sequence glslang made of it and its initialiser, or null.
+[[nodiscard]] const glslang::TIntermLoop* forLoopIn(const glslang::TIntermAggregate& sequence);
+
 [[nodiscard]] StageIo collectStageIo(const glslang::TIntermediate& intermediate, bool invariantAll = false);
 
 // Cross-stage rules of GLSL ES 1.00 and WebGL: every varying the fragment

@@ -17,7 +17,6 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
-#include <algorithm>
 #include <mutex>
 
 namespace phongcheck {
@@ -43,11 +42,7 @@ TBuiltInResource webglResources(int esVersion) {
 // WebGL 1 compiles GLSL ES 1.00 only; WebGL 2 either, but one version for both stages.
 std::vector<Diagnostic> checkVersions(const PreparedSource& vertex, const PreparedSource& fragment, const WebglTarget& target) {
   std::vector<Diagnostic> out;
-  const auto versionLine = [](const PreparedSource& source) {
-    const std::size_t at = source.text.find("#version");
-    const auto before = source.text.begin() + std::ptrdiff_t(at == std::string::npos ? 0 : at);
-    return source.map(1 + int(std::count(source.text.begin(), before, '\n')));
-  };
+  const auto versionLine = [](const PreparedSource& source) { return source.map(source.versionLine); };
   for (const PreparedSource* source : {&vertex, &fragment}) {
     if (source->esVersion == 100 || target.webgl == 2) continue;
     const SourceLine where = versionLine(*source);
@@ -71,7 +66,12 @@ EShLanguage language(Stage stage) { return stage == Stage::Vertex ? EShLangVerte
 
 constexpr auto kMessages = static_cast<EShMessages>(EShMsgCascadingErrors);
 
-bool parseStage(glslang::TShader& shader, const PreparedSource& source, const WebglTarget& target, std::vector<Diagnostic>& diagnostics) {
+struct ParsedStage {
+  bool ok = false;
+  bool invariantAll = false;  // #pragma STDGL invariant(all), which glslang does not apply to the outputs
+};
+
+ParsedStage parseStage(glslang::TShader& shader, const PreparedSource& source, const WebglTarget& target, std::vector<Diagnostic>& diagnostics) {
   // What the browser accepts (or only warns about) and glslang's ES 1.00 front end does not.
   GlslangText accepted = webglTextForGlslang(source, target);
   diagnostics.insert(diagnostics.end(), accepted.diagnostics.begin(), accepted.diagnostics.end());
@@ -86,7 +86,7 @@ bool parseStage(glslang::TShader& shader, const PreparedSource& source, const We
   const bool ok = shader.parse(&resources, 100, EEsProfile, false, false, kMessages);
   auto parsed = parseGlslangLog(shader.getInfoLog(), source);
   diagnostics.insert(diagnostics.end(), parsed.begin(), parsed.end());
-  return ok;
+  return {ok, accepted.invariantAll};
 }
 
 std::vector<ActiveVariable> reflectUniforms(const glslang::TProgram& program) {
@@ -144,15 +144,14 @@ class GlslangValidator final : public Validator {
 
     glslang::TShader vertex(language(Stage::Vertex));
     glslang::TShader fragment(language(Stage::Fragment));
-    const bool vertexOk = parseStage(vertex, result.vertex, pair.target, result.diagnostics);
-    const bool fragmentOk = parseStage(fragment, result.fragment, pair.target, result.diagnostics);
-    if (!vertexOk || !fragmentOk) return result;
+    const ParsedStage vertexParsed = parseStage(vertex, result.vertex, pair.target, result.diagnostics);
+    const ParsedStage fragmentParsed = parseStage(fragment, result.fragment, pair.target, result.diagnostics);
+    if (!vertexParsed.ok || !fragmentParsed.ok) return result;
 
     // The cross-stage rules, checked by us with the user's lines and names.
     // glslang's linker catches some of them too, but says neither where nor
     // which variable; its words are kept only when ours find nothing.
-    // glslang does not mark the outputs for the pragma; GLSL ES 1.00 makes every vertex output invariant with it.
-    const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate(), hasPragmaInvariantAll(result.vertex.text));
+    const auto vertexIo = glslang_detail::collectStageIo(*vertex.getIntermediate(), vertexParsed.invariantAll);
     const auto fragmentIo = glslang_detail::collectStageIo(*fragment.getIntermediate());
     result.writesColour = fragmentIo.writesColour;
     result.vertexFacts = glslang_detail::collectFacts(*vertex.getIntermediate(), result.vertex.text);
@@ -192,10 +191,11 @@ class GlslangValidator final : public Validator {
       return result;
     }
     program.buildReflection(EShReflectionBasicArraySuffix);
-    auto limits = glslang_detail::checkResourceLimits(program, vertexIo, fragmentIo, result.vertex, result.fragment, pair.target.limits);
-    result.diagnostics.insert(result.diagnostics.end(), limits.begin(), limits.end());
     result.interface.uniforms = reflectUniforms(program);
     result.interface.attributes = reflectAttributes(program);
+    auto limits = glslang_detail::checkResourceLimits(result.interface.attributes, vertexIo, fragmentIo, result.vertex, result.fragment,
+                                                      pair.target.limits);
+    result.diagnostics.insert(result.diagnostics.end(), limits.begin(), limits.end());
     return result;
   }
 };

@@ -15,12 +15,7 @@ ValidationResult RememberingValidator::validate(const ShaderPair& pair) {
   std::string key;
   appendKey(key, pair.vertex);
   appendKey(key, pair.fragment);
-  const WebglTarget& page = pair.target;
-  key += std::to_string(page.webgl) + '\0';
-  for (const auto& e : page.extensions) key += e + '\0';
-  for (int limit : {page.limits.maxVaryingVectors, page.limits.maxVertexUniformVectors, page.limits.maxFragmentUniformVectors,
-                    page.limits.maxVertexAttribs})
-    key += std::to_string(limit) + '\0';
+  key += pair.target.key();
   if (const auto it = seen_.find(key); it != seen_.end()) return it->second;
   return seen_.emplace(std::move(key), inner_.validate(pair)).first->second;
 }

@@ -1,6 +1,6 @@
 // The user's file, line and column of an offset in a prepared text, for
-// diagnostics found by scanning that text. Offsets are asked for in
-// increasing order; each call scans on from the last.
+// diagnostics found by scanning that text. Each call scans on from the
+// last, or from the start again for an earlier offset.
 #pragma once
 
 #include "harness/core/diagnostic.h"
@@ -15,6 +15,7 @@ struct SourcePlace {
   int line = 1;
   std::size_t lineStart = 0, scanned = 0;
   Diagnostic at(std::size_t offset, std::string message, Severity severity = Severity::Error) {
+    if (offset < scanned) line = 1, lineStart = 0, scanned = 0;
     for (; scanned < offset && scanned < source.text.size(); ++scanned)
       if (source.text[scanned] == '\n') ++line, lineStart = scanned + 1;
     const SourceLine where = source.map(line);

@@ -3,12 +3,11 @@
 #include "harness/validate/glsl_text.h"
 #include "harness/validate/source_place.h"
 
-#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <map>
+#include <string_view>
 #include <utility>
 
 namespace phongcheck {
@@ -61,6 +60,12 @@ Token wordAt(const std::string& text, std::size_t from, std::size_t end) {
   return {from, to};
 }
 
+// The directive's name (`extension` in `#extension …`) and where it ends.
+std::pair<std::string_view, std::size_t> directiveName(const std::string& text, std::size_t hash, std::size_t end) {
+  const Token name = wordAt(text, hash + 1, end);
+  return {std::string_view(text).substr(name.begin, name.end - name.begin), name.end};
+}
+
 void replaceToken(std::string& text, const std::string& from, const std::string& to, std::size_t begin, std::size_t end) {
   for (std::size_t at = text.find(from, begin); at != std::string::npos && at + from.size() <= end; at = text.find(from, at + from.size())) {
     const bool starts = at == 0 || !identifierChar(text[at - 1]);
@@ -79,9 +84,9 @@ void gateExtensions(std::string& text, const std::vector<std::pair<std::size_t, 
                     SourcePlace& place, std::vector<Diagnostic>& out) {
   std::vector<std::string> undefined;  // GL_ macros of extensions the page leaves off
   for (const auto& [hash, end] : lines) {
-    const Token directive = wordAt(text, hash + 1, end);
-    if (text.compare(directive.begin, directive.end - directive.begin, "extension") != 0 || directive.end - directive.begin != 9) continue;
-    const Token name = wordAt(text, directive.end, end);
+    const auto [directive, afterName] = directiveName(text, hash, end);
+    if (directive != "extension") continue;
+    const Token name = wordAt(text, afterName, end);
     std::size_t colon = name.end;
     while (colon < end && isSpace(text[colon])) ++colon;
     const Token behaviour = wordAt(text, colon < end && text[colon] == ':' ? colon + 1 : end, end);
@@ -99,7 +104,9 @@ void gateExtensions(std::string& text, const std::vector<std::pair<std::size_t, 
         message += "not a WebGL 1 extension; the browser " +
                    std::string(severity == Severity::Error ? "refuses to compile a shader that requires it" : "warns and ignores this line");
       } else {
-        message += "the page has not enabled " + webgl + ", so the browser " +
+        // What the page enables only the manifest says: the claim is conditional on it.
+        message += "[webgl] extensions does not list " + webgl + ", so this is checked as if the page has not enabled " + webgl +
+                   "; a browser then " +
                    (severity == Severity::Error ? "refuses this `require`" : "ignores this line, and what the extension adds is missing") +
                    "; " + extensionAdvice(webgl);
       }
@@ -115,15 +122,13 @@ void gateExtensions(std::string& text, const std::vector<std::pair<std::size_t, 
 
 // What the browser's preprocessor warns about and glslang says nothing of:
 // an unknown #pragma, and #extension after the code has begun.
-void directiveWarnings(const std::string& text, const std::vector<std::pair<std::size_t, std::size_t>>& lines, SourcePlace& place,
-                       std::vector<Diagnostic>& out) {
-  const std::string code = glsl_text::codeOnly(text);
+void directiveWarnings(const std::string& text, const std::string& code, const std::vector<std::pair<std::size_t, std::size_t>>& lines,
+                       SourcePlace& place, std::vector<Diagnostic>& out) {
   const std::size_t firstCode = code.find_first_not_of(" \t\r\n\f\v");
   for (const auto& [hash, end] : lines) {
-    const Token directive = wordAt(text, hash + 1, end);
-    const std::string word = text.substr(directive.begin, directive.end - directive.begin);
+    const auto [word, afterName] = directiveName(text, hash, end);
     if (word == "pragma") {
-      const Token name = wordAt(text, directive.end, end);
+      const Token name = wordAt(text, afterName, end);
       const std::string pragma = text.substr(name.begin, name.end - name.begin);
       if (pragma != "optimize" && pragma != "debug" && pragma != "STDGL")
         out.push_back(place.at(name.found() ? name.begin : hash, "#pragma " + pragma + " is not one GLSL ES knows; the browser warns and ignores it",
@@ -141,9 +146,9 @@ void renameDoubleUnderscoreMacros(std::string& text, const std::vector<std::pair
                                   std::vector<Diagnostic>& out) {
   std::vector<std::pair<std::string, std::size_t>> names;
   for (const auto& [hash, end] : lines) {
-    const Token directive = wordAt(text, hash + 1, end);
-    if (text.compare(directive.begin, directive.end - directive.begin, "define") != 0 || directive.end - directive.begin != 6) continue;
-    const Token name = wordAt(text, directive.end, end);
+    const auto [directive, afterName] = directiveName(text, hash, end);
+    if (directive != "define") continue;
+    const Token name = wordAt(text, afterName, end);
     const std::string macro = text.substr(name.begin, name.end - name.begin);
     if (macro.find("__") == std::string::npos || macro.starts_with("GL_") || macro == "__LINE__" || macro == "__FILE__" ||
         macro == "__VERSION__")
@@ -162,8 +167,7 @@ void renameDoubleUnderscoreMacros(std::string& text, const std::vector<std::pair
 // A decimal integer literal past 2^32 − 1: ANGLE warns "Integer overflow",
 // glslang refuses it. glslang gets 00…01 (octal, the same length). A float
 // literal past the largest float: ANGLE warns "Float overflow", glslang says nothing.
-void literalWarnings(std::string& text, SourcePlace& place, std::vector<Diagnostic>& out) {
-  const std::string code = glsl_text::codeOnly(text);
+void literalWarnings(std::string& text, const std::string& code, SourcePlace& place, std::vector<Diagnostic>& out) {
   for (std::size_t i = 0; i < code.size(); ++i) {
     const bool digit = std::isdigit(static_cast<unsigned char>(code[i]));
     const bool point = code[i] == '.' && i + 1 < code.size() && std::isdigit(static_cast<unsigned char>(code[i + 1]));
@@ -246,6 +250,21 @@ std::string joinContinuedLines(const std::string& text) {
   return out;
 }
 
+// `#pragma STDGL invariant(all)` among the directives.
+bool pragmaInvariantAll(const std::string& text, const std::vector<std::pair<std::size_t, std::size_t>>& lines) {
+  for (const auto& [hash, end] : lines) {
+    std::size_t at = hash + 1;
+    std::vector<std::string_view> words;
+    while (at < end && words.size() < 4) {
+      const Token word = wordAt(text, at, end);
+      if (word.found()) words.push_back(std::string_view(text).substr(word.begin, word.end - word.begin)), at = word.end;
+      else ++at;  // '(' and ')'
+    }
+    if (words == std::vector<std::string_view>{"pragma", "STDGL", "invariant", "all"}) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string webglExtensionName(const std::string& glslName) {
@@ -254,47 +273,20 @@ std::string webglExtensionName(const std::string& glslName) {
   return "";
 }
 
-bool hasPragmaInvariantAll(const std::string& text) {
-  for (const auto& [hash, end] : directives(text)) {
-    std::size_t at = hash + 1;
-    std::vector<std::string> words;
-    while (at < end && words.size() < 5) {
-      const Token word = wordAt(text, at, end);
-      if (word.found()) {
-        words.push_back(text.substr(word.begin, word.end - word.begin));
-        at = word.end;
-      } else {
-        ++at;  // '(' and ')'
-      }
-    }
-    if (words.size() >= 4 && words[0] == "pragma" && words[1] == "STDGL" && words[2] == "invariant" && words[3] == "all") return true;
-  }
-  return false;
-}
-
 GlslangText webglTextForGlslang(const PreparedSource& source, const WebglTarget& target) {
-  GlslangText out{source.text, {}};
+  GlslangText out{source.text, {}, false};
+  const auto lines = directives(source.text);
+  out.invariantAll = pragmaInvariantAll(source.text, lines);
   if (source.esVersion != 100) return out;
   for (char& c : out.text)
     if (c == '\f' || c == '\v') c = ' ';  // white space in GLSL ES; glslang stops at them
-  const auto lines = directives(out.text);
-  // Located in offset order, one scan each (the text keeps its offsets until the lines are joined).
-  {
-    SourcePlace place{source};
-    gateExtensions(out.text, lines, target, place, out.diagnostics);
-  }
-  {
-    SourcePlace place{source};
-    directiveWarnings(source.text, lines, place, out.diagnostics);
-  }
-  {
-    SourcePlace place{source};
-    renameDoubleUnderscoreMacros(out.text, lines, place, out.diagnostics);
-  }
-  {
-    SourcePlace place{source};
-    literalWarnings(out.text, place, out.diagnostics);
-  }
+  // Every rewrite below keeps the offsets (so one code-only copy serves them all) until the lines are joined.
+  const std::string code = glsl_text::codeOnly(source.text);
+  SourcePlace place{source};
+  gateExtensions(out.text, lines, target, place, out.diagnostics);
+  directiveWarnings(source.text, code, lines, place, out.diagnostics);
+  renameDoubleUnderscoreMacros(out.text, lines, place, out.diagnostics);
+  literalWarnings(out.text, code, place, out.diagnostics);
   out.text = glsl_text::withPostfixLoopSteps(joinContinuedLines(out.text));
   return out;
 }

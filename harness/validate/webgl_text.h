@@ -25,16 +25,14 @@ namespace phongcheck {
 struct GlslangText {
   std::string text;  // what glslang parses
   std::vector<Diagnostic> diagnostics;
+  bool invariantAll = false;  // `#pragma STDGL invariant(all)`: every output invariant (glslang does not mark them)
 };
 
-// For a GLSL ES 1.00 source; a 3.00 one is given as it is.
+// For a GLSL ES 1.00 source; a 3.00 one is given as it is (its pragma read).
 [[nodiscard]] GlslangText webglTextForGlslang(const PreparedSource& source, const WebglTarget& target);
 
 // The WebGL name of a GLSL extension the page can enable ("GL_OES_standard_derivatives"
 // → "OES_standard_derivatives"), or "" where WebGL 1 has none.
 [[nodiscard]] std::string webglExtensionName(const std::string& glslName);
-
-// Whether a `#pragma STDGL invariant(all)` directive is in the text (outside comments).
-[[nodiscard]] bool hasPragmaInvariantAll(const std::string& text);
 
 }  // namespace phongcheck

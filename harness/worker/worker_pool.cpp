@@ -155,15 +155,6 @@ JobResult failedJob(std::string id, Status status, std::string reason) {
 
 }  // namespace
 
-std::optional<FaultInjection> parseFaultInjection(const std::string& spec) {
-  const std::size_t colon = spec.find(':');
-  if (colon == std::string::npos || colon + 1 == spec.size()) return std::nullopt;
-  FaultInjection fault{spec.substr(0, colon), spec.substr(colon + 1)};
-  for (const char* kind : {"crash", "abort", "oom", "hang", "upload"})
-    if (fault.kind == kind) return fault;
-  return std::nullopt;
-}
-
 void injectFaultFor(const FaultInjection& fault, const std::string& stepId) {
   if (fault.at("crash", stepId)) raise(SIGSEGV);
   if (fault.at("abort", stepId)) std::abort();

@@ -17,6 +17,7 @@
 // process spinning in a shader.
 #pragma once
 
+#include "harness/core/fault_injection.h"
 #include "harness/pipeline/step_result.h"
 
 #include <nlohmann/json.hpp>
@@ -25,7 +26,6 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,16 +77,7 @@ class WorkerPool {
                                              const std::function<std::string(std::size_t)>& fallbackId,
                                              const PoolOptions& options, const JobDone& onDone = {});
 
-// A fault the tests ask for (`--fault-inject KIND:STEP`, a hidden option):
-// crash, abort, oom or hang makes the worker that starts step STEP fail that
-// way, to prove the parent's handling of each; upload corrupts what the
-// harness sends at that step (CheckOptions::corruptUploads). Empty: none.
-struct FaultInjection {
-  std::string kind, stepId;
-  [[nodiscard]] bool at(const std::string& k, const std::string& step) const { return kind == k && stepId == step; }
-};
-// "KIND:STEP" read, or nothing when it is not one.
-[[nodiscard]] std::optional<FaultInjection> parseFaultInjection(const std::string& spec);
+// In a worker starting step `stepId`: the crash, abort, oom or hang `fault` asks for there.
 void injectFaultFor(const FaultInjection& fault, const std::string& stepId);
 
 }  // namespace phongcheck

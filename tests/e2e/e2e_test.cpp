@@ -62,7 +62,7 @@ std::string slurp(const fs::path& p) {
 // two-light step's diagnosis ran past it, and under AddressSanitizer
 // everything runs several times slower. Cases not about time get room;
 // commands about time set theirs.
-std::vector<std::string> withSanitizerTime(std::vector<std::string> args) {
+std::vector<std::string> withRoomToDiagnose(std::vector<std::string> args) {
   const std::set<std::string> timed = {"check", "run", "stress", "probe", "init", "versions"};
   if (!args.empty() && timed.count(args.front()) && std::find(args.begin(), args.end(), "--timeout") == args.end())
     args.insert(args.end(), {"--timeout", phongcheck::kAddressSanitizer ? "60" : "30"});
@@ -71,7 +71,7 @@ std::vector<std::string> withSanitizerTime(std::vector<std::string> args) {
 
 Outcome runInFolder(const fs::path& folder, const std::vector<std::string>& given, const fs::path& scratch,
                     const toml::table* env) {
-  const std::vector<std::string> args = withSanitizerTime(given);
+  const std::vector<std::string> args = withRoomToDiagnose(given);
   std::string command = "cd " + quoted(folder.string()) + " && env";
   if (env)
     for (const auto& [k, v] : *env) command += " " + quoted(std::string(k.str()) + "=" + v.value_or(std::string()));

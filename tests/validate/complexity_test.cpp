@@ -40,7 +40,7 @@ const Shape kShapes[] = {
        for (int i = 0; i < n; ++i) open += "for (int i" + std::to_string(i) + " = 0; i" + std::to_string(i) + " < 1; i" + std::to_string(i) + "++) {\n";
        return kHead + "void main() {\n float s = 0.0;\n" + open + "s += 0.1;\n" + times("}\n", n) + " gl_FragColor = vec4(vec3(s), 1.0);\n}\n"; }},
     {"nested blocks", 252, [](int n) { return kHead + "void main() {\n float s = 0.0;\n" + times("{\n", n) + "s += 0.1;\n" + times("}\n", n) + " gl_FragColor = vec4(vec3(s), 1.0);\n}\n"; }},
-    {"a chain of calls", 255, [](int n) {  // n functions, main the n+1th... measured: main + 255 ok
+    {"a chain of calls", 255, [](int n) {  // f0 … f(n-1) called from main: n + 1 functions on the stack
        std::string chain = "float f0(float x) { return x; }\n";
        for (int i = 1; i < n; ++i) chain += "float f" + std::to_string(i) + "(float x) { return f" + std::to_string(i - 1) + "(x); }\n";
        return kHead + chain + "void main() { gl_FragColor = vec4(vec3(f" + std::to_string(n - 1) + "(v_Normal.x)), 1.0); }\n"; }},
