@@ -75,6 +75,7 @@ add_library(phongcheck_core STATIC
   validate/webgl_names.cpp
   validate/webgl_text.cpp
   watch/file_watch.cpp
+  worker/job_message.cpp
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")

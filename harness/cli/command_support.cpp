@@ -132,6 +132,7 @@ PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   o.workers = std::max(1, std::min<int>(common.jobs > 0 ? common.jobs : cores, int(std::max<std::size_t>(jobs, 1))));
   o.timeoutSeconds = common.timeoutSeconds;
+  o.diagnosisSeconds = common.diagnosisSeconds;
   o.memoryLimitMiB = common.memoryLimitMiB;
   return o;
 }

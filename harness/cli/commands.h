@@ -32,7 +32,8 @@ struct CommonOptions {
   bool keepReferences = false;
   bool keepSources = false;  // workers send back each step's source lines: set with --html (main), and by versions for its diffs
   bool strict = false;
-  double timeoutSeconds = 5.0;
+  double timeoutSeconds = 5.0;     // the student's: validation, compile and the verdict's draws
+  double diagnosisSeconds = 30.0;  // then the diagnosis of a failing step, on its own clock
   std::size_t memoryLimitMiB = 4096;
   int jobs = 0;            // workers; 0: one per core
   FaultInjection fault;    // --fault-inject (tests only)

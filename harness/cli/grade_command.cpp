@@ -103,7 +103,7 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
     }
   }
   if (reading.empty()) return;
-  const WorkerJob job = [&](std::size_t i) { return discoverInWorker(reading[i]->folder, reading[i]->folder, suite, common.fault); };
+  const WorkerJob job = [&](std::size_t i, const SendProvisional&) { return discoverInWorker(reading[i]->folder, reading[i]->folder, suite, common.fault); };
   PoolOptions pool = poolOptions(common, reading.size());
   pool.timeoutSeconds = std::max(kInitSeconds, common.timeoutSeconds);
   ProgressLine progress("reading submissions without a manifest", reading.size());
@@ -112,7 +112,7 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
   for (std::size_t i = 0; i < reading.size(); ++i) {
     Submission& s = *reading[i];
     const JobResult& r = results[i];
-    const auto& e = r.extra;
+    const auto& e = r.answer;
     const std::string none = "no " + std::string(kManifestName);
     if (r.step.status == Status::Timeout) {
       s.unusable = fmt::format("{}, and reading the folder to write one took longer than {:g} s", none, pool.timeoutSeconds);

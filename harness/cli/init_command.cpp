@@ -32,7 +32,7 @@ int runInit(const InitCommand& command) {
   }
   if (auto problems = checkOutputPaths({{"the manifest", manifest.string()}}); !problems.empty()) return usageError(problems.front());
 
-  const WorkerJob job = [&](std::size_t) { return discoverInWorker(fs::absolute(target), folder, *suite, command.fault); };
+  const WorkerJob job = [&](std::size_t, const SendProvisional&) { return discoverInWorker(fs::absolute(target), folder, *suite, command.fault); };
   PoolOptions pool;
   pool.workers = 1;
   pool.timeoutSeconds = command.timeoutSeconds;
@@ -45,7 +45,7 @@ int runInit(const InitCommand& command) {
   if (result.step.status != Status::Pass) {
     return usageError("reading " + target + " was stopped: " + result.step.reason + " (--memory-limit raises the memory limit)");
   }
-  const auto& e = result.extra;
+  const auto& e = result.answer;
   std::cout << e.value("listing", std::string());
   if (e.contains("warning")) std::cerr << "phongcheck: warning: " << e.value("warning", std::string()) << "\n";
   if (e.value("programs", 0) == 0) {

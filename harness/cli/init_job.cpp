@@ -21,11 +21,11 @@ JobResult discoverInWorker(const std::filesystem::path& target, const std::files
   const auto verified = std::count_if(steps.begin(), steps.end(), [](const MappedStep& m) { return m.verified; });
   JobResult r;
   r.step.id = "init";
-  r.step.status = Status::Pass;  // read to the end: what was found is in `extra`
-  r.extra = {{"programs", init.found.programs.size()}, {"stages", init.found.stages}, {"listing", init.listing},
+  r.step.status = Status::Pass;  // read to the end: what was found is in `answer`
+  r.answer = {{"programs", init.found.programs.size()}, {"stages", init.found.stages}, {"listing", init.listing},
              {"verified", verified}, {"guessed", std::ptrdiff_t(steps.size()) - verified}};
-  if (!init.found.programs.empty() && !made.renderer) r.extra["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
-  if (!init.manifest.empty()) r.extra["manifest"] = init.manifest;
+  if (!init.found.programs.empty() && !made.renderer) r.answer["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
+  if (!init.manifest.empty()) r.answer["manifest"] = init.manifest;
   return r;
 }
 

@@ -1,6 +1,6 @@
 // What `init` and `grade` (for a submission without a manifest) run in a
 // worker: discovery, the drawing that verifies each program's step, and the
-// starting manifest. The result's `extra` holds programs, stages, listing,
+// starting manifest. The result's `answer` holds programs, stages, listing,
 // verified, guessed, manifest (its text) and a warning when nothing drew.
 #pragma once
 

@@ -63,6 +63,9 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
                  "for each failing scene, write the rendered and expected images and an error map (PNG) here");
   app.add_option("--timeout", common.timeoutSeconds, "seconds one step may take before it is stopped as `timeout`")
       ->check(secondsIn(0.1, 3600.0));
+  app.add_option("--diagnosis-timeout", common.diagnosisSeconds,
+                 "seconds the diagnosis of a failing step may take after its verdict; past it the verdict stands, cut short")
+      ->check(secondsIn(0.1, 3600.0));
   app.add_option("--memory-limit", common.memoryLimitMiB, "MiB of address space each worker may use (0: no limit)")
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
   app.add_option("--jobs", common.jobs, "worker processes (default: one per core)")->check(CLI::Range(1, 64));

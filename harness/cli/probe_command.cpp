@@ -1,5 +1,6 @@
 // `phongcheck probe`: an expression's value at a pixel beside the reference's.
 #include "harness/cli/command_support.h"
+#include "harness/core/json_number.h"
 #include "harness/images/artifacts.h"
 #include "harness/probe/agreement.h"
 #include "harness/probe/probe_run.h"
@@ -28,23 +29,12 @@ nlohmann::ordered_json numbers(const std::vector<double>& v) {
   return a;
 }
 
-// Worker to parent: non-finite values as "nan", "inf", "-inf" (JSON has
-// none of them, and a probe must tell a division by zero from a NaN).
-nlohmann::ordered_json transported(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return x;
-}
-double received(const nlohmann::json& v) {
-  if (!v.is_string()) return v.get<double>();
-  const std::string s = v.get<std::string>();
-  return s == "inf" ? INFINITY : s == "-inf" ? -INFINITY : NAN;
-}
-
+// Worker to parent: the values as doubles; non-finite ones keep their kind
+// on the way (core/json_number.h), so a probe tells a division by zero from a NaN.
 template <typename T>
-nlohmann::ordered_json transportedAll(const std::vector<T>& v) {
-  auto a = nlohmann::ordered_json::array();
-  for (T x : v) a.push_back(transported(double(x)));
+nlohmann::json transportedAll(const std::vector<T>& v) {
+  auto a = nlohmann::json::array();
+  for (T x : v) a.push_back(double(x));
   return a;
 }
 
@@ -101,7 +91,7 @@ int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneS
   std::array<int, 4> region{};
   for (int i = 0; i < 4; ++i) region[std::size_t(i)] = e["region"][std::size_t(i)];
   std::vector<float> values;
-  for (const auto& v : e["region_values"]) values.push_back(float(received(v)));
+  for (const auto& v : e["region_values"]) values.push_back(float(numberFrom(v)));
   const auto mesh = meshFor(scene);
   const auto ref = reference::intermediatesIn(scene.scene, mesh, step.model, region[0], region[1], region[2], region[3], scene.edgeBandPixels);
   if (!ref.empty() && !ref.front().error.empty()) return usageError("reference: " + ref.front().error);
@@ -180,7 +170,7 @@ int runProbe(const ProbeCommand& command) {
   const CheckOptions options = optionsFor(c.common, *step, assignments.bindings, {}, assignments.constants);
 
   auto state = std::make_shared<WorkerState>();
-  const WorkerJob job = [&, state](std::size_t) -> JobResult {
+  const WorkerJob job = [&, state](std::size_t, const SendProvisional&) -> JobResult {
     if (!state->renderer) state->renderer = makeRenderer({});
     if (!state->renderer->renderer) return {decidedStep(step->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
     ShaderPair pair;
@@ -199,9 +189,9 @@ int runProbe(const ProbeCommand& command) {
     printTerminalReport(std::cout, run);
     return int(exitCodeFor(run.status));
   }
-  const auto& e = result.extra;
+  const auto& e = result.answer;
   std::vector<double> value;
-  for (const auto& v : e["value"]) value.push_back(received(v));
+  for (const auto& v : e["value"]) value.push_back(numberFrom(v));
   const int x = e["x"], y = e["y"];
   const SceneSpec* scene = &step->scenes.front();
   for (const auto& s : step->scenes)

@@ -101,7 +101,7 @@ StepResult stampedWithSources(StepResult step, const PlannedStep& planned) {
 WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common) {
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
   return [jobs = std::move(jobs), state, keepSources = common.keepSources, keepReferences = common.keepReferences,
-          fault = common.fault](std::size_t index) -> JobResult {
+          fault = common.fault](std::size_t index, const SendProvisional& provisional) -> JobResult {
     const PlannedStep& p = *jobs[index];
     injectFaultFor(fault, p.spec->id);
     if (!state->renderer) state->renderer = makeRenderer({});
@@ -112,6 +112,10 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& co
     CheckOptions options = p.options;
     if (keepReferences) options.references = &state->references;
     options.corruptUploads = fault.at("upload", p.spec->id);
+    options.onVerdict = [&](const StepResult& verdict) {
+      provisional({verdict, state->renderer->renderer->describe(), {}});
+      injectFaultFor(fault, "diagnosis:" + p.spec->id);  // a diagnosis that hangs or crashes, once the verdict is sent
+    };
     JobResult checked{checkStep(*p.spec, shaders, options, *state->validator, *state->renderer->renderer),
                       state->renderer->renderer->describe(), {}};
     if (keepSources)

@@ -112,7 +112,7 @@ std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned,
   for (const auto& p : planned)
     if (!p.decided) rows.push_back(&p);
   auto state = std::make_shared<WorkerState>();
-  const WorkerJob job = [&rows, &suite, state](std::size_t i) -> JobResult {
+  const WorkerJob job = [&rows, &suite, state](std::size_t i, const SendProvisional&) -> JobResult {
     const PlannedStep& p = *rows[i];
     if (!state->renderer) state->renderer = makeRenderer({.forceFp32 = false});
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
@@ -130,9 +130,9 @@ std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned,
                          [&](std::size_t, const JobResult&) { progress.advance(); });
   std::vector<nlohmann::json> out;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    auto extra = results[i].extra;
-    if (extra.is_null()) extra = {{"step", rows[i]->spec->id}, {"error", results[i].step.reason}};
-    out.push_back(std::move(extra));
+    auto answer = results[i].answer;
+    if (answer.is_null()) answer = {{"step", rows[i]->spec->id}, {"error", results[i].step.reason}};
+    out.push_back(std::move(answer));
   }
   return out;
 }

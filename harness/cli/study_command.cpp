@@ -100,7 +100,7 @@ int runStudy(const StudyCommand& command) {
 
   const nlohmann::ordered_json conditions = pinConditions();
   auto state = std::make_shared<WorkerState>();
-  const WorkerJob job = [&, state](std::size_t i) -> JobResult {
+  const WorkerJob job = [&, state](std::size_t i, const SendProvisional&) -> JobResult {
     if (!state->renderer) state->renderer = makeRenderer({});
     (void)i;
     if (!state->renderer->renderer) return {decidedStep("study", Status::Error, "no GL renderer: " + state->renderer->error), "", {}};
@@ -122,7 +122,7 @@ int runStudy(const StudyCommand& command) {
       return int(ExitCode::InternalError);
     }
     if (renderer.empty()) renderer = results[i].renderer;
-    for (const auto& p : results[i].extra["points"]) points.push_back(pointFrom(p));
+    for (const auto& p : results[i].answer["points"]) points.push_back(pointFrom(p));
   }
   for (const auto& p : points) {
     if (p.error.empty()) continue;

@@ -1,6 +1,8 @@
 // A fault the tests ask for (`--fault-inject KIND:STEP`, a hidden option):
 // crash, abort, oom or hang makes the worker that starts step STEP fail that
-// way, to prove the parent's handling of each (worker/worker_pool.h); upload
+// way, to prove the parent's handling of each (worker/worker_pool.h); STEP
+// written diagnosis:STEP makes it fail once the step's verdict is sent, in
+// its diagnosis; upload
 // corrupts what the harness sends at that step (CheckOptions::corruptUploads).
 // Empty: none.
 #pragma once

@@ -290,26 +290,73 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
                                                 worst.y, context.validator, renderer);
 }
 
-SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
-                       Renderer& renderer, StepResult& stepResult, SceneContext& context) {
-  SceneResult result;
+// A scene drawn and judged, with what its diagnosis needs afterwards: the
+// verdict of every scene comes first, so that it can be sent before any
+// diagnosis starts (the diagnosis has a time limit of its own).
+struct JudgedScene {
+  const SceneSpec* spec = nullptr;
+  reference::Mesh mesh;
+  reference::Scene delivered;
+  FloatImage drawn;
+  CompareSettings settings;
+  std::shared_ptr<const reference::ReferenceImage> closest;  // the accepted model's image nearest the drawn one
+  reference::ShadingModel matchedModel;
+  bool closestIsAVariant = false;
+  // The lecture's model's image and failing pixels, when a variant is closer.
+  std::pair<std::shared_ptr<const reference::ReferenceImage>, int> lecture;
+  std::vector<UndefinedUse> undefinedUsesShown;
+};
+
+// The scene's sentence of what is wrong, from what was measured.
+std::string measuredWhy(const Comparison& comparison, const CompareSettings& settings) {
+  std::ostringstream why;
+  if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
+    // Measured: every covered pixel has the background's colour. That nothing
+    // was drawn is only the likeliest reading, so it is asked, not said.
+    why << "all " << comparison.surfacePixels
+        << " pixels the sphere covers show the background colour (nothing drawn? is gl_Position right? is every fragment discarded?); ";
+  }
+  const int offPixels = comparison.failingPixels - comparison.nanPixels - comparison.implausibleEdgePixels;
+  why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels wrong: " << offPixels
+      << " off by more than " << settings.tolerance;
+  if (comparison.maxAllowed > settings.tolerance * 1.5) why << " (up to " << comparison.maxAllowed << " where the lighting is stiff)";
+  if (comparison.worst && comparison.worst->fails()) {
+    why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected " << formatRgb(comparison.worst->expected)
+        << ", got " << formatRgb(comparison.worst->actual);
+  }
+  if (comparison.nanPixels > 0 && comparison.firstNan) {
+    why << "; " << comparison.nanPixels << " NaN, first at (" << comparison.firstNan->x << ", " << comparison.firstNan->y << ")";
+  }
+  if (comparison.implausibleEdgePixels > 0) {
+    why << "; " << comparison.implausibleEdgePixels << " at the edge, neither background nor surface";
+  }
+  return why.str();
+}
+
+// Draws the scene and compares it with the reference: its verdict and the
+// measured reason. Nothing here searches or probes; what is kept for that
+// is returned, for a scene that was drawn.
+std::optional<JudgedScene> judgeScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
+                                      Renderer& renderer, StepResult& stepResult, const SceneContext& context, SceneResult& result) {
   result.name = spec.name;
   auto conflict = tieConflict(plan, spec.scene, context.program.activeAttributes);
   if (conflict.empty()) conflict = undeliverable(plan, spec.scene);
   if (!conflict.empty()) {
     result.status = Status::Skipped;
     result.reason = std::move(conflict);
-    return result;
+    return std::nullopt;
   }
-  const reference::Mesh mesh = meshFor(spec);
-  const Delivery inputs = deliver(plan, spec.scene, mesh);
+  JudgedScene judged;
+  judged.spec = &spec;
+  judged.mesh = meshFor(spec);
+  const Delivery inputs = deliver(plan, spec.scene, judged.mesh);
 
   DrawRequest request;
   request.width = spec.scene.width;
   request.height = spec.scene.height;
   request.background = {float(spec.scene.background.r), float(spec.scene.background.g), float(spec.scene.background.b)};
   request.inputs = &inputs;
-  request.indices = &mesh.indices;
+  request.indices = &judged.mesh.indices;
   DrawResult drawn = renderer.draw(request);
   result.drawMs = drawn.drawMs;
   result.readbackMs = drawn.readbackMs;
@@ -318,52 +365,50 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   if (!drawn.error.empty()) {
     result.status = Status::Error;
     result.reason = "renderer: " + drawn.error;
-    return result;
+    return std::nullopt;
   }
 
   // The watched program's alpha carries its flags: taken out before anything reads the image.
   const std::vector<std::uint32_t> undefinedFlags =
       context.program.watch ? takeUndefinedFlags(drawn.image) : std::vector<std::uint32_t>{};
 
-  CompareSettings settings = spec.compare;
-  if (options.strict) settings.tolerance = spec.strictTolerance;
+  judged.settings = spec.compare;
+  if (options.strict) judged.settings.tolerance = spec.strictTolerance;
+  const CompareSettings& settings = judged.settings;
   result.tolerance = settings.tolerance;
 
   // The lecture's model first, then each combination of the step's accepted
   // variants: the first that passes wins; else the closest is reported.
-  const reference::Scene delivered = sceneAsDelivered(plan, spec.scene);
+  judged.delivered = sceneAsDelivered(plan, spec.scene);
   std::optional<Comparison> best;
-  // Shared, not copied: a 256² image is megabytes, and the worker's cache keeps it too.
-  std::shared_ptr<const reference::ReferenceImage> closest;
-  reference::ShadingModel matchedModel = step.model;
-  std::pair<std::shared_ptr<const reference::ReferenceImage>, int> lecture;  // the lecture's model's image and failing pixels, once a variant is closer
+  judged.matchedModel = step.model;
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
-    auto image = options.references
-                     ? options.references->imageFor(spec, delivered, mesh, candidate.model)
-                     : std::make_shared<const reference::ReferenceImage>(reference::renderReference(delivered, mesh, candidate.model, spec.edgeBandPixels));
+    // Shared, not copied: a 256² image is megabytes, and the worker's cache keeps it too.
+    auto image = options.references ? options.references->imageFor(spec, judged.delivered, judged.mesh, candidate.model)
+                                    : std::make_shared<const reference::ReferenceImage>(
+                                          reference::renderReference(judged.delivered, judged.mesh, candidate.model, spec.edgeBandPixels));
     result.referenceMs += msSince(referenceStart);
     if (!image->ok()) {
       result.status = Status::Error;
       result.reason = "reference: " + image->error;
-      return result;
+      return std::nullopt;
     }
     const auto compareStart = Clock::now();
     Comparison c = compareImages(drawn.image, *image, settings);
     result.compareMs += msSince(compareStart);
     if (!best || c.failingPixels < best->failingPixels) {
       // The lecture's own image stays at hand for the term fit when a variant displaces it.
-      if (best && result.variant.empty()) lecture = {std::move(closest), best->failingPixels};
+      if (best && result.variant.empty()) judged.lecture = {std::move(judged.closest), best->failingPixels};
       best = std::move(c);
-      closest = std::move(image);
+      judged.closest = std::move(image);
       result.variant = candidate.name;
-      matchedModel = candidate.model;
+      judged.matchedModel = candidate.model;
     }
     if (best->passed(settings)) break;
   }
   Comparison comparison = std::move(*best);
-  const reference::ReferenceImage& expected = *closest;
-  const bool closestIsAVariant = !result.variant.empty();
+  judged.closestIsAVariant = !result.variant.empty();
   if (comparison.alphaNotOnePixels > 0) {
     stepResult.warnings.push_back("scene " + spec.name + ": " + std::to_string(comparison.alphaNotOnePixels) +
                                   " pixels have alpha ≠ 1; on a web page the canvas would blend them");
@@ -374,23 +419,15 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
   result.status = comparison.passed(settings) ? Status::Pass : Status::Fail;
   // Undefined at a compared pixel fails the scene even where the image hides it.
   std::string undefined;
-  std::vector<UndefinedUse> undefinedUsesShown;
   if (context.program.watch) {
     const auto uses = undefinedUses(undefinedFlags, comparison, drawn.image, context.program.watch->operations.size());
     for (const auto& u : uses)
-      if (u.shown > 0) undefinedUsesShown.push_back(u);
+      if (u.shown > 0) judged.undefinedUsesShown.push_back(u);
     if (!uses.empty()) {
       undefined = undefinedSentence(*context.program.watch, uses, comparison.comparedPixels);
       for (auto& f : undefinedFindings(*context.program.watch, uses, spec.name)) addFinding(stepResult, std::move(f));
       result.status = Status::Fail;
     }
-  }
-  if (options.explainHiddenNan) {
-    result.nanSource = nanSourceSentence(spec, context.shaders, context.program, plan, mesh, context.validator, renderer,
-                                         &result.nanSourcePixels);
-    // A passing scene can still be unstable: NaN made where the answer is
-    // undefined, or hidden by max(NaN, 0). A hypothesis like any diagnosis.
-    if (result.status == Status::Pass && !result.nanSource.empty()) result.diagnosis = "unstable: " + result.nanSource;
   }
   if (result.status == Status::Fail && !options.diagnose) {
     result.reason = undefined.empty() ? "the image differs from the reference" : undefined;
@@ -398,105 +435,122 @@ SceneResult checkScene(const SceneSpec& spec, const StepSpec& step, const Bindin
     result.reason = undefined;  // the colours are right; the operation is what fails
   } else if (result.status == Status::Fail) {
     result.variant.clear();
-    // This scene's findings, in the order they are said: where a NaN came
-    // from, then first use, then inputs that never arrive, then a wrong model.
-    std::vector<Finding> found;
-    // The watch measured where an undefined value was made that shows: no search.
-    if (!undefinedUsesShown.empty()) {
-      const auto& u = undefinedUsesShown.front();
-      const auto& op = context.program.watch->operations[std::size_t(u.operation)];
-      found.push_back(nanFinding({op.where.file, op.where.line, op.text, undefinedBecause(op.kind), u.x, u.y, u.pixels}, spec.name));
-    } else if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
-      context.nanSearched = true;
-      const auto source = findNanSource(spec, context.shaders, plan, mesh, context.validator, renderer);
-      context.program.restore(renderer);
-      if (source) found.push_back(nanFinding(*source, spec.name));
-    }
-    const auto probeAt = coveredProbePixel(comparison, expected);
-    if (!context.selfChecked && probeAt) {
-      context.selfChecked = true;
-      // The harness first: a value that did not arrive is our error, not the shader's.
-      for (const auto& p : uploadsThatDidNotArrive(options.corruptUploads, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
-                                                   context.validator, renderer))
-        context.selfCheckFailure += (context.selfCheckFailure.empty() ? "" : "; ") + p;
-      context.program.restore(renderer);
-    }
-    if (!context.selfCheckFailure.empty()) {
-      result.status = Status::Error;
-      result.reason = context.selfCheckFailure;
-      result.diagnosis.clear();
-      result.comparison = std::move(comparison);
-      return result;
-    }
-    if (!context.firstUseDone && probeAt) {
-      context.firstUseDone = true;
-      for (auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second,
-                                      context.validator, renderer))
-        found.push_back({finding_kind::kFirstUse, p, p, Certainty::Likely, spec.name});
-      context.program.restore(renderer);
-    }
-    // An input that never arrives explains more than any wrong model: said before it.
-    for (auto& f : inputsThatDoNotArrive(spec, matchedModel, plan, mesh, expected, drawn.image, renderer, &context.arrived)) found.push_back(std::move(f));
-    // What the image is: a catalogued wrong model or a change of the sum's
-    // terms. The step names the one that explains its failing scenes best.
-    // On a tie the term fit, which names the part of the sum, comes first.
-    std::vector<Finding> explanations;
-    std::map<std::string, double> termShares, shares;
-    // Fitted on the closest accepted variant and, when that is another, on
-    // the lecture's model too: a mistake is a change of what the student
-    // meant to write, and the closest variant may only be closest by chance.
-    std::vector<Finding> fitted = fitTerms({&drawn.image, &delivered, &mesh, &matchedModel, &expected, spec.edgeBandPixels, settings,
-                                            comparison.failingPixels, spec.name},
-                                           &termShares);
-    if (closestIsAVariant && lecture.first) {
-      std::map<std::string, double> lectureShares;
-      auto onLecture = fitTerms({&drawn.image, &delivered, &mesh, &step.model, lecture.first.get(), spec.edgeBandPixels, settings,
-                                 lecture.second, spec.name},
-                                &lectureShares);
-      const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };
-      if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);
-    }
-    for (auto& f : fitted) explanations.push_back(std::move(f));
-    for (const auto& [subject, share] : termShares) shares[readingKey(finding_kind::kTermFit, subject)] = share;
-    if (auto f = wrongModelFinding(drawn.image, delivered, mesh, step, spec, settings, comparison.failingPixels, &shares))
-      explanations.push_back(std::move(*f));
-    context.sceneShares.push_back(std::move(shares));
-    int mostExplained = 0;
-    for (const auto& f : explanations) mostExplained = std::max(mostExplained, f.pixelsExplained);
-    for (auto& f : explanations)
-      if (f.pixelsExplained == mostExplained) context.explanations.push_back(std::move(f));
-    for (auto& f : found) addFinding(stepResult, std::move(f));
-    std::ostringstream why;
-    if (comparison.surfacePixels > 0 && comparison.surfaceShowingBackground == comparison.surfacePixels) {
-      // Measured: every covered pixel has the background's colour. That nothing
-      // was drawn is only the likeliest reading, so it is asked, not said.
-      why << "all " << comparison.surfacePixels
-          << " pixels the sphere covers show the background colour (nothing drawn? is gl_Position right? is every fragment discarded?); ";
-    }
-    const int offPixels = comparison.failingPixels - comparison.nanPixels - comparison.implausibleEdgePixels;
-    why << comparison.failingPixels << " of " << comparison.comparedPixels + comparison.edgePixels << " pixels wrong: " << offPixels
-        << " off by more than " << settings.tolerance;
-    if (comparison.maxAllowed > settings.tolerance * 1.5) why << " (up to " << comparison.maxAllowed << " where the lighting is stiff)";
-    if (comparison.worst && comparison.worst->fails()) {
-      why << "; worst at (" << comparison.worst->x << ", " << comparison.worst->y << "): expected "
-          << formatRgb(comparison.worst->expected) << ", got " << formatRgb(comparison.worst->actual);
-    }
-    if (comparison.nanPixels > 0 && comparison.firstNan) {
-      why << "; " << comparison.nanPixels << " NaN, first at (" << comparison.firstNan->x << ", " << comparison.firstNan->y << ")";
-    }
-    if (comparison.implausibleEdgePixels > 0) {
-      why << "; " << comparison.implausibleEdgePixels << " at the edge, neither background nor surface";
-    }
-    result.reason = undefined.empty() ? why.str() : undefined + "; " + why.str();
+    const std::string why = measuredWhy(comparison, settings);
+    result.reason = undefined.empty() ? why : undefined + "; " + why;
     if (!options.artifactsDirectory.empty()) {
-      const auto written = writeSceneArtifacts(options.artifactsDirectory, step.id, spec.name, drawn.image, expected,
-                                               comparison, settings.tolerance);
+      const auto written = writeSceneArtifacts(options.artifactsDirectory, step.id, spec.name, drawn.image, *judged.closest, comparison,
+                                               settings.tolerance);
       result.artifacts = written.files;
       if (!written.error.empty()) stepResult.warnings.push_back("scene " + spec.name + ": artifacts: " + written.error);
     }
   }
   result.comparison = std::move(comparison);
-  return result;
+  judged.drawn = std::move(drawn.image);
+  return judged;
+}
+
+// What a judged scene's verdict is explained by: where a NaN was made, the
+// harness's own uploads, first use, inputs that never arrive, a wrong model
+// or a change of the sum's terms. Each a finding; the verdict stays, except
+// that uploads that did not arrive make the scene the harness's `error`.
+void explainScene(const JudgedScene& judged, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
+                  Renderer& renderer, StepResult& stepResult, SceneContext& context, SceneResult& result) {
+  const SceneSpec& spec = *judged.spec;
+  const reference::Mesh& mesh = judged.mesh;
+  const reference::Scene& delivered = judged.delivered;
+  const CompareSettings& settings = judged.settings;
+  const reference::ReferenceImage& expected = *judged.closest;
+  const Comparison& comparison = *result.comparison;
+  if (options.explainHiddenNan) {
+    result.nanSource = nanSourceSentence(spec, context.shaders, context.program, plan, mesh, context.validator, renderer,
+                                         &result.nanSourcePixels);
+    // A passing scene can still be unstable: NaN made where the answer is
+    // undefined, or hidden by max(NaN, 0). A hypothesis like any diagnosis.
+    if (result.status == Status::Pass && !result.nanSource.empty()) result.diagnosis = "unstable: " + result.nanSource;
+  }
+  if (result.status != Status::Fail || !options.diagnose || comparison.passed(settings)) return;
+  // This scene's findings, in the order they are said: where a NaN came
+  // from, then first use, then inputs that never arrive, then a wrong model.
+  std::vector<Finding> found;
+  // The watch measured where an undefined value was made that shows: no search.
+  if (!judged.undefinedUsesShown.empty()) {
+    const auto& u = judged.undefinedUsesShown.front();
+    const auto& op = context.program.watch->operations[std::size_t(u.operation)];
+    found.push_back(nanFinding({op.where.file, op.where.line, op.text, undefinedBecause(op.kind), u.x, u.y, u.pixels}, spec.name));
+  } else if ((comparison.nanPixels > 0 || comparison.infPixels > 0) && (!context.nanSearched || !result.nanSource.empty())) {
+    context.nanSearched = true;
+    const auto source = findNanSource(spec, context.shaders, plan, mesh, context.validator, renderer);
+    context.program.restore(renderer);
+    if (source) found.push_back(nanFinding(*source, spec.name));
+  }
+  const auto probeAt = coveredProbePixel(comparison, expected);
+  if (!context.selfChecked && probeAt) {
+    context.selfChecked = true;
+    // The harness first: a value that did not arrive is our error, not the shader's.
+    for (const auto& p : uploadsThatDidNotArrive(options.corruptUploads, spec, context.shaders, plan, mesh, probeAt->first, probeAt->second,
+                                                 context.validator, renderer))
+      context.selfCheckFailure += (context.selfCheckFailure.empty() ? "" : "; ") + p;
+    context.program.restore(renderer);
+  }
+  if (!context.selfCheckFailure.empty()) {
+    result.status = Status::Error;
+    result.reason = context.selfCheckFailure;
+    result.diagnosis.clear();
+    return;
+  }
+  if (!context.firstUseDone && probeAt) {
+    context.firstUseDone = true;
+    for (auto& p : firstUseProblems(spec, context.shaders, plan, mesh, expected.raster, probeAt->first, probeAt->second, context.validator,
+                                    renderer))
+      found.push_back({finding_kind::kFirstUse, p, p, Certainty::Likely, spec.name});
+    context.program.restore(renderer);
+  }
+  // An input that never arrives explains more than any wrong model: said before it.
+  for (auto& f : inputsThatDoNotArrive(spec, judged.matchedModel, plan, mesh, expected, judged.drawn, renderer, &context.arrived))
+    found.push_back(std::move(f));
+  // What the image is: a catalogued wrong model or a change of the sum's
+  // terms. The step names the one that explains its failing scenes best.
+  // On a tie the term fit, which names the part of the sum, comes first.
+  std::vector<Finding> explanations;
+  std::map<std::string, double> termShares, shares;
+  // Fitted on the closest accepted variant and, when that is another, on
+  // the lecture's model too: a mistake is a change of what the student
+  // meant to write, and the closest variant may only be closest by chance.
+  std::vector<Finding> fitted = fitTerms({&judged.drawn, &delivered, &mesh, &judged.matchedModel, &expected, spec.edgeBandPixels, settings,
+                                          comparison.failingPixels, spec.name},
+                                         &termShares);
+  if (judged.closestIsAVariant && judged.lecture.first) {
+    std::map<std::string, double> lectureShares;
+    auto onLecture = fitTerms({&judged.drawn, &delivered, &mesh, &step.model, judged.lecture.first.get(), spec.edgeBandPixels, settings,
+                               judged.lecture.second, spec.name},
+                              &lectureShares);
+    const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };
+    if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);
+  }
+  for (auto& f : fitted) explanations.push_back(std::move(f));
+  for (const auto& [subject, share] : termShares) shares[readingKey(finding_kind::kTermFit, subject)] = share;
+  if (auto f = wrongModelFinding(judged.drawn, delivered, mesh, step, spec, settings, comparison.failingPixels, &shares))
+    explanations.push_back(std::move(*f));
+  context.sceneShares.push_back(std::move(shares));
+  int mostExplained = 0;
+  for (const auto& f : explanations) mostExplained = std::max(mostExplained, f.pixelsExplained);
+  for (auto& f : explanations)
+    if (f.pixelsExplained == mostExplained) context.explanations.push_back(std::move(f));
+  for (auto& f : found) addFinding(stepResult, std::move(f));
+}
+
+// The findings as the reports say them: none for a passing step, best
+// first, and each failing scene's one-line diagnosis (JSON "diagnosis",
+// kept for its readers) from its findings.
+void concludeFindings(StepResult& result) {
+  if (result.status == Status::Pass) result.findings.clear();  // a passing step carries no claim
+  orderFindings(result.findings);
+  for (auto& scene : result.scenes) {
+    if (scene.status == Status::Pass || scene.status == Status::Skipped) continue;
+    for (const auto& f : result.findings)
+      if (f.scene == scene.name) scene.diagnosis += (scene.diagnosis.empty() ? "" : "; ") + f.claim;
+    if (result.diagnosis.empty() && !scene.diagnosis.empty()) result.diagnosis = "scene " + scene.name + ": " + scene.diagnosis;
+  }
 }
 
 }  // namespace
@@ -556,11 +610,25 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     return invalid(std::move(result), "Mesa does not compile or link what glslang accepted");
   }
   SceneContext context{shaders, validated, program, validator};
+  std::vector<std::optional<JudgedScene>> judged;
   for (const auto& scene : step.scenes) {
     if (options.sceneLimit > 0 && result.scenes.size() == options.sceneLimit) break;
-    result.scenes.push_back(checkScene(scene, step, plan, options, renderer, result, context));
+    judged.push_back(judgeScene(scene, step, plan, options, renderer, result, context, result.scenes.emplace_back()));
   }
   result.status = worstOf(result.scenes);
+  const bool diagnosing = (result.status == Status::Fail && options.diagnose) || options.explainHiddenNan;
+  if (!diagnosing) {
+    concludeFindings(result);
+    return result;
+  }
+  if (options.onVerdict) {
+    StepResult verdict = result;
+    concludeFindings(verdict);
+    options.onVerdict(verdict);
+  }
+  for (std::size_t i = 0; i < judged.size(); ++i)
+    if (judged[i]) explainScene(*judged[i], step, plan, options, renderer, result, context, result.scenes[i]);
+  result.status = worstOf(result.scenes);  // uploads that did not arrive make a scene `error`
   if (result.status == Status::Fail && options.diagnose) probeDivergence(result, step, plan, context, renderer);
   if (auto best = bestExplanation(context.explanations, context.sceneShares)) addFinding(result, std::move(*best));
   // An input one scene saw change nothing but another saw change the image does reach the colour.
@@ -577,16 +645,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     if (!first || geometryWrong) continue;
     addFinding(result, {finding_kind::kDivergence, scene.probes->sentence(), first->name, Certainty::Likely, scene.name, first->file, first->line});
   }
-  if (result.status == Status::Pass) result.findings.clear();  // a passing step carries no claim
-  orderFindings(result.findings);
-  // The one-line diagnosis (JSON "diagnosis", kept for its readers): the
-  // findings of the first failing scene that has any, best first.
-  for (auto& scene : result.scenes) {
-    if (scene.status == Status::Pass || scene.status == Status::Skipped) continue;
-    for (const auto& f : result.findings)
-      if (f.scene == scene.name) scene.diagnosis += (scene.diagnosis.empty() ? "" : "; ") + f.claim;
-    if (result.diagnosis.empty() && !scene.diagnosis.empty()) result.diagnosis = "scene " + scene.name + ": " + scene.diagnosis;
-  }
+  concludeFindings(result);
   return result;
 }
 

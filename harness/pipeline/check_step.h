@@ -11,6 +11,7 @@
 #include "harness/suite/suite.h"
 #include "harness/validate/validator.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct CheckOptions {
   // The harness's upload corrupted (--fault-inject upload:STEP): proves that
   // a value sent but not received is the harness's `error`, not the student's.
   bool corruptUploads = false;
+  // Called once the step's verdict is known, before its diagnosis starts; not
+  // called when nothing will be diagnosed. A worker sends it to the parent,
+  // so a diagnosis past its own time limit is cut short and the verdict kept.
+  std::function<void(const StepResult&)> onVerdict;
 };
 
 // A step's options from a submission: its explicit bindings, the shared

@@ -1,7 +1,6 @@
 #include "harness/pipeline/step_result_json.h"
 
-#include <cmath>
-#include <limits>
+#include "harness/core/json_number.h"
 
 namespace phongcheck {
 namespace {
@@ -9,9 +8,9 @@ namespace {
 using ojson = nlohmann::ordered_json;
 using nlohmann::json;
 
-// NaN is written as null (JSON has no NaN) and read back as NaN.
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
-double numberFrom(const json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+// Kept as it is: the report's dump writes a non-finite number as null, the
+// worker's message as its string (harness/core/json_number.h).
+ojson number(double v) { return ojson(v); }
 
 ojson numbers(const std::vector<double>& v) {
   auto a = ojson::array();

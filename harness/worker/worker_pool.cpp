@@ -1,7 +1,6 @@
 #include "harness/worker/worker_pool.h"
 
 #include "harness/core/sanitizers.h"
-#include "harness/pipeline/step_result_json.h"
 
 #include <fmt/format.h>
 
@@ -23,6 +22,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace phongcheck {
@@ -62,22 +62,25 @@ bool readAll(int fd, void* data, std::size_t size) {
     const rlimit limit{bytes, bytes};
     setrlimit(RLIMIT_AS, &limit);
   }
+  const auto send = [resultsOut](const JobMessage& m) {
+    const std::string message = encodeJobMessage(m);
+    const auto size = std::uint32_t(message.size());
+    if (!writeAll(resultsOut, &size, sizeof size) || !writeAll(resultsOut, message.data(), message.size())) _exit(0);
+  };
+  const SendProvisional provisional = [&send](const JobResult& r) { send({true, r}); };
   std::uint32_t index = 0;
   while (readAll(jobsIn, &index, sizeof index)) {
-    std::string message;
+    JobMessage message;
     try {
-      const JobResult r = job(index);
-      message = nlohmann::json{{"renderer", r.renderer}, {"step", stepToJson(r.step)}, {"extra", r.extra}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      message.result = job(index, provisional);
     } catch (const std::bad_alloc&) {
       _exit(kOutOfMemoryExit);
     } catch (const std::exception& e) {
-      StepResult failed;
-      failed.status = Status::Error;
-      failed.reason = std::string("internal error in the worker: ") + e.what();
-      message = nlohmann::json{{"renderer", ""}, {"step", stepToJson(failed)}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      message.result = JobResult{};
+      message.result.step.status = Status::Error;
+      message.result.step.reason = std::string("internal error in the worker: ") + e.what();
     }
-    const auto size = std::uint32_t(message.size());
-    if (!writeAll(resultsOut, &size, sizeof size) || !writeAll(resultsOut, message.data(), message.size())) _exit(0);
+    send(message);
   }
   _exit(0);  // the parent closed the job pipe: no more work
 }
@@ -88,6 +91,7 @@ struct Worker {
   int resultsIn = -1;  // parent reads results
   std::optional<std::size_t> job;
   Clock::time_point deadline;
+  std::optional<JobResult> provisional;  // the job's verdict, while its diagnosis runs
   std::string buffer;
 };
 
@@ -201,6 +205,7 @@ std::vector<JobResult> WorkerPool::run(const std::vector<std::size_t>& jobs, con
   std::size_t next = 0, done = 0;
   const int poolSize = std::max(1, std::min<int>(options.workers, int(jobCount)));
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeoutSeconds));
+  const auto diagnosisTimeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.diagnosisSeconds));
 
   // A worker's `job` is the position in `jobs` it is running.
   auto finish = [&](Worker& w, JobResult r) {
@@ -208,14 +213,23 @@ std::vector<JobResult> WorkerPool::run(const std::vector<std::size_t>& jobs, con
     if (onDone) onDone(jobs[*w.job], r);
     results[*w.job] = std::move(r);
     w.job.reset();
+    w.provisional.reset();
     ++done;
   };
+  // The worker is stopped; its job ends as `status` with `reason` (empty:
+  // how it died), or, once its verdict came, with that verdict kept.
   auto bury = [&](Worker& w, Status status, const std::string& reason) {
     kill(w.pid, SIGKILL);
     int wstatus = 0;
     waitpid(w.pid, &wstatus, 0);
-    if (w.job)
-      finish(w, failedJob(fallbackId(jobs[*w.job]), status, reason.empty() ? deathReason(wstatus, options.memoryLimitMiB) : reason));
+    const std::string why = reason.empty() ? deathReason(wstatus, options.memoryLimitMiB) : reason;
+    if (w.job && w.provisional) {
+      JobResult kept = std::move(*w.provisional);
+      kept.step.warnings.push_back("diagnosis cut short: " + why + "; the verdict stands, but what it found is missing");
+      finish(w, std::move(kept));
+    } else if (w.job) {
+      finish(w, failedJob(fallbackId(jobs[*w.job]), status, why));
+    }
     retire(w);
   };
 
@@ -268,26 +282,29 @@ std::vector<JobResult> WorkerPool::run(const std::vector<std::size_t>& jobs, con
           continue;
         }
         w.buffer.append(chunk, std::size_t(n));
+        // Every whole message read: a verdict and the final result can come in one read.
         std::uint32_t size = 0;
-        if (w.buffer.size() >= sizeof size) {
+        while (w.job && w.buffer.size() >= sizeof size) {
           std::memcpy(&size, w.buffer.data(), sizeof size);
-          if (w.buffer.size() >= sizeof size + size) {
-            const auto message = nlohmann::json::parse(w.buffer.substr(sizeof size, size), nullptr, false);
-            w.buffer.erase(0, sizeof size + size);
-            if (message.is_discarded()) {
-              bury(w, Status::Error, "the worker sent a malformed result");
-              continue;
-            }
-            JobResult r{stepFromJson(message.at("step")), message.value("renderer", std::string()), message.value("extra", nlohmann::json())};
-            finish(w, std::move(r));
-            continue;
+          if (w.buffer.size() < sizeof size + size) break;
+          auto message = decodeJobMessage(std::string_view(w.buffer).substr(sizeof size, size));
+          w.buffer.erase(0, sizeof size + size);
+          if (!message) {
+            bury(w, Status::Error, "the worker sent a malformed result");
+          } else if (message->provisional) {
+            w.provisional = std::move(message->result);
+            w.deadline = Clock::now() + diagnosisTimeout;
+          } else {
+            finish(w, std::move(message->result));
           }
         }
+        if (w.pid < 0 || !w.job) continue;
       }
       if (w.job && Clock::now() >= w.deadline) {
         bury(w, Status::Timeout,
-             "did not finish within " + fmt::format("{:g}", options.timeoutSeconds) +
-                 " s (an endless or very long loop in a shader?); its worker was stopped");
+             w.provisional ? "it ran past its own limit of " + fmt::format("{:g}", options.diagnosisSeconds) + " s (--diagnosis-timeout)"
+                           : "did not finish within " + fmt::format("{:g}", options.timeoutSeconds) +
+                                 " s (an endless or very long loop in a shader?); its worker was stopped");
       }
     }
   }

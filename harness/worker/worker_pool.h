@@ -12,15 +12,17 @@
 //   3. A job past its deadline gets its worker SIGKILLed (`timeout`); a
 //      worker that dies (signal, abort, out of memory under the limit) makes
 //      its job `crash`. Either way a fresh worker is forked for later jobs.
+//      A job may first send a provisional result (a step's verdict, before
+//      its diagnosis): from then on its deadline is the diagnosis's own, and
+//      if that passes, or the worker dies, the provisional result stands,
+//      with a warning that the diagnosis was cut short.
 //   4. Results come back in job order, whatever order they finished in.
 // Workers die with the parent (PR_SET_PDEATHSIG), so killing a run leaves no
 // process spinning in a shader.
 #pragma once
 
 #include "harness/core/fault_injection.h"
-#include "harness/pipeline/step_result.h"
-
-#include <nlohmann/json.hpp>
+#include "harness/worker/job_message.h"
 
 #include <csignal>
 #include <cstddef>
@@ -33,21 +35,19 @@ namespace phongcheck {
 
 struct PoolOptions {
   int workers = 2;
-  double timeoutSeconds = 5.0;      // per job
+  double timeoutSeconds = 5.0;      // per job, until its provisional result if it sends one
+  double diagnosisSeconds = 30.0;   // after a provisional result: what the rest of the job may take
   std::size_t memoryLimitMiB = 4096;  // address space of each worker; 0: none
   // Set by a signal handler (watch's Ctrl-C): the batch stops at once, its
   // busy workers killed, what did not finish `error` ("interrupted").
   const volatile std::sig_atomic_t* interrupted = nullptr;
 };
 
-struct JobResult {
-  StepResult step;
-  std::string renderer;  // the worker's renderer, when it made one
-  nlohmann::json extra;  // what a job other than a check sends back (a probe's values)
-};
+// In a worker: sends the job's provisional result to the parent at once.
+using SendProvisional = std::function<void(const JobResult&)>;
 
 // Runs in a worker: the job at `index`. Must not throw for a shader's fault.
-using WorkerJob = std::function<JobResult(std::size_t index)>;
+using WorkerJob = std::function<JobResult(std::size_t index, const SendProvisional& provisional)>;
 
 // Called in the parent as each job's result arrives (in whatever order they finish).
 using JobDone = std::function<void(std::size_t index, const JobResult& result)>;

@@ -57,15 +57,19 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// A step's default 5 s holds its diagnosis too (separate budgets are still
-// to come, issue 15): beside the mutation test under ctest -j2 a failing
-// two-light step's diagnosis ran past it, and under AddressSanitizer
-// everything runs several times slower. Cases not about time get room;
-// commands about time set theirs.
+// Cases not about time get room: under ctest -j2 beside the mutation test,
+// and under AddressSanitizer, everything runs several times slower than a
+// step's default 5 s and a diagnosis's 30 s allow for. Cases about time set
+// their own limits.
 std::vector<std::string> withRoomToDiagnose(std::vector<std::string> args) {
+  const auto given = [&](const char* option) { return std::find(args.begin(), args.end(), option) != args.end(); };
+  const std::string command = args.empty() ? "" : args.front();
   const std::set<std::string> timed = {"check", "run", "stress", "probe", "init", "versions"};
-  if (!args.empty() && timed.count(args.front()) && std::find(args.begin(), args.end(), "--timeout") == args.end())
-    args.insert(args.end(), {"--timeout", phongcheck::kAddressSanitizer ? "60" : "30"});
+  const std::set<std::string> diagnosing = {"check", "run", "stress", "versions"};
+  const bool timeoutGiven = given("--timeout"), diagnosisTimeoutGiven = given("--diagnosis-timeout");
+  if (timed.count(command) && !timeoutGiven) args.insert(args.end(), {"--timeout", phongcheck::kAddressSanitizer ? "60" : "30"});
+  if (diagnosing.count(command) && !diagnosisTimeoutGiven)
+    args.insert(args.end(), {"--diagnosis-timeout", phongcheck::kAddressSanitizer ? "240" : "60"});
   return args;
 }
 
@@ -136,7 +140,7 @@ class EndToEnd : public ::testing::TestWithParam<std::string> {};
 // A case can only assert what the runner reads: an unknown key (a typo) is
 // an error, not an assertion silently skipped.
 const std::set<std::string> kCaseKeys = {"args", "exit", "status", "step_status", "scene_status", "diagnostic", "diagnosis_contains",
-                                         "stdout_contains", "stderr_contains", "junit", "junit_contains", "nan_pixels_at_least",
+                                         "stdout_contains", "stdout_lacks", "stderr_contains", "junit", "junit_contains", "nan_pixels_at_least",
                                          "out_files", "max_seconds", "env", "not_under_asan"};
 // What says why a run did not pass: a case with a non-zero exit asserts one.
 const std::set<std::string> kReasonKeys = {"diagnostic", "diagnosis_contains", "stdout_contains", "stderr_contains", "junit_contains"};
@@ -189,6 +193,12 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
     for (const auto& w : *wanted) {
       const std::string needle = w.value_or(std::string());
       EXPECT_NE(text->find(needle), std::string::npos) << key << ": " << needle << context;
+    }
+  }
+  if (const auto* unwanted = spec["stdout_lacks"].as_array()) {
+    for (const auto& w : *unwanted) {
+      const std::string needle = w.value_or(std::string());
+      EXPECT_EQ(o.out.find(needle), std::string::npos) << "stdout_lacks: " << needle << context;
     }
   }
   if (auto diagnostic = spec["diagnostic"].value<std::string>()) {

@@ -2,10 +2,13 @@
 // diagnostic's file and message, a warning): the JSON always parses, the
 // JUnit is always well-formed XML, and cleaned text is UTF-8 with no control
 // character but newline and tab, and stays as it is when cleaned again.
+// The worker's message: any bytes decode to a message or to nothing, never
+// a crash; a step encoded and decoded encodes the same again.
 #include "harness/core/clean_text.h"
 #include "harness/report/json_report.h"
 #include "harness/report/json_text.h"
 #include "harness/report/junit_report.h"
+#include "harness/worker/job_message.h"
 
 #include <pugixml.hpp>
 
@@ -37,5 +40,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (nlohmann::json::parse(json, nullptr, false).is_discarded()) std::abort();
   pugi::xml_document doc;
   if (!doc.load_string(phongcheck::toJunitXml(run, "phongcheck").c_str())) std::abort();
+
+  (void)phongcheck::decodeJobMessage(bytes);
+  const std::string sent = phongcheck::encodeJobMessage({true, {step, bytes, nlohmann::json(bytes)}});
+  const auto received = phongcheck::decodeJobMessage(sent);
+  if (!received || !received->provisional || phongcheck::encodeJobMessage(*received) != sent) std::abort();
   return 0;
 }
