@@ -112,18 +112,18 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
   for (std::size_t i = 0; i < reading.size(); ++i) {
     Submission& s = *reading[i];
     const JobResult& r = results[i];
-    const auto& e = r.answer;
+    const auto e = answerAs<InitAnswer>(r);
     const std::string none = "no " + std::string(kManifestName);
     if (r.step.status == Status::Timeout) {
       s.unusable = fmt::format("{}, and reading the folder to write one took longer than {:g} s", none, pool.timeoutSeconds);
     } else if (r.step.status != Status::Pass) {
       s.unusable = none + ", and reading the folder to write one was stopped: " + r.step.reason;
-    } else if (e.value("programs", 0) == 0) {
-      const int stages = e.value("stages", 0);
+    } else if (e.programs == 0) {
+      const int stages = e.stages;
       s.unusable = none + (stages == 0 ? std::string(", and no shader was found in the folder")
                                        : fmt::format(", and of the {} shader stages found no vertex and fragment pair links", stages));
-    } else if (e.value("verified", 0) + e.value("guessed", 0) == 0) {
-      s.unusable = none + fmt::format(", and none of the {} programs found serves a step of the ladder", e.value("programs", 0));
+    } else if (e.verified + e.guessed == 0) {
+      s.unusable = none + fmt::format(", and none of the {} programs found serves a step of the ladder", e.programs);
     }
     if (!s.unusable.empty()) {
       s.origin = ManifestOrigin::None;
@@ -132,7 +132,7 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
     const fs::path written = outFolder / submissionFolder(s.name) / kManifestName;
     std::error_code ec;
     fs::create_directories(written.parent_path(), ec);
-    if (auto error = writeOutputFile(written, e.value("manifest", std::string())); !error.empty()) {
+    if (auto error = writeOutputFile(written, e.manifest); !error.empty()) {
       s.origin = ManifestOrigin::None;
       s.unusable = none + ", and the one init wrote could not be kept: " + error;
       continue;
@@ -145,9 +145,9 @@ void findManifests(std::vector<Submission>& submissions, const Suite& suite, con
       continue;
     }
     s.manifest = std::move(loaded.manifest);
-    const int guessed = e.value("guessed", 0);
+    const int guessed = e.guessed;
     s.note = fmt::format("{}: init wrote {}/{}: {} steps verified by rendering, {} guessed", none, submissionFolder(s.name), kManifestName,
-                         e.value("verified", 0), guessed);
+                         e.verified, guessed);
   }
 }
 

@@ -45,28 +45,26 @@ int runInit(const InitCommand& command) {
   if (result.step.status != Status::Pass) {
     return usageError("reading " + target + " was stopped: " + result.step.reason + " (--memory-limit raises the memory limit)");
   }
-  const auto& e = result.answer;
-  std::cout << e.value("listing", std::string());
-  if (e.contains("warning")) std::cerr << "phongcheck: warning: " << e.value("warning", std::string()) << "\n";
-  if (e.value("programs", 0) == 0) {
-    const int stages = e.value("stages", 0);
-    return usageError(stages == 0 ? "no shader found in " + target +
-                                        " (looked for .vert .frag .glsl .vs .fs .vsh .fsh files, shader strings in .js, x-shader script tags in .html)"
-                                  : std::to_string(stages) + " shader stages found in " + target +
-                                        ", but no vertex and fragment shader pair links (listed above, each with why)");
+  const auto found = answerAs<InitAnswer>(result);
+  std::cout << found.listing;
+  if (!found.warning.empty()) std::cerr << "phongcheck: warning: " << found.warning << "\n";
+  if (found.programs == 0) {
+    return usageError(found.stages == 0 ? "no shader found in " + target +
+                                              " (looked for .vert .frag .glsl .vs .fs .vsh .fsh files, shader strings in .js, x-shader script tags in .html)"
+                                        : std::to_string(found.stages) + " shader stages found in " + target +
+                                              ", but no vertex and fragment shader pair links (listed above, each with why)");
   }
   // A manifest that maps no step would only make `run` fail: nothing is written.
-  if (e.value("verified", 0) + e.value("guessed", 0) == 0) {
-    return usageError(std::to_string(e.value("programs", 0)) + " program(s) found in " + target +
+  if (found.verified + found.guessed == 0) {
+    return usageError(std::to_string(found.programs) + " program(s) found in " + target +
                       ", but none serves a step of the ladder (listed above, each with what was read from its code); no manifest written");
   }
-  if (auto error = writeOutputFile(manifest, e.value("manifest", std::string())); !error.empty()) {
+  if (auto error = writeOutputFile(manifest, found.manifest); !error.empty()) {
     std::cerr << "phongcheck: error: " << error << "\n";
     return int(ExitCode::InternalError);
   }
-  const int guessed = e.value("guessed", 0);
-  std::cout << "wrote " << manifest.string() << ": " << e.value("verified", 0) << " steps verified by rendering, " << guessed
-            << " guessed" << (guessed > 0 ? " (check those)" : "") << "; then `phongcheck run " << target << "`\n";
+  std::cout << "wrote " << manifest.string() << ": " << found.verified << " steps verified by rendering, " << found.guessed
+            << " guessed" << (found.guessed > 0 ? " (check those)" : "") << "; then `phongcheck run " << target << "`\n";
   return 0;
 }
 

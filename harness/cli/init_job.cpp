@@ -22,10 +22,15 @@ JobResult discoverInWorker(const std::filesystem::path& target, const std::files
   JobResult r;
   r.step.id = "init";
   r.step.status = Status::Pass;  // read to the end: what was found is in `answer`
-  r.answer = {{"programs", init.found.programs.size()}, {"stages", init.found.stages}, {"listing", init.listing},
-             {"verified", verified}, {"guessed", std::ptrdiff_t(steps.size()) - verified}};
-  if (!init.found.programs.empty() && !made.renderer) r.answer["warning"] = "no GL renderer (" + made.error + "): every step is a guess";
-  if (!init.manifest.empty()) r.answer["manifest"] = init.manifest;
+  InitAnswer answer;
+  answer.programs = int(init.found.programs.size());
+  answer.stages = int(init.found.stages);
+  answer.verified = int(verified);
+  answer.guessed = int(steps.size()) - answer.verified;
+  answer.listing = init.listing;
+  answer.manifest = init.manifest;
+  if (!init.found.programs.empty() && !made.renderer) answer.warning = "no GL renderer (" + made.error + "): every step is a guess";
+  r.answer = answer;
   return r;
 }
 

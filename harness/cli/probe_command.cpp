@@ -29,13 +29,39 @@ nlohmann::ordered_json numbers(const std::vector<double>& v) {
   return a;
 }
 
-// Worker to parent: the values as doubles; non-finite ones keep their kind
-// on the way (core/json_number.h), so a probe tells a division by zero from a NaN.
-template <typename T>
-nlohmann::json transportedAll(const std::vector<T>& v) {
-  auto a = nlohmann::json::array();
-  for (T x : v) a.push_back(double(x));
-  return a;
+// What the probe's worker sends back: its outcome less the step. The
+// values keep NaN and ±Inf apart on the way (core/json_number.h), so a
+// probe tells a division by zero from a NaN.
+struct ProbeAnswer {
+  std::string stage, type, scene;
+  int x = 0, y = 0;
+  std::vector<double> value;
+  std::array<int, 4> region{0, 0, 0, 0};  // x, y, width, height; width 0: one pixel
+  int components = 1;
+  std::vector<double> regionValues;  // `components` per pixel, row by row
+};
+
+std::vector<double> numbersIn(const nlohmann::json& j) {
+  std::vector<double> v;
+  for (const auto& x : j) v.push_back(numberFrom(x));
+  return v;
+}
+
+void to_json(nlohmann::json& j, const ProbeAnswer& a) {
+  j = {{"stage", a.stage}, {"type", a.type}, {"scene", a.scene}, {"x", a.x}, {"y", a.y}, {"value", a.value},
+       {"region", a.region}, {"components", a.components}, {"region_values", a.regionValues}};
+}
+
+void from_json(const nlohmann::json& j, ProbeAnswer& a) {
+  j.at("stage").get_to(a.stage);
+  j.at("type").get_to(a.type);
+  j.at("scene").get_to(a.scene);
+  j.at("x").get_to(a.x);
+  j.at("y").get_to(a.y);
+  a.value = numbersIn(j.at("value"));
+  j.at("region").get_to(a.region);
+  j.at("components").get_to(a.components);
+  a.regionValues = numbersIn(j.at("region_values"));
 }
 
 struct RegionSummary {
@@ -86,18 +112,18 @@ RegionSummary summariseRegion(const std::vector<float>& values, int components, 
 }
 
 // --region / --all: the summary on screen, the EXR value image and the heat map, and the JSON.
-int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneSpec& scene, const nlohmann::json& e) {
-  const int components = e["components"];
+int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneSpec& scene, const ProbeAnswer& e) {
+  const int components = e.components;
   std::array<int, 4> region{};
-  for (int i = 0; i < 4; ++i) region[std::size_t(i)] = e["region"][std::size_t(i)];
+  region = e.region;
   std::vector<float> values;
-  for (const auto& v : e["region_values"]) values.push_back(float(numberFrom(v)));
+  for (const double v : e.regionValues) values.push_back(float(v));
   const auto mesh = meshFor(scene);
   const auto ref = reference::intermediatesIn(scene.scene, mesh, step.model, region[0], region[1], region[2], region[3], scene.edgeBandPixels);
   if (!ref.empty() && !ref.front().error.empty()) return usageError("reference: " + ref.front().error);
   const RegionSummary summary = summariseRegion(values, components, region, ref);
   std::cout << fmt::format("probe {} ({}, {} shader), scene {}, region {}x{} at ({}, {}): {} covered pixels, {} NaN or Inf\n",
-                           command.expression, e["type"].get<std::string>(), e["stage"].get<std::string>(), scene.name, region[2],
+                           command.expression, e.type, e.stage, scene.name, region[2],
                            region[3], region[0], region[1], summary.covered, summary.nan);
   if (summary.name.empty()) {
     std::cout << "  matches none of the reference's quantities at any covered pixel\n";
@@ -125,7 +151,7 @@ int reportRegion(const ProbeCommand& command, const StepSpec& step, const SceneS
       pixels.push_back(std::move(px));
     }
     nlohmann::ordered_json j{{"tool", "phongcheck"},
-                             {"probe", {{"expression", command.expression}, {"type", e["type"]}, {"stage", e["stage"]}, {"scene", scene.name},
+                             {"probe", {{"expression", command.expression}, {"type", e.type}, {"stage", e.stage}, {"scene", scene.name},
                                         {"region", {{"x", region[0]}, {"y", region[1]}, {"width", region[2]}, {"height", region[3]}}}}},
                              {"compared_with", {{"name", summary.name}, {"space", summary.space}, {"agreeing_pixels", summary.agreeing},
                                                 {"covered_pixels", summary.covered}}},
@@ -178,8 +204,8 @@ int runProbe(const ProbeCommand& command) {
     if (!state->validator) state->validator = makeGlslangValidator();
     ProbeOutcome p = runProbe(*step, pair, options, request, *state->validator, *state->renderer->renderer);
     return {p.step, state->renderer->renderer->describe(),
-            {{"stage", p.stage}, {"type", p.type}, {"scene", p.scene}, {"x", p.x}, {"y", p.y}, {"value", transportedAll(p.value)},
-             {"components", p.components}, {"region", p.region}, {"region_values", transportedAll(p.regionValues)}}};
+            ProbeAnswer{p.stage, p.type, p.scene, p.x, p.y, p.value, p.region, p.components,
+                        std::vector<double>(p.regionValues.begin(), p.regionValues.end())}};
   };
   JobResult result = runJobs(1, job, [&](std::size_t) { return step->id; }, poolOptions(c.common, 1)).front();
   if (result.step.status != Status::Pass) {
@@ -189,19 +215,18 @@ int runProbe(const ProbeCommand& command) {
     printTerminalReport(std::cout, run);
     return int(exitCodeFor(run.status));
   }
-  const auto& e = result.answer;
-  std::vector<double> value;
-  for (const auto& v : e["value"]) value.push_back(numberFrom(v));
-  const int x = e["x"], y = e["y"];
+  const auto e = answerAs<ProbeAnswer>(result);
+  const std::vector<double>& value = e.value;
+  const int x = e.x, y = e.y;
   const SceneSpec* scene = &step->scenes.front();
   for (const auto& s : step->scenes)
-    if (s.name == e["scene"].get<std::string>()) scene = &s;
-  if (e["region"][2].get<int>() > 0) return reportRegion(command, *step, *scene, e);
+    if (s.name == e.scene) scene = &s;
+  if (e.region[2] > 0) return reportRegion(command, *step, *scene, e);
   const auto mesh = meshFor(*scene);
   const auto ref = reference::intermediatesAt(scene->scene, mesh, step->model, x, y, scene->edgeBandPixels);
 
   const std::string where = command.afterLine > 0 ? "after line " + std::to_string(command.afterLine) : "at the end of main()";
-  std::cout << "probe " << command.expression << " (" << e["type"].get<std::string>() << ", " << e["stage"].get<std::string>()
+  std::cout << "probe " << command.expression << " (" << e.type << ", " << e.stage
             << " shader, " << where << "), scene " << scene->name << ", pixel (" << x << ", " << y << ")\n";
   std::cout << "  yours:     " << formatValues(value, 5) << "\n";
   if (!ref.covered) std::cout << "  the reference has no surface at this pixel (background); try --pixel\n";
@@ -217,8 +242,8 @@ int runProbe(const ProbeCommand& command) {
   }
   std::cout << (matches.empty() ? "  matches none of the reference's quantities here\n" : "");
   if (!c.common.jsonFile.empty()) {
-    nlohmann::ordered_json j{{"tool", "phongcheck"}, {"probe", {{"expression", command.expression}, {"type", e["type"]},
-                             {"stage", e["stage"]}, {"scene", scene->name}, {"pixel", {{"x", x}, {"y", y}}}, {"value", numbers(value)}}},
+    nlohmann::ordered_json j{{"tool", "phongcheck"}, {"probe", {{"expression", command.expression}, {"type", e.type},
+                             {"stage", e.stage}, {"scene", scene->name}, {"pixel", {{"x", x}, {"y", y}}}, {"value", numbers(value)}}},
                              {"reference", report}, {"matches", matches}};
     if (auto error = writeOutputFile(c.common.jsonFile, jsonText(j, 2)); !error.empty()) {
       std::cerr << "phongcheck: error: " << error << "\n";

@@ -5,6 +5,7 @@
 #include "harness/report/json_text.h"
 #include "harness/cli/progress_line.h"
 #include "harness/cli/command_support.h"
+#include "harness/core/json_number.h"
 #include "harness/cli/step_plan.h"
 #include "harness/pipeline/precision_check.h"
 #include "harness/report/json_report.h"
@@ -105,9 +106,37 @@ void printDetails(const std::vector<StressRow>& rows) {
   }
 }
 
+// A step's drift under fp16, as its worker sends it and the JSON report writes it.
+struct PrecisionAnswer {
+  std::string step;
+  PrecisionDrift drift;
+};
+
+void to_json(nlohmann::json& j, const PrecisionAnswer& a) {
+  const PrecisionDrift& d = a.drift;
+  if (!d.error.empty()) {
+    j = {{"step", a.step}, {"error", d.error}};
+    return;
+  }
+  j = {{"step", a.step}, {"scene", d.scene}, {"drifting_pixels", d.driftingPixels}, {"max_drift", d.maxDrift},
+       {"x", d.x}, {"y", d.y}, {"error", d.error}};
+}
+
+void from_json(const nlohmann::json& j, PrecisionAnswer& a) {
+  PrecisionDrift& d = a.drift;
+  j.at("step").get_to(a.step);
+  d.error = j.value("error", std::string());
+  if (!d.error.empty()) return;
+  j.at("scene").get_to(d.scene);
+  j.at("drifting_pixels").get_to(d.driftingPixels);
+  d.maxDrift = numberFrom(j.at("max_drift"));
+  j.at("x").get_to(d.x);
+  j.at("y").get_to(d.y);
+}
+
 // Each checked step's first ladder scene, as written and with mediump as
 // highp, in workers of their own: the fp32 override is per process.
-std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned, const Suite& suite, const CommonOptions& common) {
+std::vector<PrecisionAnswer> precisionOf(const std::vector<PlannedStep>& planned, const Suite& suite, const CommonOptions& common) {
   std::vector<const PlannedStep*> rows;
   for (const auto& p : planned)
     if (!p.decided) rows.push_back(&p);
@@ -121,37 +150,34 @@ std::vector<nlohmann::json> precisionOf(const std::vector<PlannedStep>& planned,
     ShaderPair shaders;
     if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), "", {}};
     const PrecisionDrift d = checkPrecision(*p.spec, scene, shaders, p.options, *state->validator, *state->renderer->renderer);
-    return {decidedStep(p.spec->id, Status::Pass, ""), state->renderer->renderer->describe(),
-            {{"step", p.spec->id}, {"scene", d.scene}, {"drifting_pixels", d.driftingPixels}, {"max_drift", d.maxDrift},
-             {"x", d.x}, {"y", d.y}, {"error", d.error}}};
+    return {decidedStep(p.spec->id, Status::Pass, ""), state->renderer->renderer->describe(), PrecisionAnswer{p.spec->id, d}};
   };
   ProgressLine progress("precision: mediump as fp16", rows.size());
   auto results = runJobs(rows.size(), job, [&](std::size_t i) { return rows[i]->spec->id; }, poolOptions(common, rows.size()),
                          [&](std::size_t, const JobResult&) { progress.advance(); });
-  std::vector<nlohmann::json> out;
+  std::vector<PrecisionAnswer> out;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    auto answer = results[i].answer;
-    if (answer.is_null()) answer = {{"step", rows[i]->spec->id}, {"error", results[i].step.reason}};
+    PrecisionAnswer answer = answerAs<PrecisionAnswer>(results[i]);
+    if (results[i].answer.is_null()) answer = {rows[i]->spec->id, {.error = results[i].step.reason}};
     out.push_back(std::move(answer));
   }
   return out;
 }
 
-void printPrecision(const std::vector<nlohmann::json>& drifts) {
+void printPrecision(const std::vector<PrecisionAnswer>& drifts) {
   std::cout << "\nprecision: mediump as phones run it (fp16) against the same shaders with mediump = highp\n";
   std::cout << fmt::format("{:<24} {:<26} {:>10} {:>12}\n", "STEP", "SCENE", "MAX DRIFT", "DRIFTING PX");
-  for (const auto& d : drifts) {
-    const std::string step = d.value("step", ""), error = d.value("error", "");
-    if (!error.empty()) {
-      std::cout << fmt::format("{:<24} {}\n", step, "not checked: " + error);
+  for (const auto& [step, d] : drifts) {
+    if (!d.error.empty()) {
+      std::cout << fmt::format("{:<24} {}\n", step, "not checked: " + d.error);
       continue;
     }
-    const int drifting = d.value("drifting_pixels", 0);
-    std::cout << fmt::format("{:<24} {:<26} {:>10.5f} {:>12}\n", step, d.value("scene", ""), d.value("max_drift", 0.0), drifting);
+    const int drifting = d.driftingPixels;
+    std::cout << fmt::format("{:<24} {:<26} {:>10.5f} {:>12}\n", step, d.scene, d.maxDrift, drifting);
     if (drifting > 0) {
       std::cout << fmt::format("  warning: {} pixels change by more than the canvas tolerance when mediump runs as fp16, up to {:.4f} at "
                                "({}, {}); phones do this: declare `precision highp float;` where it matters\n",
-                               drifting, d.value("max_drift", 0.0), d.value("x", -1), d.value("y", -1));
+                               drifting, d.maxDrift, d.x, d.y);
     }
   }
 }
@@ -176,7 +202,7 @@ int runStress(const StressCommand& command) {
   for (const auto& s : catalogue.steps) steps.push_back(&s.step);
   auto planned = planSteps(steps, manifest ? &*manifest : nullptr, {}, command.common);
   for (auto& p : planned) p.options.explainHiddenNan = true;
-  const std::vector<nlohmann::json> drifts = precisionOf(planned, *suite, command.common);
+  const std::vector<PrecisionAnswer> drifts = precisionOf(planned, *suite, command.common);
   RunResult run;
   {
     ProgressLine progress("stress scenes", planned.size());
@@ -226,7 +252,7 @@ int runStress(const StressCommand& command) {
                        {"outcome", statusName(row.outcome)}, {"expected", statusName(row.stress->expected[row.scene])},
                        {"as_expected", row.asExpected()}});
     }
-    j["stress"] = {{"catalogue", file.string()}, {"scenes", table}, {"precision", drifts},
+    j["stress"] = {{"catalogue", file.string()}, {"scenes", table}, {"precision", nlohmann::json(drifts)},
                    {"reference_long_double", {{"largest_relative_error", exact.largestRelativeError}, {"points", exact.points},
                                               {"at", exact.where}}}};
     json = jsonText(std::move(j), 2);

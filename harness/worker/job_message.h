@@ -33,4 +33,12 @@ struct JobMessage {
 // std::nullopt: not a message (cut short, or not what a worker writes).
 [[nodiscard]] std::optional<JobMessage> decodeJobMessage(std::string_view text);
 
+// A job's answer as its own type (read by T's from_json); T{} when the worker
+// sent none (it failed before it had one). Throws nlohmann::json::exception
+// when it is not a T, which is this program's fault, not the input's.
+template <typename T>
+[[nodiscard]] T answerAs(const JobResult& result) {
+  return result.answer.is_null() ? T{} : result.answer.get<T>();
+}
+
 }  // namespace phongcheck
