@@ -134,6 +134,15 @@ TEST(JavaScript, LongRunsAreReadInLinearTimeWithoutRecursion) {
   EXPECT_NE(extractFromJavaScript("p.js", unclosed, "S").error.find("never closed"), std::string::npos);
 }
 
+TEST(JavaScript, AnUnclosedCommentIsSaidAtItsLineNotAsAMissingAssignment) {
+  // The shader after it is commented out: what the student did, said so.
+  const std::string js = "var VSHADER = 'void main() {}';\n/* off while debugging\nvar FSHADER = 'void main() {}';\n";
+  const auto r = extractFromJavaScript("p.js", js, "FSHADER");
+  EXPECT_NE(r.error.find("a /* comment is never closed"), std::string::npos) << r.error;
+  EXPECT_EQ(r.error.find("no assignment"), std::string::npos) << r.error;
+  EXPECT_EQ(extractFromJavaScript("p.js", js, "VSHADER").source.text, "void main() {}");
+}
+
 TEST(JavaScript, SelectorsOutOfRangeAreRefusedNotThrown) {
   EXPECT_NE(phongcheck::selectorProblem("a.js", "V#99999999999").find("N from 1 to 100000"), std::string::npos);
   EXPECT_NE(phongcheck::selectorProblem("a.js", "V#0"), "");
