@@ -62,6 +62,7 @@ add_library(phongcheck_core STATIC
   init/step_mapping.cpp
   init/webgl_version.cpp
   submission/manifest.cpp
+  submission/unused_names.cpp
   suite/scene_reader.cpp
   suite/stress.cpp
   suite/suite.cpp

@@ -120,7 +120,24 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
   // The user's own words first (--bind, then --set/[set]), then shared tables, then conventions.
   if (auto it = request.explicitBindings.find(variable.name); it != request.explicitBindings.end()) {
     binding.quantity = parseQuantity(it->second);
-  } else if (auto c = request.constants.find(variable.name); c != request.constants.end() && !attribute) {
+  } else if (auto c = request.constants.find(variable.name); c != request.constants.end()) {
+    // A value of the wrong size would be uploaded as something else (a mat4
+    // from one number): said, never drawn.
+    const std::string where = request.manifestName.empty() ? request.fileForMessages : request.manifestName;
+    const std::string said = request.manifestName.empty() ? "--set " + variable.name : "set " + variable.name;
+    const int wanted = componentCount(variable.type);
+    if (attribute) {
+      plan.diagnostics.push_back({where, 0, 0, Severity::Error,
+                                  said + ": " + variable.name + " is an attribute, a value per vertex; set gives a uniform one value. " +
+                                      bindAdvice(request, variable.name, "QUANTITY"),
+                                  "phongcheck"});
+    } else if (wanted == 0 || int(c->second.size()) != wanted) {
+      plan.diagnostics.push_back({where, 0, 0, Severity::Error,
+                                  said + " gives " + std::to_string(c->second.size()) + (c->second.size() == 1 ? " value" : " values") +
+                                      ", but " + variable.name + " is declared " + std::string(glslTypeName(variable.type)) +
+                                      (wanted == 0 ? ", which set cannot give" : ", which takes " + std::to_string(wanted) + " values"),
+                                  "phongcheck"});
+    }
     binding.constant = c->second;
   } else if (auto shared = request.sharedBindings.find(variable.name); shared != request.sharedBindings.end()) {
     binding.quantity = parseQuantity(shared->second);

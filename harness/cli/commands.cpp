@@ -94,8 +94,10 @@ int runRun(const RunCommand& command) {
   }
   std::vector<PlannedStep> planned = planSteps(*steps, manifest ? &*manifest : nullptr, *required, common);
   if (planned.empty()) return usageError("no step to check: --steps names none that the manifest maps");
+  // Only a run of every step knows that no program has a name the manifest gives.
+  const Manifest* namesFrom = manifest && command.steps.empty() ? &*manifest : nullptr;
   return checkAndReport(std::move(planned), common,
-                        {"phongcheck run", command.submission.empty() ? "the bundled shaders" : command.submission});
+                        {"phongcheck run", command.submission.empty() ? "the bundled shaders" : command.submission}, namesFrom);
 }
 
 int runSteps(const std::string& suiteFile, bool quantities) {

@@ -1,5 +1,7 @@
 #include "harness/cli/step_plan.h"
 
+#include "harness/submission/unused_names.h"
+
 #include "harness/cli/command_support.h"
 #include "harness/report/ci_annotations.h"
 #include "harness/report/json_text.h"
@@ -200,7 +202,7 @@ bool writeReportFiles(const RunResult& run, const CommonOptions& common, const s
   return ok;
 }
 
-int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page) {
+int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page, const Manifest* namesFrom) {
   bool headerShown = false, rendererShown = false;
   std::set<std::string> warningsShown;
   const StepDone show = [&](const StepResult& step, const std::string& renderer) {
@@ -209,9 +211,11 @@ int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common
     headerShown = true;
     printStep(std::cout, step, warningsShown);
   };
-  const RunResult run = checkInWorkers(std::move(planned), common, show);
+  RunResult run = checkInWorkers(std::move(planned), common, show);
   if (!headerShown) printReportHeader(std::cout, run.renderer);
   else if (!rendererShown && !run.renderer.empty()) std::cout << "renderer: " << run.renderer << "\n";
+  if (namesFrom) run.warnings = namesNoProgramHas(*namesFrom, run.steps);
+  for (const auto& d : run.warnings) std::cout << formatDiagnostic(d) << "\n";
   printSummaryLine(std::cout, run);
   // A CI gate must not go green on a run that judged nothing.
   const bool nothingChecked = std::none_of(run.steps.begin(), run.steps.end(), [](const StepResult& s) { return s.status != Status::Skipped; });

@@ -70,7 +70,10 @@ using StepDone = std::function<void(const StepResult& step, const std::string& r
 
 // Checks the steps, printing each as it is final (a long run is never
 // silent until its end), then the summary and the report files; the exit code.
-[[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page);
+// `namesFrom`: the manifest whose every step is planned, for the warnings
+// about names it binds or sets that no program has (null: not asked).
+[[nodiscard]] int checkAndReport(std::vector<PlannedStep> planned, const CommonOptions& common, const HtmlPage& page,
+                                 const Manifest* namesFrom = nullptr);
 // Whether GitHub annotations are asked for (--annotations, else GITHUB_ACTIONS=true).
 [[nodiscard]] bool annotatesForGithub(const CommonOptions& common);
 // The annotations on standard output and, under GitHub Actions, the job summary appended to $GITHUB_STEP_SUMMARY.

@@ -576,6 +576,8 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   result.diagnostics = validated.diagnostics;
   // Located warnings stay diagnostics (file:line:col), so editors annotate them too.
   if (!validated.ok()) return invalid(std::move(result), "the shaders do not compile or link (glslang)");
+  for (const auto* inputs : {&validated.interface.attributes, &validated.interface.uniforms})
+    for (const auto& v : *inputs) result.inputsDeclared.push_back(v.name);
   if (!validated.unwrittenVaryings.empty()) {
     // Undefined: whatever llvmpipe shows, no image of it is a verdict (the browser shows something else, or the same by chance).
     result.status = Status::Fail;

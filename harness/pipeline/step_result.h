@@ -97,12 +97,19 @@ struct StepResult {
   // them ("ProjC.js:VBObox2.VERT_SRC"); empty where no pair was planned.
   std::string vertexSource, fragmentSource;
   std::vector<CheckedSource> checkedSources;  // only when asked for (--html)
+  // The program's active attributes and uniforms (glslang's reflection),
+  // once it validated: the run checks that each name a manifest binds or
+  // sets is one of some program's. The worker's answer only, like checkedSources.
+  std::vector<std::string> inputsDeclared;
 };
 
 struct RunResult {
   Status status = Status::Pass;
   std::vector<StepResult> steps;
   std::string renderer;  // which GL implementation drew
+  // About the submission as a whole, at the manifest's lines (a name it
+  // binds that no program has); the steps' own are in each step.
+  std::vector<Diagnostic> warnings;
 };
 
 [[nodiscard]] Status worstOf(const std::vector<SceneResult>& scenes);

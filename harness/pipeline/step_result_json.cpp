@@ -202,6 +202,7 @@ ojson stepToJson(const StepResult& step) {
       texts.push_back({{"stage", c.stage}, {"file", c.file}, {"first_line", c.firstLine}, {"lines", c.lines}, {"cut", c.cut}});
     j["checked_sources"] = std::move(texts);
   }
+  if (!step.inputsDeclared.empty()) j["inputs_declared"] = step.inputsDeclared;  // the worker's answer only, as above
   j["timings_ms"] = {{"validate", step.timings.validateMs}, {"compile", step.timings.compileMs},
                      {"first_draw", step.timings.firstDrawMs}};
   j["scenes"] = ojson::array();
@@ -237,6 +238,7 @@ StepResult stepFromJson(const json& j) {
       step.checkedSources.push_back({text.at("stage").get<std::string>(), text.at("file").get<std::string>(),
                                      text.at("first_line").get<int>(), text.at("lines").get<std::vector<std::string>>(),
                                      text.value("cut", false)});
+  if (const auto d = j.find("inputs_declared"); d != j.end()) step.inputsDeclared = d->get<std::vector<std::string>>();
   const auto& t = j.at("timings_ms");
   step.timings = {t.value("validate", 0.0), t.value("compile", 0.0), t.value("first_draw", 0.0)};
   for (const auto& s : j.at("scenes")) step.scenes.push_back(sceneFrom(s));

@@ -15,13 +15,19 @@ nlohmann::ordered_json toJson(const RunResult& run) {
     count = count.get<int>() + 1;
     auto j = stepToJson(step);
     j.erase("checked_sources");  // the HTML report's; a JSON reader has the files
+    j.erase("inputs_declared");  // for the run's check of the manifest's names
     steps.push_back(std::move(j));
   }
-  return {{"tool", "phongcheck"},
-          {"version", kVersion},
-          {"renderer", run.renderer},
-          {"summary", {{"status", statusName(run.status)}, {"steps", run.steps.size()}, {"counts", counts}}},
-          {"steps", steps}};
+  json out{{"tool", "phongcheck"},
+           {"version", kVersion},
+           {"renderer", run.renderer},
+           {"summary", {{"status", statusName(run.status)}, {"steps", run.steps.size()}, {"counts", counts}}},
+           {"steps", steps}};
+  if (!run.warnings.empty()) {
+    out["warnings"] = json::array();
+    for (const auto& d : run.warnings) out["warnings"].push_back({{"file", d.file}, {"line", d.line}, {"message", d.message}});
+  }
+  return out;
 }
 
 }  // namespace phongcheck

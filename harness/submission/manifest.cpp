@@ -223,12 +223,19 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite, const fs:
                              (guesses.empty() ? "" : " (did you mean '" + guesses.front() + "'?)"));
         }
         m.bindings[std::string(name.str())] = quantity;
+        m.inputNameLines.try_emplace(std::string(name.str()), int(node.source().begin.line));
       }
     } else {
       r.error(bind, "[bind] is a table of NAME = \"quantity\"");
     }
   }
-  if (const auto* set = root->get_as<toml::table>("set")) m.constants = readConstants(r, *set);
+  const auto noteLines = [&m](const toml::table& set) {
+    for (const auto& [name, node] : set) m.inputNameLines.try_emplace(std::string(name.str()), int(node.source().begin.line));
+  };
+  if (const auto* set = root->get_as<toml::table>("set")) {
+    m.constants = readConstants(r, *set);
+    noteLines(*set);
+  }
   m.defines = readDefines(r, root->get("defines"), {});
   if (const auto* steps = root->get("step")) {
     const auto* t = steps->as_table();
@@ -257,6 +264,7 @@ ManifestOrError loadManifest(const fs::path& path, const Suite& suite, const fs:
       step.constants = m.constants;
       if (const auto* set = st->get_as<toml::table>("set")) {
         for (auto& [name, values] : readConstants(r, *set)) step.constants[name] = values;
+        noteLines(*set);
       }
       step.defines = readDefines(r, st->get("defines"), m.defines);
       m.steps.push_back(std::move(step));

@@ -40,6 +40,9 @@ struct Manifest {
   std::map<std::string, std::vector<double>> constants;
   std::vector<Define> defines;  // macros the page's JavaScript puts in (`[defines]`), for every step
   WebglTarget webgl;             // what the page compiles for (`[webgl]`): version, extensions, device limits
+  // Each name [bind] or a [set] (a step's own too) gives a value, with the
+  // line of its first mention: for the run's check that some program has it.
+  std::map<std::string, int> inputNameLines;
   [[nodiscard]] const ManifestStep* find(const std::string& id) const;
 };
 
