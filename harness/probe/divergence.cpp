@@ -56,15 +56,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (std::regex_search(code, m, declaration)) candidates.push_back({line, m[1], m[2]});
   }
   if (candidates.empty()) return std::nullopt;
-  // The control: a constant read back after the last line probed. Where it
-  // does not arrive (the pixel is discarded, or main returns before it),
-  // no probe here shows what the shader computed, and nothing is claimed.
-  const auto control = drawProbed(shaders, {stage, "vec4(0.25, 0.5, 0.75, 1.0)", candidates.back().line}, "vec4", request, validator, renderer);
-  if (!control) return std::nullopt;
-  const std::vector<double> controlValue{0.25, 0.5, 0.75, 1.0};
-  if (largestComponentDifference({control->at(x, y)[0], control->at(x, y)[1], control->at(x, y)[2], control->at(x, y)[3]}, controlValue) >
-      kProbeAgreement)
-    return std::nullopt;
+  // After the last line probed: a pixel it reaches, every earlier line reaches too.
+  if (!probeReaches(shaders, {stage, "", candidates.back().line}, request, x, y, validator, renderer)) return std::nullopt;
   Divergence out{x, y, {}};
   for (const auto& [line, type, name] : candidates) {
     const auto drawn = drawProbed(shaders, {stage, name, line}, type, request, validator, renderer);

@@ -105,15 +105,7 @@ std::vector<std::string> firstUseProblems(const SceneSpec& spec, const ShaderPai
                                    shaders.vertex.file, p.line, p.text, p.matrix, p.matrix, p.operand));
   }
   if (!problems.empty() || products.empty()) return problems;
-  // The control: a probe that cannot read back a constant here (the
-  // fragment shader discards this pixel, returns early, or writes its depth)
-  // can tell nothing about the products, and says nothing.
-  const glm::dvec4 control(0.25, 0.5, 0.75, 1.0);
-  const auto controlDrawn = drawProbed(shaders, {Stage::Vertex, "vec4(0.25, 0.5, 0.75, 1.0)", std::nullopt}, "vec4", request, validator, renderer);
-  if (!controlDrawn) return problems;
-  std::vector<double> controlValue;
-  for (int i = 0; i < 4; ++i) controlValue.push_back(controlDrawn->at(x, y)[std::size_t(i)]);
-  if (!near(controlValue, control, 4)) return problems;
+  if (!probeReaches(shaders, {Stage::Vertex, "", std::nullopt}, request, x, y, validator, renderer)) return problems;
   for (const auto& p : products) {
     const InputBinding* m = inputNamed(plan, p.matrix);
     const int n = m->type == GlslType::Mat3 ? 3 : 4;
