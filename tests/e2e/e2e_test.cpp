@@ -866,6 +866,33 @@ TEST(Init, WritesAManifestThatRunPasses) {
   fs::remove_all(scratch);
 }
 
+// What init does not read it lists, saying why (a file past 1 MiB, a
+// minified bundle), instead of skipping it in silence; and a file name
+// holding a quote and a backslash is escaped in the manifest it writes, so
+// the manifest parses and names that very file.
+TEST(Init, ListsWhatItDoesNotReadAndEscapesNamesInTheManifest) {
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-init-hostile-" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "project");
+  const std::string odd = "my \"odd\" \\ shaders.js";
+  fs::copy_file(kCases / "js-course-project-across-the-ladder" / "project" / "ProjC.js", scratch / "project" / odd);
+  {
+    std::ofstream big(scratch / "project" / "big.js");
+    big << "var VSHADER = 'void main() {}';\n" << std::string(std::size_t(3) << 19, ' ') << "\n";  // 1.5 MiB
+    std::ofstream bundle(scratch / "project" / "bundle.min.js");
+    for (int i = 0; i < 40; ++i) bundle << "var a" << i << "='" << std::string(900, 'x') << "';\n";
+  }
+  const Outcome init = runInFolder(scratch, {"init", "project"}, scratch, nullptr);
+  ASSERT_EQ(init.exit, 0) << init.out << init.err;
+  EXPECT_NE(init.out.find("big.js: not read"), std::string::npos) << init.out;
+  EXPECT_NE(init.out.find("bundle.min.js: not read: its lines average over 500 characters"), std::string::npos) << init.out;
+  const auto manifest = toml::parse_file((scratch / "project" / "phongcheck.toml").string());
+  const auto vertex = manifest["step"]["4-phong-specular"]["vertex"].value<std::string>();
+  ASSERT_TRUE(vertex) << slurp(scratch / "project" / "phongcheck.toml");
+  EXPECT_EQ(vertex->substr(0, odd.size()), odd) << *vertex;
+  fs::remove_all(scratch);
+}
+
 // Inputs no convention names: init offers only quantities of their type
 // (a mat4 is offered matrices), and `run` says where to bind them — [bind]
 // in phongcheck.toml, not --bind, which run does not take — once per run,
