@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <map>
 #include <set>
 #include <sstream>
@@ -814,6 +815,13 @@ TEST(Manifest, PathsThatCannotBeResolvedAreUsageErrorsAtTheirLine) {
   EXPECT_NE(o.err.find("phongcheck.toml:3:"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("File name too long"), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+  // A pipe named as a shader would block the read: it is said what it is, at its line.
+  ASSERT_EQ(::mkfifo((scratch / "sub" / "pipe.frag").c_str(), 0600), 0);
+  std::ofstream(scratch / "sub" / "phongcheck.toml") << "[step.\"1-normals\"]\nvertex = \"pipe.frag\"\nfragment = \"pipe.frag\"\n";
+  const Outcome pipe = runInFolder(scratch, {"run", "sub"}, scratch, nullptr);
+  EXPECT_EQ(pipe.exit, 2) << pipe.out << pipe.err;
+  EXPECT_NE(pipe.err.find("phongcheck.toml:2:10: error: vertex 'pipe.frag' is not a regular file (a pipe or a device?)"), std::string::npos)
+      << pipe.err;
   fs::remove_all(scratch);
 }
 
