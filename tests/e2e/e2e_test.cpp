@@ -293,6 +293,41 @@ TEST(KilledRun, LeavesNoPartialReportAndNoWorker) {
   fs::remove_all(scratch);
 }
 
+// A step is printed as soon as it and those above it are done, not at the
+// end of the run: with the second step spinning, the first one's line is
+// on the terminal already (a run used to print nothing until it ended).
+TEST(KilledRun, WhatFinishedIsPrintedBeforeTheRunEnds) {
+  const fs::path from = kCases / "run-endless-loop-times-out-and-run-goes-on" / "submission";
+  const fs::path scratch = fs::temp_directory_path() / ("phongcheck-streamed-" + std::to_string(::getpid()));
+  fs::create_directories(scratch / "submission");
+  for (const char* f : {"1-normals.vert", "1-normals.frag", "forever.frag"}) fs::copy_file(from / f, scratch / "submission" / f);
+  std::ofstream(scratch / "submission" / "phongcheck.toml")
+      << "[step.\"a-normals\"]\nvertex = \"1-normals.vert\"\nfragment = \"1-normals.frag\"\n\n"
+      << "[step.\"b-normals\"]\nvertex = \"1-normals.vert\"\nfragment = \"forever.frag\"\n";
+  const std::string out = (scratch / "out").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (chdir(scratch.c_str()) != 0 || !std::freopen(out.c_str(), "w", stdout)) _exit(127);
+    execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "run", "submission", "--suite", PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml",
+          "--timeout", "60", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::string seen;
+  for (int i = 0; i < 100 && seen.find("a-normals") == std::string::npos; ++i) {  // up to 10 s, under AddressSanitizer too
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    seen = slurp(out);
+  }
+  int status = 0;
+  EXPECT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the run should still be going";
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  EXPECT_NE(seen.find("a-normals"), std::string::npos) << seen;
+  EXPECT_NE(seen.find("pass"), std::string::npos) << seen;
+  EXPECT_EQ(seen.find("b-normals"), std::string::npos) << seen;
+  fs::remove_all(scratch);
+}
+
 }  // namespace
 
 namespace {
