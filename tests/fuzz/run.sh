@@ -10,8 +10,8 @@
 #   CXX=clang++-14 cmake -S . -B build-fuzz -DPHONGCHECK_FUZZ=ON \
 #     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
 #   cmake --build build-fuzz --target fuzz
-# For hours: tests/fuzz/run.sh 3600. A million executions each (about
-# 95 minutes on one core here): tests/fuzz/run.sh 0 1000000.
+# For hours: tests/fuzz/run.sh 3600. A million executions each (hours here:
+# glsl_text, the slowest, runs 140-300 inputs a second): tests/fuzz/run.sh 0 1000000.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-20}
