@@ -179,7 +179,11 @@ TEST_P(EndToEnd, BehavesAsTheCaseSays) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string context = "\n--- stdout\n" + o.out + "--- stderr\n" + o.err;
   if (auto limit = spec["max_seconds"].value<double>()) {
-    EXPECT_LT(seconds, *limit) << context;
+    // Under AddressSanitizer starting the parent and each worker takes
+    // seconds more (measured: a 3 s case took 3.5 s on a loaded machine);
+    // that is the build's time, not the run's.
+    const double slack = phongcheck::kAddressSanitizer ? 2.0 : 0.0;
+    EXPECT_LT(seconds, *limit + slack) << context;
   }
   if (const auto* files = spec["out_files"].as_array()) {
     for (const auto& f : *files) {
