@@ -1,5 +1,7 @@
 #include "harness/probe/probe_draw.h"
 
+#include "harness/probe/agreement.h"
+
 #include <array>
 #include <cmath>
 
@@ -25,7 +27,7 @@ bool probeReaches(const ShaderPair& shaders, ProbeSite site, const DrawRequest& 
   if (!drawn) return false;
   const auto got = drawn->at(x, y);
   for (std::size_t i = 0; i < 4; ++i)
-    if (!(std::abs(got[i] - kConstant[i]) <= 1e-3f)) return false;
+    if (!(std::abs(double(got[i]) - kConstant[i]) <= kProbeAgreement)) return false;
   return true;
 }
 

@@ -9,9 +9,12 @@ namespace phongcheck {
 
 std::vector<Diagnostic> namesNoProgramHas(const Manifest& manifest, const std::vector<StepResult>& steps) {
   std::set<std::string> declared;
-  for (const auto& step : steps) declared.insert(step.inputsDeclared.begin(), step.inputsDeclared.end());
   std::vector<Diagnostic> out;
-  if (declared.empty()) return out;
+  for (const auto& step : steps) {
+    // A program that did not validate may have the name: then nothing is known, and nothing is said.
+    if (step.inputsDeclared.empty()) return out;
+    declared.insert(step.inputsDeclared.begin(), step.inputsDeclared.end());
+  }
   const std::vector<std::string> candidates(declared.begin(), declared.end());
   for (const auto& [name, line] : manifest.inputNameLines) {
     if (declared.count(name)) continue;

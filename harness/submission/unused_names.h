@@ -13,7 +13,7 @@ namespace phongcheck {
 
 // Warnings at the names' lines. Ask only when `steps` are every step the
 // manifest maps (a name may serve a step left out), and the answer is
-// empty when no program validated (nothing is known of their inputs).
+// empty when some program did not validate (its inputs are not known).
 [[nodiscard]] std::vector<Diagnostic> namesNoProgramHas(const Manifest& manifest, const std::vector<StepResult>& steps);
 
 }  // namespace phongcheck
