@@ -201,9 +201,10 @@ std::string withPostfixLoopSteps(const std::string& text) {
     std::size_t name = skipSpace(code, op + 2), end = name;
     while (end < close && identifierChar(code[end])) ++end;
     if (end == name || skipSpace(code, end) != close) continue;  // more than a name: left alone
-    // "++i" → "i++", "++ i" → "i++ ": the name first, the operator after it,
-    // the white space between them last, as it was (a newline among it stays a line).
-    out.replace(op, end - op, text.substr(name, end - name) + text.substr(op, 2) + text.substr(op + 2, name - op - 2));
+    // "++i" → "i++", "++ i" → " i++", "++\n  i" → "\n  i++": the white space
+    // first, as it was, then the name, then the operator, so the name and
+    // every newline stay on their lines, two columns earlier at most.
+    out.replace(op, end - op, text.substr(op + 2, name - op - 2) + text.substr(name, end - name) + text.substr(op, 2));
   }
   return out;
 }

@@ -43,7 +43,8 @@ namespace phongcheck::glsl_text {
 [[nodiscard]] std::size_t skipSpace(const std::string& code, std::size_t from);
 
 // `text` with each for-loop step written `++i` or `--i` turned into `i++`
-// or `i--`, the same length, so every line and column stays. WebGL
+// or `i--`, the same length, so every line stays and a column moves two
+// places at most (the name's, when it stood after the operator). WebGL
 // browsers accept the prefix form (ANGLE's loop rules do); glslang's
 // GLSL ES 1.00 Appendix A check takes only the postfix one, and the two
 // mean the same as a loop's step.

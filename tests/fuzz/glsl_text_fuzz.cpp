@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   phongcheck::ShaderSource source;
@@ -40,8 +41,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (code.size() != source.text.size()) std::abort();  // same offsets
   const std::string postfix = text::withPostfixLoopSteps(source.text);
   if (postfix.size() != source.text.size()) std::abort();  // what glslang sees keeps every offset
-  for (std::size_t i = 0; i < postfix.size(); ++i)
-    if ((postfix[i] == '\n') != (source.text[i] == '\n')) std::abort();
+  // Every line stays: before any offset, the rewrite has no more newlines
+  // than the original, and none fewer than two places on (a step's white
+  // space moves two places earlier, ahead of the name).
+  std::vector<std::size_t> linesBefore(source.text.size() + 1, 0);
+  for (std::size_t i = 0; i < source.text.size(); ++i) linesBefore[i + 1] = linesBefore[i] + (source.text[i] == '\n');
+  for (std::size_t i = 0, rewritten = 0; i <= postfix.size(); ++i) {
+    if (rewritten < linesBefore[i] || rewritten > linesBefore[std::min(i + 2, source.text.size())]) std::abort();
+    if (i < postfix.size()) rewritten += postfix[i] == '\n';
+  }
   for (std::size_t i = 0; i < code.size(); ++i)
     if ((code[i] == '\n') != (source.text[i] == '\n')) std::abort();  // same lines
   const auto within = [&](std::size_t at, std::size_t from) { return at == phongcheck::kNoOffset || (at >= from && at <= code.size()); };

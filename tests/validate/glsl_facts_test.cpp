@@ -154,7 +154,7 @@ namespace {
 
 // Students write `++i`; WebGL browsers accept it and glslang's ES 1.00
 // check did not (the step was `invalid`). The rewrite glslang sees keeps
-// every offset, and touches nothing but a lone prefix step.
+// every line and the length, and touches nothing but a lone prefix step.
 TEST(GlslText, PrefixLoopStepsBecomePostfixInPlace) {
   using phongcheck::glsl_text::withPostfixLoopSteps;
   const std::string text =
@@ -168,7 +168,7 @@ TEST(GlslText, PrefixLoopStepsBecomePostfixInPlace) {
             "for (int i = 0; i < 4; i++) { x += f(++j); }\n"
             "for(int k=3;k>0;k--){}\n"
             "// for (int c = 0; c < 2; ++c) in a comment\n"
-            "for (int n = 0; n < 2; n++ ) {}\n"
+            "for (int n = 0; n < 2;  n++) {}\n"
             "for (int m = 0; m < 2; m++) {}\n");
   EXPECT_EQ(out.size(), text.size());
 }

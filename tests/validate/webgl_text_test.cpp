@@ -16,9 +16,12 @@ long linesIn(const std::string& text) { return std::count(text.begin(), text.end
 
 // Found by fuzz_glsl_text after 899,141 executions: a loop step `++` with a
 // newline before its name was rewritten to `name++` padded with spaces, and
-// every message after it pointed a line too high.
+// every message after it pointed a line too high. Then (the fuzzer again,
+// in CI's 20 s): the fix kept the count of lines but moved the newline after
+// the name, so the name itself went a line up; now the white space leads.
 TEST(GlslangText, ALoopStepRewrittenAcrossANewlineKeepsTheLine) {
-  EXPECT_EQ(glsl_text::withPostfixLoopSteps("for (int i = 0; i < 3; ++\n i) {}"), "for (int i = 0; i < 3; i++\n ) {}");
+  EXPECT_EQ(glsl_text::withPostfixLoopSteps("for (int i = 0; i < 3; ++ i) {}"), "for (int i = 0; i < 3;  i++) {}");
+  EXPECT_EQ(glsl_text::withPostfixLoopSteps("for (int i = 0; i < 3; ++\n i) {}"), "for (int i = 0; i < 3; \n i++) {}");
 
   ShaderSource source;
   source.file = "f.frag";
