@@ -24,6 +24,7 @@ add_library(phongcheck_core STATIC
   pipeline/check_step.cpp
   pipeline/precision_check.cpp
   pipeline/reference_cache.cpp
+  pipeline/reference_prefetch.cpp
   study/study.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp
@@ -80,7 +81,8 @@ add_library(phongcheck_core STATIC
   worker/worker_pool.cpp)
 target_include_directories(phongcheck_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(phongcheck_core PRIVATE PHONGCHECK_SOURCE_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(phongcheck_core PUBLIC phongcheck_reference tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)  # the reference prefetch's thread
+target_link_libraries(phongcheck_core PUBLIC phongcheck_reference tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml Threads::Threads ${CMAKE_DL_LIBS})
 phongcheck_compile_options(phongcheck_core)
 
 # The glslang seam.

@@ -137,6 +137,8 @@ PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs) {
   return o;
 }
 
+bool hasSpareCore(const PoolOptions& pool) { return pool.workers < int(std::thread::hardware_concurrency()); }
+
 CheckOptions optionsFor(const CommonOptions& common, const StepSpec& step, std::map<std::string, std::string> explicitBindings,
                         std::map<std::string, std::string> shared, std::map<std::string, std::vector<double>> constants) {
   CheckOptions options = checkOptionsFor(step, std::move(explicitBindings), std::move(shared), std::move(constants));

@@ -35,6 +35,8 @@ int usageError(const std::string& message);
 // The course file's points (`file` empty: 1 a step), or nothing after printing why it cannot be used.
 [[nodiscard]] std::optional<CoursePoints> loadPointsOrReport(const std::string& file, const Suite& suite);
 [[nodiscard]] PoolOptions poolOptions(const CommonOptions& common, std::size_t jobs);
+// Fewer workers than cores: a job may use a second thread of its own.
+[[nodiscard]] bool hasSpareCore(const PoolOptions& pool);
 
 // Output paths are looked at before any work: a run never ends with its
 // report lost to a path that could not have worked, and a previous run's

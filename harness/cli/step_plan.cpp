@@ -15,11 +15,13 @@
 #include "harness/source/read_source.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <thread>
 
 namespace phongcheck {
 
@@ -100,20 +102,30 @@ StepResult stampedWithSources(StepResult step, const PlannedStep& planned) {
   return step;
 }
 
-WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common) {
+WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common, bool spareCore) {
   auto state = std::make_shared<WorkerState>();  // empty in the parent; filled in each worker
   return [jobs = std::move(jobs), state, keepSources = common.keepSources, keepReferences = common.keepReferences,
-          fault = common.fault](std::size_t index, const SendProvisional& provisional) -> JobResult {
+          fault = common.fault, spareCore](std::size_t index, const SendProvisional& provisional) -> JobResult {
     const PlannedStep& p = *jobs[index];
     injectFaultFor(fault, p.spec->id);
-    if (!state->renderer) state->renderer = makeRenderer({});
-    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
     ShaderPair shaders;
-    if (auto unreadable = readPair(*p.spec, p.sources, shaders)) return {std::move(*unreadable), ""};
+    std::optional<StepResult> unreadable = readPair(*p.spec, p.sources, shaders);
     if (!state->validator) state->validator = makeGlslangValidator();
+    if (!state->renderer) {
+      // A worker's first job, with a core to spare: glslang reads the pair
+      // on a second thread (its built-ins, ~10 ms, are made on first use)
+      // while the renderer loads (libLLVM and a context, ~70 ms);
+      // checkStep's validation then finds them made.
+      std::jthread warm;
+      if (!unreadable && spareCore) warm = std::jthread([&] { (void)state->validator->validate(shaders); });
+      state->renderer = makeRenderer({});
+    }
+    if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
+    if (unreadable) return {std::move(*unreadable), ""};
     CheckOptions options = p.options;
     if (keepReferences) options.references = &state->references;
     options.corruptUploads = fault.at("upload", p.spec->id);
+    options.referencesAhead = spareCore;
     options.onVerdict = [&](const StepResult& verdict) {
       provisional({verdict, state->renderer->renderer->describe(), {}});
       injectFaultFor(fault, "diagnosis:" + p.spec->id);  // a diagnosis that hangs or crashes, once the verdict is sent
@@ -149,9 +161,9 @@ RunResult checkInWorkers(std::vector<PlannedStep> planned, const CommonOptions& 
 
   std::vector<const PlannedStep*> jobs;
   for (std::size_t row : jobRows) jobs.push_back(&planned[row]);
-  const WorkerJob job = checkJob(std::move(jobs), common);
-  auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; },
-                         poolOptions(common, jobRows.size()), onJob);
+  const PoolOptions pool = poolOptions(common, jobRows.size());
+  const WorkerJob job = checkJob(std::move(jobs), common, hasSpareCore(pool));
+  auto results = runJobs(jobRows.size(), job, [&](std::size_t i) { return planned[jobRows[i]].spec->id; }, pool, onJob);
 
   RunResult run;
   for (std::size_t i = 0; i < jobRows.size(); ++i) {

@@ -60,8 +60,9 @@ using StepDone = std::function<void(const StepResult& step, const std::string& r
 
 // What a worker does for job i: check *jobs[i] (its sources read afresh each
 // time), keeping its renderer and validator (and, with keepReferences, its
-// reference images) for the next job.
-[[nodiscard]] WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common);
+// reference images) for the next job. With `spareCore` (fewer workers
+// than cores: hasSpareCore) a job uses a second thread where it helps.
+[[nodiscard]] WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& common, bool spareCore);
 // A worker's result, naming the sources as the plan shows them.
 [[nodiscard]] StepResult stampedWithSources(StepResult step, const PlannedStep& planned);
 

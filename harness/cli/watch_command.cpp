@@ -214,7 +214,7 @@ int runWatch(const WatchCommand& command) {
     for (const auto& p : plan.planned) jobs.push_back(&p);
     PoolOptions options = poolOptions(common, plan.planned.size());
     options.interrupted = &interrupted;
-    WorkerPool pool(checkJob(std::move(jobs), common),
+    WorkerPool pool(checkJob(std::move(jobs), common, hasSpareCore(options)),
                     [&](std::size_t i) { return plan.planned[i % plan.planned.size()].spec->id; },  // i ≥ n: a diagnosis
                     options);
     std::vector<StepResult> results(plan.planned.size());

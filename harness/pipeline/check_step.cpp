@@ -4,6 +4,7 @@
 #include "harness/diagnose/term_fit.h"
 #include "harness/diagnose/undefined_ops.h"
 #include "harness/pipeline/arrival.h"
+#include "harness/pipeline/reference_prefetch.h"
 #include "harness/probe/divergence.h"
 #include "harness/probe/first_use.h"
 #include "harness/probe/nan_source.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -337,7 +339,8 @@ std::string measuredWhy(const Comparison& comparison, const CompareSettings& set
 // measured reason. Nothing here searches or probes; what is kept for that
 // is returned, for a scene that was drawn.
 std::optional<JudgedScene> judgeScene(const SceneSpec& spec, const StepSpec& step, const BindingPlan& plan, const CheckOptions& options,
-                                      Renderer& renderer, StepResult& stepResult, const SceneContext& context, SceneResult& result) {
+                                      Renderer& renderer, StepResult& stepResult, const SceneContext& context, SceneResult& result,
+                                      const std::function<std::shared_ptr<const reference::ReferenceImage>()>& lectureImage) {
   result.name = spec.name;
   auto conflict = tieConflict(plan, spec.scene, context.program.activeAttributes);
   if (conflict.empty()) conflict = undeliverable(plan, spec.scene);
@@ -385,9 +388,17 @@ std::optional<JudgedScene> judgeScene(const SceneSpec& spec, const StepSpec& ste
   for (const auto& candidate : reference::acceptedModels(step.model, step.variants)) {
     const auto referenceStart = Clock::now();
     // Shared, not copied: a 256² image is megabytes, and the worker's cache keeps it too.
-    auto image = options.references ? options.references->imageFor(spec, judged.delivered, judged.mesh, candidate.model)
-                                    : std::make_shared<const reference::ReferenceImage>(
-                                          reference::renderReference(judged.delivered, judged.mesh, candidate.model, spec.edgeBandPixels));
+    // The lecture's model's image comes from the prefetch (the time is then the wait for it).
+    std::shared_ptr<const reference::ReferenceImage> image;
+    if (candidate.name.empty()) {
+      image = lectureImage();
+      if (options.references) options.references->remember(spec, judged.delivered, candidate.model, image);
+    } else if (options.references) {
+      image = options.references->imageFor(spec, judged.delivered, judged.mesh, candidate.model);
+    } else {
+      image = std::make_shared<const reference::ReferenceImage>(
+          reference::renderReference(judged.delivered, judged.mesh, candidate.model, spec.edgeBandPixels));
+    }
     result.referenceMs += msSince(referenceStart);
     if (!image->ok()) {
       result.status = Status::Error;
@@ -605,6 +616,14 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     return invalid(std::move(result), "the shaders' inputs cannot be bound");
   }
 
+  // The scenes' references are computed on a second thread from here on (where a core is free), while Mesa compiles and draws.
+  std::vector<const SceneSpec*> judgedScenes;
+  for (const auto& scene : step.scenes)
+    if (options.sceneLimit == 0 || judgedScenes.size() < options.sceneLimit) judgedScenes.push_back(&scene);
+  std::vector<WantedReference> wanted;
+  for (const SceneSpec* scene : judgedScenes) wanted.push_back({scene, sceneAsDelivered(plan, scene->scene), step.model});
+  ReferencePrefetch references(std::move(wanted), options.references, options.referencesAhead);
+
   DrawnProgram program{validated, options.watchUndefined ? watchUndefinedOperations(validated) : std::nullopt};
   if (program.watch && !watchedProgramCompiles(*program.watch, shaders, validator, renderer, result, program.activeAttributes))
     program.watch.reset();
@@ -613,9 +632,9 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   }
   SceneContext context{shaders, validated, program, validator};
   std::vector<std::optional<JudgedScene>> judged;
-  for (const auto& scene : step.scenes) {
-    if (options.sceneLimit > 0 && result.scenes.size() == options.sceneLimit) break;
-    judged.push_back(judgeScene(scene, step, plan, options, renderer, result, context, result.scenes.emplace_back()));
+  for (std::size_t i = 0; i < judgedScenes.size(); ++i) {
+    judged.push_back(judgeScene(*judgedScenes[i], step, plan, options, renderer, result, context, result.scenes.emplace_back(),
+                                [&] { return references.take(i); }));
   }
   result.status = worstOf(result.scenes);
   const bool diagnosing = (result.status == Status::Fail && options.diagnose) || options.explainHiddenNan;

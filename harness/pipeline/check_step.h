@@ -41,6 +41,10 @@ struct CheckOptions {
   // The worker's reference images, kept from step to step (not owned);
   // null: each is computed afresh.
   ReferenceCache* references = nullptr;
+  // The references computed on a second thread while the renderer compiles
+  // and draws: for a process that has a core to itself (one worker on a
+  // machine of several); with a worker per core it only slows the others.
+  bool referencesAhead = false;
   // The harness's upload corrupted (--fault-inject upload:STEP): proves that
   // a value sent but not received is the harness's `error`, not the student's.
   bool corruptUploads = false;

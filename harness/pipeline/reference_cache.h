@@ -23,6 +23,12 @@ class ReferenceCache {
   // (copying each one cost a single `run` more than the cache saved it).
   [[nodiscard]] std::shared_ptr<const reference::ReferenceImage> imageFor(const SceneSpec& spec, const reference::Scene& delivered,
                                                                          const reference::Mesh& mesh, const reference::ShadingModel& model);
+  // The image kept for these, or null; and keeping one computed elsewhere
+  // (the reference prefetch's thread), under the same key.
+  [[nodiscard]] std::shared_ptr<const reference::ReferenceImage> find(const SceneSpec& spec, const reference::Scene& delivered,
+                                                                     const reference::ShadingModel& model) const;
+  void remember(const SceneSpec& spec, const reference::Scene& delivered, const reference::ShadingModel& model,
+                std::shared_ptr<const reference::ReferenceImage> image);
 
  private:
   struct Entry {
