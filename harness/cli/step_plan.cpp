@@ -115,9 +115,16 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& co
       // A worker's first job, with a core to spare: glslang reads the pair
       // on a second thread (its built-ins, ~10 ms, are made on first use)
       // while the renderer loads (libLLVM and a context, ~70 ms);
-      // checkStep's validation then finds them made.
+      // checkStep's validation then finds them made. What it throws (out
+      // of memory) that validation meets again, on this thread.
       std::jthread warm;
-      if (!unreadable && spareCore) warm = std::jthread([&] { (void)state->validator->validate(shaders); });
+      if (!unreadable && spareCore)
+        warm = std::jthread([&] {
+          try {
+            (void)state->validator->validate(shaders);
+          } catch (...) {
+          }
+        });
       state->renderer = makeRenderer({});
     }
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
