@@ -114,8 +114,8 @@ std::vector<std::string> unboundWarnings(const std::vector<Unbound>& unbound, co
   return warnings;
 }
 
-void bindOne(const ActiveVariable& variable, bool attribute, const BindingRequest& request, BindingPlan& plan,
-             std::vector<Unbound>& unbound) {
+void bindOne(const ActiveVariable& variable, bool attribute, const BindingRequest& request, const ProgramConventions& conventions,
+             BindingPlan& plan, std::vector<Unbound>& unbound) {
   InputBinding binding{variable.name, variable.type, attribute, std::nullopt, {}};
   // The user's own words first (--bind, then --set/[set]), then shared tables, then conventions.
   if (auto it = request.explicitBindings.find(variable.name); it != request.explicitBindings.end()) {
@@ -142,7 +142,7 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
   } else if (auto shared = request.sharedBindings.find(variable.name); shared != request.sharedBindings.end()) {
     binding.quantity = parseQuantity(shared->second);
   } else {
-    binding.quantity = conventionalQuantity(variable.name);
+    binding.quantity = conventions.quantity(variable.name);
   }
   if (binding.quantity) {
     const QuantityInfo& info = infoOf(binding.quantity->kind);
@@ -173,11 +173,19 @@ const InputBinding* BindingPlan::boundTo(QuantityKind kind) const {
   return it == inputs.end() ? nullptr : &*it;
 }
 
+ProgramConventions conventionsOf(const ProgramInterface& interface) {
+  std::vector<std::string> names;
+  for (const auto* list : {&interface.attributes, &interface.uniforms})
+    for (const auto& v : *list) names.push_back(v.name);
+  return ProgramConventions(names);
+}
+
 BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest& request) {
   BindingPlan plan;
   std::vector<Unbound> unbound;
-  for (const auto& a : interface.attributes) bindOne(a, true, request, plan, unbound);
-  for (const auto& u : interface.uniforms) bindOne(u, false, request, plan, unbound);
+  const ProgramConventions conventions = conventionsOf(interface);
+  for (const auto& a : interface.attributes) bindOne(a, true, request, conventions, plan, unbound);
+  for (const auto& u : interface.uniforms) bindOne(u, false, request, conventions, plan, unbound);
   plan.warnings = unboundWarnings(unbound, plan.inputs, request);
 
   for (const auto& [variable, quantity] : request.explicitBindings) {

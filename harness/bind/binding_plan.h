@@ -4,6 +4,7 @@
 // types and the step's required inputs.
 #pragma once
 
+#include "harness/bind/conventions.h"
 #include "harness/bind/quantity.h"
 #include "harness/core/diagnostic.h"
 #include "harness/validate/validator.h"
@@ -50,5 +51,7 @@ struct BindingPlan {
 };
 
 [[nodiscard]] BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest& request);
+// The naming conventions over all of a program's active inputs at once.
+[[nodiscard]] ProgramConventions conventionsOf(const ProgramInterface& interface);
 
 }  // namespace phongcheck

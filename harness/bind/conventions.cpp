@@ -2,9 +2,12 @@
 
 #include "harness/core/ascii.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <map>
 #include <regex>
+#include <set>
 #include <string_view>
 
 namespace phongcheck {
@@ -97,7 +100,8 @@ std::optional<std::string> lightFieldQuantity(std::string field) {
   if (field == "diff" || field == "diffuse" || field == "id") return "diffuse";
   if (field == "spec" || field == "specular" || field == "is") return "specular";
   if (field == "color" || field == "colour") return "color";
-  if (field == "on" || field == "enabled" || field == "ison") return "enabled";
+  if (field == "on" || field == "enabled" || field == "ison" || field == "islit" || field == "lit" || field == "lighton" || field == "islighton")
+    return "enabled";
   return std::nullopt;
 }
 
@@ -135,6 +139,32 @@ std::optional<std::string> structFieldQuantity(const std::string& name) {
   return std::nullopt;
 }
 
+// The set of lights a lower-case name belongs to and its index in that set:
+// ("u_lampset", 1) for u_lampset[1].diff, ("u_lamp", 0) for u_lamp0pos.
+struct LightSlot {
+  std::string set;
+  int index = 0;
+};
+std::optional<LightSlot> lightSlotOf(const std::string& lowered) {
+  static const std::regex flatLamp(R"(^(u_lamp)([0-7])(pos|amb|diff|spec)$)");
+  std::smatch m;
+  if (std::regex_match(lowered, m, flatLamp)) return LightSlot{m[1].str(), m[2].str()[0] - '0'};
+  const auto dot = lowered.rfind('.');
+  if (dot == std::string::npos || !lightFieldQuantity(lowered.substr(dot + 1))) return std::nullopt;
+  std::string base = lowered.substr(0, dot);
+  char index = '0';
+  if (const auto open = base.find('['); open != std::string::npos) {
+    if (base.size() < open + 3) return std::nullopt;
+    index = base[open + 1];
+    base.resize(open);
+  } else if (!base.empty() && std::isdigit(static_cast<unsigned char>(base.back()))) {
+    index = base.back();
+    base.pop_back();
+  }
+  if (index < '0' || index > '7' || (base.find("lamp") == std::string::npos && base.find("light") == std::string::npos)) return std::nullopt;
+  return LightSlot{base, index - '0'};
+}
+
 // A name in lower case against the tables, the course starter's per-light
 // patterns (flat u_Lamp<i>Pos/Amb/Diff/Spec; u_LampSet[i].pos/… and
 // u_MatlSet[0].emit/… are struct fields) and the struct field sets.
@@ -165,6 +195,34 @@ std::optional<Quantity> conventionalQuantity(const std::string& variableName) {
   if (stripped.size() < lowered.size() && stripped.size() >= 2 && std::isalpha(static_cast<unsigned char>(stripped.back())))
     if (const auto q = lowerCaseQuantity(stripped)) return parseQuantity(*q);
   return std::nullopt;
+}
+
+ProgramConventions::ProgramConventions(const std::vector<std::string>& inputNames) {
+  // Each set's indices, in the order the sets are first named.
+  std::vector<std::pair<std::string, std::set<int>>> sets;
+  for (const auto& name : inputNames) {
+    if (name.size() > 64 || !conventionalQuantity(name)) continue;
+    const auto slot = lightSlotOf(asciiLower(name));
+    if (!slot) continue;
+    auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == slot->set; });
+    if (it == sets.end()) it = sets.insert(sets.end(), {slot->set, {}});
+    it->second.insert(slot->index);
+  }
+  std::set<int> taken;
+  for (const auto& [set, indices] : sets) {
+    const bool meets = std::any_of(indices.begin(), indices.end(), [&](int i) { return taken.count(i) > 0; });
+    const int offset = meets ? *taken.rbegin() + 1 - *indices.begin() : 0;
+    if (offset != 0) offsets_[set] = offset;
+    for (const int i : indices) taken.insert(i + offset);
+  }
+}
+
+std::optional<Quantity> ProgramConventions::quantity(const std::string& variableName) const {
+  auto q = conventionalQuantity(variableName);
+  if (!q || offsets_.empty() || !infoOf(q->kind).perLight) return q;
+  if (const auto slot = lightSlotOf(asciiLower(variableName)))
+    if (const auto it = offsets_.find(slot->set); it != offsets_.end()) q->light += it->second;
+  return q;
 }
 
 std::vector<std::string> conventionalNames() {

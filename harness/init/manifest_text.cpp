@@ -2,7 +2,7 @@
 
 #include "harness/init/webgl_version.h"
 
-#include "harness/bind/conventions.h"
+#include "harness/bind/binding_plan.h"
 #include "harness/bind/quantity.h"
 #include "harness/validate/validator.h"
 
@@ -76,6 +76,33 @@ std::string servesText(const Discovery& found, const ProgramServes& s) {
   return pairName(found.programs[s.program]) + (setting.empty() ? "" : " with " + setting);
 }
 
+// The [webgl] table, where the mapped programs need one: a WebGL 2 context
+// for GLSL ES 3.00, and limits past WebGL's guaranteed minimums, raised to
+// what the shaders use (init pairs and draws them at the device's limits,
+// as the student's browser does; which device a course targets is a guess).
+std::string webglTable(const Discovery& found, const StepMapping& mapping, Validator& validator) {
+  bool webgl2 = false;
+  WebglLimits needed;  // the guaranteed minimums, raised to what a mapped program uses
+  std::set<std::size_t> programs;
+  for (const auto& m : mapping.steps) programs.insert(m.chosen.program);
+  for (const std::size_t i : programs) {
+    const auto& p = found.programs[i];
+    webgl2 = webgl2 || isGlslEs300(p.vertex.source) || isGlslEs300(p.fragment.source);
+    const WebglLimits uses = validator.validate({p.vertex.source, p.fragment.source}).uses;
+    for (const auto& [key, field] : kWebglLimitKeys) needed.*field = std::max(needed.*field, uses.*field);
+  }
+  std::string table;
+  if (webgl2) table += "# read from the shaders: they are GLSL ES 3.00 (#version 300 es), which only a WebGL 2 context compiles\nversion = 2\n";
+  const WebglLimits guaranteed;
+  for (const auto& [key, field] : kWebglLimitKeys) {
+    if (needed.*field <= guaranteed.*field) continue;
+    table += fmt::format("{} = {}   # guessed: what the shaders use; WebGL guarantees {}, desktop browsers give more, a device with only {} "
+                         "would not link them (delete the line to hold the project to that)\n",
+                         key, needed.*field, guaranteed.*field, guaranteed.*field);
+  }
+  return table.empty() ? "" : "\n[webgl]\n" + table;
+}
+
 }  // namespace
 
 std::string initListing(const Discovery& found, const StepMapping& mapping) {
@@ -113,13 +140,7 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
          "# `phongcheck run` on this folder. `phongcheck steps` lists the ladder.\n";
   for (std::size_t i = 0; i < found.programs.size(); ++i)
     out << "#\n# " << pairName(found.programs[i]) << ":\n#   read from its code: " << mapping.programs[i].reading.describe() << "\n";
-  const bool webgl2 = std::any_of(mapping.steps.begin(), mapping.steps.end(), [&](const auto& m) {
-    const auto& p = found.programs[m.chosen.program];
-    return isGlslEs300(p.vertex.source) || isGlslEs300(p.fragment.source);
-  });
-  if (webgl2)
-    out << "\n# read from the shaders: they are GLSL ES 3.00 (#version 300 es), which only a WebGL 2 context compiles\n"
-           "[webgl]\nversion = 2\n";
+  out << webglTable(found, mapping, validator);
   for (const auto& m : mapping.steps) {
     if (!suite.find(m.step)) continue;
     const auto& p = found.programs[m.chosen.program];
@@ -147,10 +168,11 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
     for (const auto& f : v.flags) flags.try_emplace(f.variable, f);
   for (const auto& p : found.programs) {
     const auto validated = validator.validate({p.vertex.source, p.fragment.source});
+    const ProgramConventions conventions = conventionsOf(validated.interface);
     for (const auto* list : {&validated.interface.attributes, &validated.interface.uniforms}) {
       const bool attribute = list == &validated.interface.attributes;
       for (const auto& v : *list) {
-        if (const auto q = conventionalQuantity(v.name)) {
+        if (const auto q = conventions.quantity(v.name)) {
           recognised[v.name] = quantityName(*q);
           continue;
         }

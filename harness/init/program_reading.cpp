@@ -1,7 +1,7 @@
 #include "harness/init/program_reading.h"
 
 #include "harness/core/ascii.h"
-#include "harness/bind/conventions.h"
+#include "harness/bind/binding_plan.h"
 
 #include <algorithm>
 #include <cctype>
@@ -31,16 +31,20 @@ bool holds(const GlslComparison& c, double v) {
 
 // Distinct lights the uniforms name: the indices of light-like arrays
 // (u_LampSet[1].pos) and the digits of flat names (u_Lamp1Pos, u_light1).
-int lightsNamed(const ProgramInterface& interface) {
-  std::set<char> lights;
+int lightsNamed(const ProgramInterface& interface, const ProgramConventions& conventions) {
+  std::set<int> lights;
   for (const auto& u : interface.uniforms) {
+    if (const auto q = conventions.quantity(u.name); q && infoOf(q->kind).perLight) {
+      lights.insert(q->light);
+      continue;
+    }
     const std::string name = asciiLower(u.name);
     const auto at = std::min(name.find("lamp"), name.find("light"));
     if (at == std::string::npos) continue;
-    char index = '0';
+    int index = 0;
     for (std::size_t i = at; i < name.size(); ++i)
       if (std::isdigit(static_cast<unsigned char>(name[i]))) {
-        index = name[i];
+        index = name[i] - '0';
         break;
       }
     lights.insert(index);
@@ -74,11 +78,12 @@ ProgramReading readProgram(const ValidationResult& validated) {
   r.highlight = (r.vertexLights && calls(vs, "pow")) || (r.pixelLights && calls(fs, "pow"));
   for (const GlslFacts* f : {&vs, &fs})
     r.distance = r.distance || calls(*f, "length") || calls(*f, "distance") || divides(*f);
+  const ProgramConventions conventions = conventionsOf(validated.interface);
   for (const auto& a : validated.interface.attributes) {
-    const auto q = conventionalQuantity(a.name);
+    const auto q = conventions.quantity(a.name);
     if ((q && quantityName(*q) == "normal") || asciiLower(a.name).find("norm") != std::string::npos) r.readsNormal = true;
   }
-  r.lights = lightsNamed(validated.interface);
+  r.lights = lightsNamed(validated.interface, conventions);
   // Switches: the uniforms the source compares with constants, and bools.
   std::map<std::string, std::vector<GlslComparison>> tests;
   std::vector<std::string> order;
@@ -95,7 +100,7 @@ ProgramReading readProgram(const ValidationResult& validated) {
   }
   // A uniform a convention binds (u_isLightOn → light[0].enabled) gets its value from the scene.
   for (const auto& name : order)
-    if (!conventionalQuantity(name)) r.switches.push_back(switchOf(name, tests[name]));
+    if (!conventions.quantity(name)) r.switches.push_back(switchOf(name, tests[name]));
   return r;
 }
 

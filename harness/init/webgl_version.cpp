@@ -5,10 +5,10 @@ namespace phongcheck {
 bool isGlslEs300(const ShaderSource& source) { return glslEsVersion(source.text) == 300; }
 
 ValidationResult ContextOfTheShaders::validate(const ShaderPair& pair) {
-  if (!isGlslEs300(pair.vertex) && !isGlslEs300(pair.fragment)) return inner_.validate(pair);
-  ShaderPair webgl2 = pair;
-  webgl2.target.webgl = 2;
-  return inner_.validate(webgl2);
+  ShaderPair theirs = pair;
+  theirs.target.limits = kNoWebglLimits;
+  if (isGlslEs300(pair.vertex) || isGlslEs300(pair.fragment)) theirs.target.webgl = 2;
+  return inner_.validate(theirs);
 }
 
 }  // namespace phongcheck

@@ -40,6 +40,16 @@ struct WebglLimits {
   friend bool operator==(const WebglLimits&, const WebglLimits&) = default;
 };
 
+// Each limit under the name a manifest's [webgl] table gives it.
+struct WebglLimitKey {
+  const char* key;
+  int WebglLimits::*field;
+};
+inline constexpr std::array<WebglLimitKey, 4> kWebglLimitKeys{{{"max_varying_vectors", &WebglLimits::maxVaryingVectors},
+                                                               {"max_vertex_uniform_vectors", &WebglLimits::maxVertexUniformVectors},
+                                                               {"max_fragment_uniform_vectors", &WebglLimits::maxFragmentUniformVectors},
+                                                               {"max_vertex_attribs", &WebglLimits::maxVertexAttribs}}};
+
 struct WebglTarget {
   int webgl = 1;                        // 1: GLSL ES 1.00 only; 2: GLSL ES 1.00 or 3.00
   std::vector<std::string> extensions;  // as the page names them: "OES_standard_derivatives"

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
-#include <tuple>
 
 namespace phongcheck {
 namespace {
@@ -167,10 +166,8 @@ WebglTarget readWebgl(Reader& r, const toml::node* node) {
     }
   }
   const WebglLimits guaranteed;
-  for (auto [key, field, least] : {std::tuple{"max_varying_vectors", &WebglLimits::maxVaryingVectors, guaranteed.maxVaryingVectors},
-                                   std::tuple{"max_vertex_uniform_vectors", &WebglLimits::maxVertexUniformVectors, guaranteed.maxVertexUniformVectors},
-                                   std::tuple{"max_fragment_uniform_vectors", &WebglLimits::maxFragmentUniformVectors, guaranteed.maxFragmentUniformVectors},
-                                   std::tuple{"max_vertex_attribs", &WebglLimits::maxVertexAttribs, guaranteed.maxVertexAttribs}}) {
+  for (const auto& [key, field] : kWebglLimitKeys) {
+    const int least = guaranteed.*field;
     const auto* limit = table->get(key);
     if (!limit) continue;
     const auto* n = limit->as_integer();

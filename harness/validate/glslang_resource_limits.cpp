@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <tuple>
 
 namespace phongcheck::glslang_detail {
@@ -93,15 +94,26 @@ std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows) {
   return "";
 }
 
-std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
-                                            const PreparedSource& vertex, const PreparedSource& fragment, const WebglLimits& limits) {
-  std::vector<Diagnostic> out;
+ResourceCheck checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
+                                  const PreparedSource& vertex, const PreparedSource& fragment, const WebglLimits& limits) {
+  ResourceCheck check;
+  std::vector<Diagnostic>& out = check.diagnostics;
   // At the default limits what every WebGL device has: a device with more would link it.
   const std::string raise = " (a course that targets more capable devices can raise it in phongcheck.toml's [webgl] table)";
 
   std::vector<PackedVarying> varyings;
   for (const auto& [name, v] : fragmentIo.varyings)
     if (v.read) varyings.push_back({name, std::clamp(v.columns, 1, 4), std::max(v.rows, 1)});
+  // The fewest rows §A.7's packing fits them in (a row each always fits;
+  // past 64 rows, twice what any device has, that count is said instead).
+  long long rowsEach = 0;
+  for (const auto& v : varyings) rowsEach += v.rows;
+  check.uses.maxVaryingVectors = int(std::min<long long>(rowsEach, std::numeric_limits<int>::max()));
+  for (int rows = 0; rows < rowsEach && rowsEach <= 64; ++rows)
+    if (firstUnpacked(varyings, rows).empty()) {
+      check.uses.maxVaryingVectors = rows;
+      break;
+    }
   if (const std::string unplaced = firstUnpacked(varyings, limits.maxVaryingVectors); !unplaced.empty()) {
     out.push_back(atDeclaration(fragment, unplaced,
                                 "the varyings the fragment shader uses do not fit in " + std::to_string(limits.maxVaryingVectors) +
@@ -109,9 +121,10 @@ std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& a
                                     "' has no room, and a browser on a device with no more will not link; pass fewer or smaller varyings" + raise));
   }
 
-  for (const auto& [io, limit, source, stage, glName] :
-       {std::tuple{&vertexIo, limits.maxVertexUniformVectors, &vertex, "vertex", "MAX_VERTEX_UNIFORM_VECTORS"},
-        std::tuple{&fragmentIo, limits.maxFragmentUniformVectors, &fragment, "fragment", "MAX_FRAGMENT_UNIFORM_VECTORS"}}) {
+  for (const auto& [io, limit, used, source, stage, glName] :
+       {std::tuple{&vertexIo, limits.maxVertexUniformVectors, &check.uses.maxVertexUniformVectors, &vertex, "vertex", "MAX_VERTEX_UNIFORM_VECTORS"},
+        std::tuple{&fragmentIo, limits.maxFragmentUniformVectors, &check.uses.maxFragmentUniformVectors, &fragment, "fragment",
+                   "MAX_FRAGMENT_UNIFORM_VECTORS"}}) {
     int vectors = 0, largest = 0;
     std::string largestName;
     for (const auto& [name, u] : io->uniforms) {
@@ -119,6 +132,7 @@ std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& a
       vectors += u.vectors;
       if (u.vectors > largest) largest = u.vectors, largestName = name;
     }
+    *used = vectors;
     if (vectors <= limit) continue;
     out.push_back(atDeclaration(*source, largestName,
                                 std::string("the ") + stage + " shader uses " + std::to_string(vectors) +
@@ -134,12 +148,13 @@ std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& a
     slots += n;
     if (n > largest) largest = n, largestName = a.name;
   }
+  check.uses.maxVertexAttribs = slots;
   if (slots > limits.maxVertexAttribs) {
     out.push_back(atDeclaration(vertex, largestName,
                                 "the vertex shader uses " + std::to_string(slots) + " attribute slots (N per matN), more than MAX_VERTEX_ATTRIBS = " +
                                     std::to_string(limits.maxVertexAttribs) + ", and a browser on a device with no more will not link; use fewer attributes" + raise));
   }
-  return out;
+  return check;
 }
 
 }  // namespace phongcheck::glslang_detail

@@ -26,8 +26,12 @@ struct PackedVarying {
 // The first varying §A.7's packing cannot place in `maxRows` rows, or "" when all fit.
 [[nodiscard]] std::string firstUnpacked(std::vector<PackedVarying> varyings, int maxRows);
 
+struct ResourceCheck {
+  std::vector<Diagnostic> diagnostics;  // a limit passed, at the declaration that takes the most
+  WebglLimits uses;                     // the least limits at which the pair links: what it uses
+};
 // `attributes`: the linked program's active ones.
-[[nodiscard]] std::vector<Diagnostic> checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
+[[nodiscard]] ResourceCheck checkResourceLimits(const std::vector<ActiveVariable>& attributes, const StageIo& vertexIo, const StageIo& fragmentIo,
                                                           const PreparedSource& vertex, const PreparedSource& fragment,
                                                           const WebglLimits& limits);
 

@@ -195,7 +195,8 @@ class GlslangValidator final : public Validator {
     result.interface.attributes = reflectAttributes(program);
     auto limits = glslang_detail::checkResourceLimits(result.interface.attributes, vertexIo, fragmentIo, result.vertex, result.fragment,
                                                       pair.target.limits);
-    result.diagnostics.insert(result.diagnostics.end(), limits.begin(), limits.end());
+    result.diagnostics.insert(result.diagnostics.end(), limits.diagnostics.begin(), limits.diagnostics.end());
+    result.uses = limits.uses;
     return result;
   }
 };

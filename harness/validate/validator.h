@@ -41,6 +41,10 @@ struct ValidationResult {
   // Varyings the fragment shader reads and the vertex shader declares but
   // never writes: WebGL links the pair, and what they hold is undefined.
   std::vector<std::string> unwrittenVaryings;
+  // The least WebGL limits at which the pair links, counted as a browser
+  // counts (varying rows packed, uniform vectors, attribute slots); zero
+  // where it did not link.
+  WebglLimits uses{0, 0, 0, 0};
   // What each stage's text is made of (glsl_facts.h), in the prepared text's coordinates.
   GlslFacts vertexFacts;
   GlslFacts fragmentFacts;

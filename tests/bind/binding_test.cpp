@@ -190,4 +190,46 @@ TEST(Binding, AnUnknownFieldAmongBoundSlotsIsNotCalledASpareLight) {
   EXPECT_NE(plan.warnings[0].find("bind it with --bind u_LampSet[0].falloff=QUANTITY"), std::string::npos) << plan.warnings[0];
 }
 
+const phongcheck::InputBinding* bindingOf(const phongcheck::BindingPlan& plan, const std::string& variable) {
+  for (const auto& b : plan.inputs)
+    if (b.variable == variable) return &b;
+  return nullptr;
+}
+
+std::string quantityOf(const phongcheck::BindingPlan& plan, const std::string& variable) {
+  const auto* b = bindingOf(plan, variable);
+  return b && b->quantity ? phongcheck::quantityName(*b->quantity) : "";
+}
+
+// Seen in a course project: a lamp array and a head light, each a struct
+// array of one. Both were light 0, so a one-light scene lit the surface
+// twice. Two sets of lights are two lights: the set declared second takes
+// the indices after the first's.
+TEST(Binding, TwoLightStructArraysAreTwoLightsNotOneTwice) {
+  ProgramInterface interface;
+  for (const char* base : {"u_LampSet", "u_headLight"})
+    for (const char* field : {"pos", "diff"}) interface.uniforms.push_back({std::string(base) + "[0]." + field, GlslType::Vec3});
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[0].pos"), "light[0].position_world");
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[0].diff"), "light[0].diffuse");
+  EXPECT_EQ(quantityOf(plan, "u_headLight[0].pos"), "light[1].position_world");
+  EXPECT_EQ(quantityOf(plan, "u_headLight[0].diff"), "light[1].diffuse");
+  // Sets whose indices do not meet keep them (u_Lamp0Pos beside u_LampSet[1].pos).
+  ProgramInterface apart;
+  apart.uniforms = {{"u_Lamp0Pos", GlslType::Vec3}, {"u_LampSet[1].pos", GlslType::Vec3}};
+  const auto kept = phongcheck::planBindings(apart, request());
+  EXPECT_EQ(quantityOf(kept, "u_Lamp0Pos"), "light[0].position_world");
+  EXPECT_EQ(quantityOf(kept, "u_LampSet[1].pos"), "light[1].position_world");
+}
+
+// A light struct's on/off field under the names course code gives it.
+TEST(Binding, ALightStructsIsLitFieldIsItsOnOffFlag) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_LampSet[0].isLit", GlslType::Float}, {"u_LampSet[1].isLit", GlslType::Float}, {"u_light0.lightOn", GlslType::Bool}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[0].isLit"), "light[0].enabled");
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[1].isLit"), "light[1].enabled");
+  EXPECT_EQ(quantityOf(plan, "u_light0.lightOn"), "light[2].enabled");  // a second set, after u_LampSet's two
+}
+
 }  // namespace

@@ -69,6 +69,23 @@ TEST(WebglLimits, EightAttributeSlotsByDefault) {
   EXPECT_NE(over.diagnostics.front().message.find("12 attribute slots"), std::string::npos) << over.diagnostics.front().message;
 }
 
+// What a pair uses, as init writes it into a manifest's [webgl] table: the
+// least limits at which it links, whether or not it links at these.
+TEST(WebglLimits, APairSaysWhatItUses) {
+  const std::string vertex =
+      "attribute vec4 a_Position;\nattribute mat3 a_Frame;\nuniform mat4 u_Mvp;\nvarying vec3 v_a;\nvarying float v_b;\nvarying vec2 v_c;\n"
+      "void main() { v_a = a_Frame[0]; v_b = 1.0; v_c = vec2(0.0); gl_Position = u_Mvp * a_Position; }\n";
+  const std::string fragment =
+      "precision mediump float;\nuniform vec3 u_Lamps[20];\nvarying vec3 v_a;\nvarying float v_b;\nvarying vec2 v_c;\n"
+      "void main() { gl_FragColor = vec4(u_Lamps[19] + v_a * v_b + vec3(v_c, 0.0), 1.0); }\n";
+  const auto result = validate(vertex, fragment);
+  EXPECT_FALSE(result.ok());                               // 20 > 16 fragment uniform vectors
+  EXPECT_EQ(result.uses.maxFragmentUniformVectors, 20);
+  EXPECT_EQ(result.uses.maxVertexUniformVectors, 4);       // a mat4: four
+  EXPECT_EQ(result.uses.maxVertexAttribs, 4);              // a vec4 and a mat3's three
+  EXPECT_EQ(result.uses.maxVaryingVectors, 2);             // vec3 + float in a row, the vec2 in the next
+}
+
 TEST(WebglText, EveryLineKeptAndTheBrowsersWarningsLocated) {
   const std::string fragment =
       "#extension GL_OES_standard_derivatives : enable\n"   // 1: not enabled by the page: a warning
