@@ -44,22 +44,33 @@ std::string readingKey(std::string_view kind, std::string_view subject) { return
 // better (in failing pixels) than the lecture's model, or passes outright.
 constexpr int kDiagnosisMargin = 10;
 
+// Each wrong model is tried as a change of the accepted variant the image
+// is closest to (`matched`: a normal left unnormalised at the vertex is
+// accepted, and the student's mistake sits on top of it) and of the
+// lecture's model; the better of the two speaks for it.
 std::optional<Finding> wrongModelFinding(const FloatImage& image, const reference::Scene& scene, const reference::Mesh& mesh,
-                                         const StepSpec& step, const SceneSpec& spec, const CompareSettings& settings,
-                                         int correctFailing, std::map<std::string, double>* shares) {
+                                         const StepSpec& step, const reference::ShadingModel& matched, const SceneSpec& spec,
+                                         const CompareSettings& settings, int correctFailing, std::map<std::string, double>* shares) {
   const reference::StepTraits traits = step.traits();
   const reference::ModelChange* bestChange = nullptr;
   int bestFailing = correctFailing;
+  std::vector<const reference::ShadingModel*> bases{&matched};
+  if (!(matched == step.model)) bases.push_back(&step.model);
   for (const auto& change : reference::wrongModels()) {
-    if (!change.appliesTo(step.model, traits)) continue;
-    reference::ShadingModel wrong = step.model;
-    change.apply(wrong);
-    const auto ref = reference::renderReference(scene, mesh, wrong, spec.edgeBandPixels);
-    if (!ref.ok()) continue;
-    const int failing = compareImages(image, ref, settings).failingPixels;
-    if (shares && correctFailing > 0) (*shares)[readingKey(finding_kind::kWrongModel, change.id)] = double(correctFailing - failing) / correctFailing;
-    if (failing < bestFailing) {
-      bestFailing = failing;
+    int fewest = -1;
+    for (const auto* base : bases) {
+      if (!change.appliesTo(*base, traits)) continue;
+      reference::ShadingModel wrong = *base;
+      change.apply(wrong);
+      const auto ref = reference::renderReference(scene, mesh, wrong, spec.edgeBandPixels);
+      if (!ref.ok()) continue;
+      const int failing = compareImages(image, ref, settings).failingPixels;
+      if (fewest < 0 || failing < fewest) fewest = failing;
+    }
+    if (fewest < 0) continue;
+    if (shares && correctFailing > 0) (*shares)[readingKey(finding_kind::kWrongModel, change.id)] = double(correctFailing - fewest) / correctFailing;
+    if (fewest < bestFailing) {
+      bestFailing = fewest;
       bestChange = &change;
     }
   }
@@ -540,7 +551,7 @@ void explainScene(const JudgedScene& judged, const StepSpec& step, const Binding
   }
   for (auto& f : fitted) explanations.push_back(std::move(f));
   for (const auto& [subject, share] : termShares) shares[readingKey(finding_kind::kTermFit, subject)] = share;
-  if (auto f = wrongModelFinding(judged.drawn, delivered, mesh, step, spec, settings, comparison.failingPixels, &shares))
+  if (auto f = wrongModelFinding(judged.drawn, delivered, mesh, step, judged.matchedModel, spec, settings, comparison.failingPixels, &shares))
     explanations.push_back(std::move(*f));
   context.sceneShares.push_back(std::move(shares));
   int mostExplained = 0;

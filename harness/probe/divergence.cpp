@@ -4,6 +4,7 @@
 #include "harness/probe/agreement.h"
 #include "harness/probe/instrument.h"
 #include "harness/probe/probe_draw.h"
+#include "harness/validate/glsl_text.h"
 #include "reference/catalogue.h"
 #include "reference/intermediates.h"
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <regex>
+#include <set>
 
 namespace phongcheck {
 namespace {
@@ -21,6 +23,37 @@ bool isZero(const std::vector<double>& v) {
   for (double c : v)
     if (!(std::abs(c) <= kProbeAgreement)) return false;
   return true;
+}
+
+// The name a line of code uses for an input: u_LampSet for u_LampSet[1].pos.
+std::string baseName(const std::string& variable) { return variable.substr(0, variable.find_first_of("[.")); }
+
+// Inputs that hold only lights the scene does not have (u_Lamp1Pos in a
+// one-light scene): a value made from them matches no quantity of the
+// scene, and that proves nothing about the code.
+std::set<std::string> inputsOfAbsentLights(const BindingPlan& plan, std::size_t lightsInScene) {
+  std::set<std::string> absent, present;
+  for (const auto& b : plan.inputs) {
+    const bool ofAbsentLight = b.quantity && infoOf(b.quantity->kind).perLight && std::size_t(b.quantity->light) >= lightsInScene;
+    (ofAbsentLight ? absent : present).insert(baseName(b.variable));
+  }
+  for (const auto& name : present) absent.erase(name);
+  return absent;
+}
+
+// Whether a line of code names any of `names` as an identifier.
+bool names(const std::string& code, const std::set<std::string>& names) {
+  for (std::size_t i = 0; i < code.size();) {
+    if (!glsl_text::identifierChar(code[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < code.size() && glsl_text::identifierChar(code[end])) ++end;
+    if (names.count(code.substr(i, end - i))) return true;
+    i = end;
+  }
+  return false;
 }
 
 }  // namespace
@@ -51,9 +84,16 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     std::string type, name;
   };
   std::vector<Candidate> candidates;
+  // Variables made from lights the scene lacks, and from those: not probed.
+  std::set<std::string> ofAbsentLights = inputsOfAbsentLights(plan, scene.lights.size());
   for (const auto& [line, code] : linesOfMain(source)) {
     std::smatch m;
-    if (std::regex_search(code, m, declaration)) candidates.push_back({line, m[1], m[2]});
+    if (!std::regex_search(code, m, declaration)) continue;
+    if (!ofAbsentLights.empty() && names(code, ofAbsentLights)) {
+      ofAbsentLights.insert(m[2]);
+      continue;
+    }
+    candidates.push_back({line, m[1], m[2]});
   }
   if (candidates.empty()) return std::nullopt;
   // After the last line probed: a pixel it reaches, every earlier line reaches too.
