@@ -91,6 +91,12 @@ constexpr std::array kAliases{
     Convention{"ks", "material.specular"},
     Convention{"ke", "material.emissive"},
     Convention{"shininessval", "material.shininess"},
+    // A material's reflectances named for it (WebGL Programming Guide projects that add specular).
+    Convention{"u_shininess", "material.shininess"},
+    Convention{"u_ambientmat", "material.ambient"},
+    Convention{"u_diffusemat", "material.diffuse"},
+    Convention{"u_specularmat", "material.specular"},
+    Convention{"u_emissivemat", "material.emissive"},
 };
 
 std::optional<std::string> lightFieldQuantity(std::string field) {

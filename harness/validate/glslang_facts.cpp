@@ -71,12 +71,15 @@ bool nonZeroConstant(TIntermNode* node) {
 }
 
 // The earliest position any node of a subtree records: where an operand's text begins, or after it.
+// The earliest and the latest place a subtree's nodes record.
 class EarliestLoc : public glslang::TIntermTraverser {
  public:
-  glslang::TSourceLoc loc{};  // TSourceLoc has no constructor: zero it (line 0 = none yet)
+  glslang::TSourceLoc loc{};     // TSourceLoc has no constructor: zero it (line 0 = none yet)
+  glslang::TSourceLoc latest{};
   void take(const glslang::TSourceLoc& l) {
     if (l.line <= 0) return;
     if (loc.line <= 0 || l.line < loc.line || (l.line == loc.line && l.column < loc.column)) loc = l;
+    if (latest.line <= 0 || l.line > latest.line || (l.line == latest.line && l.column > latest.column)) latest = l;
   }
   void visitSymbol(glslang::TIntermSymbol* n) override { take(n->getLoc()); }
   void visitConstantUnion(glslang::TIntermConstantUnion* n) override { take(n->getLoc()); }
@@ -281,7 +284,15 @@ class FactsCollector : public glslang::TIntermTraverser {
       earliest.take(node.getLoc());
       unary->getOperand()->traverse(&earliest);
       const std::size_t inside = text::offsetAt(code_, earliest.loc.line, earliest.loc.column);
+      const std::size_t last = text::offsetAt(code_, earliest.latest.line, earliest.latest.column);
       if (inside != kNoOffset) open = text::enclosingCall(code_, inside + 1, name);
+      // The nearest such call may be one inside the operand (normalize(normalize(a) + b)):
+      // this call is the one whose ')' comes after all of its operand.
+      while (open != kNoOffset && last != kNoOffset) {
+        const std::size_t close = text::matchingClose(code_, open);
+        if (close != kNoOffset && close > last) break;
+        open = text::enclosingCall(code_, open, name);
+      }
     }
     const TextSpan id = open == kNoOffset ? TextSpan{} : text::identifierBefore(code_, open);
     const std::size_t close = open == kNoOffset ? kNoOffset : text::matchingClose(code_, open);

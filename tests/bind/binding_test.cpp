@@ -222,6 +222,20 @@ TEST(Binding, TwoLightStructArraysAreTwoLightsNotOneTwice) {
   EXPECT_EQ(quantityOf(kept, "u_LampSet[1].pos"), "light[1].position_world");
 }
 
+// Seen in an outside project (the textbook's style with specular added):
+// the material named for what it is, each a listed name.
+TEST(Binding, AMaterialNamedForWhatItIs) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_AmbientMat", GlslType::Vec3}, {"u_DiffuseMat", GlslType::Vec3}, {"u_SpecularMat", GlslType::Vec3},
+                        {"u_Shininess", GlslType::Float}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_TRUE(plan.warnings.empty());
+  EXPECT_EQ(quantityOf(plan, "u_AmbientMat"), "material.ambient");
+  EXPECT_EQ(quantityOf(plan, "u_DiffuseMat"), "material.diffuse");
+  EXPECT_EQ(quantityOf(plan, "u_SpecularMat"), "material.specular");
+  EXPECT_EQ(quantityOf(plan, "u_Shininess"), "material.shininess");
+}
+
 // A light struct's on/off field under the names course code gives it.
 TEST(Binding, ALightStructsIsLitFieldIsItsOnOffFlag) {
   ProgramInterface interface;

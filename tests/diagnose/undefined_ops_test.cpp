@@ -63,6 +63,31 @@ TEST(UndefinedOps, TheWatchedProgramIsValidGlslWithTheSameLines) {
   EXPECT_NE(watched->fragmentText.find("{ pc_ubemit(); return; }"), std::string::npos);
 }
 
+// Seen in an outside course project: H = normalize(normalize(E - P) + L).
+// Both calls took the inner one's name, so the rewrite replaced it twice
+// and did not validate ('pc_ubw4_CameraPos'): nothing was watched.
+TEST(UndefinedOps, ANormalizeInsideANormalizeIsTwoOperations) {
+  auto validator = makeGlslangValidator();
+  const std::string vertex =
+      "attribute vec4 a_Position;\nuniform vec3 u_CameraPos;\nuniform vec3 u_L;\nvarying vec3 v_H;\n"
+      "void main() {\n"
+      "  v_H = normalize(normalize(u_CameraPos - a_Position.xyz) + u_L);\n"
+      "  gl_Position = a_Position;\n"
+      "}\n";
+  const std::string fragment = "precision mediump float;\nvarying vec3 v_H;\nvoid main() { gl_FragColor = vec4(v_H, 1.0); }\n";
+  const auto validated = validate(*validator, vertex, fragment);
+  ASSERT_TRUE(validated.ok());
+  const auto watched = watchUndefinedOperations(validated);
+  ASSERT_TRUE(watched);
+  std::vector<std::string> seen;
+  for (const auto& op : watched->operations) seen.push_back(op.text);
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<std::string>{"normalize(normalize(u_CameraPos - a_Position.xyz) + u_L)", "normalize(u_CameraPos - a_Position.xyz)"}));
+  const auto again = validator->validate({{"w.vert", watched->vertexText}, {"w.frag", watched->fragmentText}});
+  for (const auto& d : again.diagnostics) ADD_FAILURE() << d.message;
+  EXPECT_TRUE(again.ok());
+}
+
 TEST(UndefinedOps, NothingToWatchLeavesTheProgramAlone) {
   auto validator = makeGlslangValidator();
   const auto validated = validate(*validator, "attribute vec4 p;\nvoid main() { gl_Position = p; }\n",
