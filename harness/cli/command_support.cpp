@@ -174,6 +174,18 @@ PairCommand preparePairCommand(const CheckCommand& command) {
     *stage = plainSourceRef(ref.path, ref.selector);
   }
   out.sources.webgl = command.webgl;
+  for (const auto& limit : command.limits) {
+    const auto equals = limit.find('=');
+    const std::string key = limit.substr(0, equals);
+    const std::string number = equals == std::string::npos ? "" : limit.substr(equals + 1);
+    long long value = -1;  // not a whole number: setWebglLimit says what is
+    if (!number.empty() && number.size() <= 9 && std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      value = std::stoll(number);
+    if (const std::string problem = setWebglLimit(out.sources.webgl.limits, key, value); !problem.empty()) {
+      out.exitCode = usageError("--limit " + limit + ": " + problem);
+      return out;
+    }
+  }
   return out;
 }
 

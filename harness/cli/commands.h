@@ -48,6 +48,7 @@ struct CheckCommand {
   std::vector<std::string> binds;
   std::vector<std::string> sets;
   WebglTarget webgl;  // --webgl, --extension: what the page compiles the pair for (a manifest's [webgl])
+  std::vector<std::string> limits;  // --limit KEY=N: a device limit raised, as a manifest's [webgl] KEY = N
 };
 
 struct RunCommand {

@@ -89,6 +89,8 @@ int dispatch(int argc, char** argv) {
   checkApp->add_option("--extension", check.webgl.extensions, "an extension the page enables (OES_standard_derivatives, …)")
       ->take_all()
       ->check(CLI::IsMember(phongcheck::shaderExtensionNames()));
+  checkApp->add_option("--limit", check.limits, "KEY=N: a device limit the course's machines have (max_fragment_uniform_vectors=64, …)")
+      ->allow_extra_args(false);  // one value each time (it repeats), so the shaders after it stay positional
   checkApp->add_option("--points", check.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*checkApp, check.common);
 

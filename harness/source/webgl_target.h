@@ -50,6 +50,24 @@ inline constexpr std::array<WebglLimitKey, 4> kWebglLimitKeys{{{"max_varying_vec
                                                                {"max_fragment_uniform_vectors", &WebglLimits::maxFragmentUniformVectors},
                                                                {"max_vertex_attribs", &WebglLimits::maxVertexAttribs}}};
 
+// The rule for a limit a manifest or `check --limit` raises: a whole number
+// from what every WebGL 1 device has to 2^20. An error message, or "" when
+// `value` was set.
+[[nodiscard]] inline std::string setWebglLimit(WebglLimits& limits, const std::string& key, long long value) {
+  constexpr long long kMost = 1 << 20;
+  const WebglLimits guaranteed;
+  std::string keys;
+  for (const auto& [name, field] : kWebglLimitKeys) {
+    keys += (keys.empty() ? "" : ", ") + std::string(name);
+    if (key != name) continue;
+    if (value < guaranteed.*field || value > kMost)
+      return key + " is a whole number from " + std::to_string(guaranteed.*field) + " (what every WebGL 1 device has) to " + std::to_string(kMost);
+    limits.*field = int(value);
+    return "";
+  }
+  return "'" + key + "' is no WebGL limit phongcheck checks; those are " + keys;
+}
+
 struct WebglTarget {
   int webgl = 1;                        // 1: GLSL ES 1.00 only; 2: GLSL ES 1.00 or 3.00
   std::vector<std::string> extensions;  // as the page names them: "OES_standard_derivatives"

@@ -165,19 +165,12 @@ WebglTarget readWebgl(Reader& r, const toml::node* node) {
       }
     }
   }
-  const WebglLimits guaranteed;
-  for (const auto& [key, field] : kWebglLimitKeys) {
-    const int least = guaranteed.*field;
-    const auto* limit = table->get(key);
+  for (const auto& limitKey : kWebglLimitKeys) {
+    const auto* limit = table->get(limitKey.key);
     if (!limit) continue;
     const auto* n = limit->as_integer();
-    constexpr long long kMost = 1 << 20;
-    if (!n || n->get() < least || n->get() > kMost) {
-      r.error(limit, std::string("[webgl] ") + key + " is a whole number from " + std::to_string(least) +
-                         " (what every WebGL 1 device has) to " + std::to_string(kMost));
-    } else {
-      target.limits.*field = int(n->get());
-    }
+    const std::string problem = setWebglLimit(target.limits, limitKey.key, n ? n->get() : -1);  // -1: not a whole number
+    if (!problem.empty()) r.error(limit, "[webgl] " + problem);
   }
   return target;
 }
