@@ -220,6 +220,7 @@ std::vector<UndefinedUse> undefinedUses(const std::vector<std::uint32_t>& flags,
       if (!(flags[p] >> i & 1u)) continue;
       if (uses[i].pixels++ == 0) uses[i].x = int(p % std::size_t(image.width)), uses[i].y = int(p / std::size_t(image.width));
       uses[i].shown += shown;
+      uses[i].wrong += !shown && v == PixelVerdict::Fails;
     }
   }
   std::erase_if(uses, [](const UndefinedUse& u) { return u.pixels == 0; });
@@ -242,8 +243,9 @@ std::string undefinedSentence(const WatchedProgram& program, const std::vector<U
     }
     out = fmt::format("{} at {}: {} {}, first ({}, {}); GLSL ES leaves the result undefined (a GPU may show NaN)", op.text, where,
                       undefinedBecause(op.kind), pixels, u.x, u.y);
-    if (u.shown == 0) out += op.hiddenBy.empty() ? " and the image here does not show it" : " and " + op.hiddenBy + "(…) hides it here";
-    else out += fmt::format(" and it shows at {} of them", u.shown);
+    if (u.shown > 0) out += fmt::format(" and it shows at {} of them", u.shown);
+    else if (u.wrong > 0) out += fmt::format(" and {} of them fail the compare", u.wrong);
+    else out += op.hiddenBy.empty() ? " and the image here does not show it" : " and " + op.hiddenBy + "(…) hides it here";
     out += ": " + undefinedFix(op.kind);
   }
   if (uses.size() > kNamed) out += fmt::format("; and {} more operations", uses.size() - kNamed);
@@ -257,11 +259,15 @@ std::vector<Finding> undefinedFindings(const WatchedProgram& program, const std:
     Finding f{finding_kind::kUndefinedOperation,
               fmt::format("{} at {}:{}: {}; GLSL ES leaves the result undefined (a GPU may show NaN){}: {}", op.text, op.where.file,
                           op.where.line, undefinedBecause(op.kind),
-                          u.shown > 0 ? "" : op.hiddenBy.empty() ? ", and the image does not show it" : ", and " + op.hiddenBy + "(…) hides it",
+                          u.shown > 0   ? ""
+                          : u.wrong > 0 ? fmt::format(", and {} of those pixels fail the compare", u.wrong)
+                          : op.hiddenBy.empty() ? ", and the image does not show it"
+                                                : ", and " + op.hiddenBy + "(…) hides it",
                           undefinedFix(op.kind)),
               op.text, Certainty::Proven, scene, op.where.file, op.where.line, u.pixels, u.pixels, {}};
     f.values.push_back({"first_pixel", {double(u.x), double(u.y)}});
     f.values.push_back({"pixels_shown", {double(u.shown)}});
+    f.values.push_back({"pixels_wrong", {double(u.wrong)}});
     out.push_back(std::move(f));
   }
   return out;

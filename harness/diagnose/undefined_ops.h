@@ -61,6 +61,10 @@ struct UndefinedUse {
   int operation = 0;  // index into WatchedProgram::operations
   int pixels = 0;     // compared pixels where it was undefined (for a vertex-shader one: pixels of a triangle with such a vertex)
   int shown = 0;      // of those, the ones whose colour shows NaN or Inf
+  // Of those, the ones whose (finite) colour fails the compare: a fact, not a
+  // cause (another mistake may make the same pixels wrong), so "the image
+  // does not show it" is said only where none fails.
+  int wrong = 0;
   int x = 0, y = 0;   // the first (image coordinates)
 };
 
