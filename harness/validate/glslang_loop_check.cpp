@@ -5,8 +5,13 @@
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <string>
 
 namespace phongcheck::glslang_detail {
 namespace {
@@ -27,9 +32,17 @@ long long indexOf(glslang::TIntermTyped* node) {
   return symbol ? symbol->getId() : -1;
 }
 
-// `for (i = a; i OP b; i += s)`: how many times the body runs, or nothing
-// where any part is not a constant on the loop's index.
-std::optional<long long> tripCount(const glslang::TIntermAggregate* wrapper, glslang::TIntermLoop& loop) {
+// `for (i = a; i OP b; i += s)`: its index, how many times the body runs and
+// the index's first and last value, or nothing where any part is not a
+// constant on the loop's index.
+struct LoopRange {
+  long long index = -1;
+  std::string name;
+  long long count = 0;
+  double first = 0, last = 0;
+};
+
+std::optional<LoopRange> rangeOf(const glslang::TIntermAggregate* wrapper, glslang::TIntermLoop& loop) {
   auto* test = loop.getTest() ? loop.getTest()->getAsBinaryNode() : nullptr;
   if (!test) return std::nullopt;
   const long long index = indexOf(test->getLeft());
@@ -71,8 +84,71 @@ std::optional<long long> tripCount(const glslang::TIntermAggregate* wrapper, gls
     default: return std::nullopt;
   }
   if (count < 0) return std::nullopt;  // never ends, or never starts: nothing to count
-  return (long long)std::min(count, 1e15);
+  const long long trips = (long long)std::min(count, 1e15);
+  return LoopRange{index, test->getLeft()->getAsSymbolNode()->getName().c_str(), trips, *start, *start + *step * double(std::max(trips - 1, 0LL))};
 }
+
+std::optional<long long> tripCount(const glslang::TIntermAggregate* wrapper, glslang::TIntermLoop& loop) {
+  const auto range = rangeOf(wrapper, loop);
+  if (!range) return std::nullopt;
+  return range->count;
+}
+
+// Each `a[i]` inside a loop on i whose range leaves a's elements.
+class PastTheEnd : public glslang::TIntermTraverser {
+ public:
+  explicit PastTheEnd(const PreparedSource& source) : TIntermTraverser(true, false, true), source_(source) {}
+  std::vector<Diagnostic> found;
+
+  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
+    if (const auto* loop = visit == glslang::EvPreVisit ? forLoopIn(*node) : nullptr) wrappers_[loop] = node;
+    return true;
+  }
+
+  bool visitLoop(glslang::TVisit visit, glslang::TIntermLoop* loop) override {
+    if (visit == glslang::EvPostVisit) {
+      ranges_.pop_back();
+      return true;
+    }
+    const auto wrapper = wrappers_.find(loop);
+    auto range = rangeOf(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop);
+    ranges_.push_back({range.value_or(LoopRange{}), loop->getLoc().line});
+    return true;
+  }
+
+  bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
+    if (visit != glslang::EvPreVisit || node->getOp() != glslang::EOpIndexIndirect) return true;
+    const auto* array = node->getLeft()->getAsSymbolNode();
+    const long long index = indexOf(node->getRight());
+    if (!array || index < 0 || !array->getType().isArray() || array->getType().getOuterArraySize() <= 0) return true;
+    const int size = array->getType().getOuterArraySize();
+    for (auto it = ranges_.rbegin(); it != ranges_.rend(); ++it) {
+      const LoopRange& r = it->first;
+      if (r.index != index) continue;
+      const double lowest = std::min(r.first, r.last), highest = std::max(r.first, r.last);
+      if (r.count > 0 && (lowest < 0 || highest > size - 1)) {
+        const std::string name = array->getName().c_str();
+        const SourceLine where = source_.map(node->getLoc().line);
+        if (said_.insert({name, where.line}).second)
+          found.push_back({where.file, where.line, node->getLoc().column, Severity::Warning,
+                           fmt::format("{}[{}]: {} runs from {:g} to {:g} (the loop at line {}), past its last element: {} has {} element{}; "
+                                       "what a read past an array's end gives is undefined in GLSL ES (a browser may clamp the index, "
+                                       "another read 0): keep the index within 0 to {}",
+                                       name, r.name, r.name, r.first, r.last, source_.map(it->second).line, name, size, size == 1 ? "" : "s",
+                                       size - 1),
+                           "phongcheck"});
+      }
+      break;
+    }
+    return true;
+  }
+
+ private:
+  const PreparedSource& source_;
+  std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
+  std::vector<std::pair<LoopRange, int>> ranges_;  // the loops around, innermost last, with their lines
+  std::set<std::pair<std::string, int>> said_;
+};
 
 class Iterations : public glslang::TIntermTraverser {
  public:
@@ -115,6 +191,12 @@ class Iterations : public glslang::TIntermTraverser {
 };
 
 }  // namespace
+
+std::vector<Diagnostic> indicesPastTheEnd(const glslang::TIntermediate& intermediate, const PreparedSource& source) {
+  PastTheEnd check(source);
+  if (auto* root = intermediate.getTreeRoot()) root->traverse(&check);
+  return check.found;
+}
 
 LoopBudget countLoopIterations(const glslang::TIntermediate& intermediate, const PreparedSource& source) {
   Iterations count(source);

@@ -30,4 +30,9 @@ struct LoopBudget {
 // in a helper counts once, however often it is called.
 [[nodiscard]] LoopBudget countLoopIterations(const glslang::TIntermediate& intermediate, const PreparedSource& source);
 
+// `a[i]` inside a loop on i whose constant range leaves a's elements (a
+// lamp loop of two over a material array of one): a warning at the index.
+// GLSL ES leaves the value undefined (browsers differ: some clamp the index).
+[[nodiscard]] std::vector<Diagnostic> indicesPastTheEnd(const glslang::TIntermediate& intermediate, const PreparedSource& source);
+
 }  // namespace phongcheck::glslang_detail

@@ -169,6 +169,8 @@ class GlslangValidator final : public Validator {
                             std::to_string(glslang_detail::kLlvmpipeLoopIterations) +
                             ": phongcheck cannot draw it as a browser would, so it says neither pass nor fail";
       }
+      auto pastTheEnd = glslang_detail::indicesPastTheEnd(*shader->getIntermediate(), *source);
+      result.diagnostics.insert(result.diagnostics.end(), pastTheEnd.begin(), pastTheEnd.end());
       auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());
       auto globals = glslang_detail::checkGlobalInitialisers(*shader->getIntermediate(), *source);

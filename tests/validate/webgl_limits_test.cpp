@@ -86,6 +86,33 @@ TEST(WebglLimits, APairSaysWhatItUses) {
   EXPECT_EQ(result.uses.maxVaryingVectors, 2);             // vec3 + float in a row, the vec2 in the next
 }
 
+// Seen in an outside course project: a lamp loop reads a material array of
+// one at the loop's index, so i = 1 reads past its end, which GLSL ES
+// leaves undefined (a browser may clamp the index, another read 0). The
+// loop's bounds are constants (Appendix A), so the range is known: a
+// warning at the index, naming the range and the array's size.
+TEST(LoopIndex, AnArrayReadPastItsEndByALoopIndexIsAWarning) {
+  const std::string fragment =
+      "precision mediump float;\nuniform vec3 u_K[1];\nuniform vec3 u_L[2];\n"
+      "void main() {\n"
+      "  vec3 c = vec3(0.0);\n"
+      "  for (int i = 0; i < 2; i++) {\n"
+      "    c += u_L[i] * u_K[i];\n"
+      "  }\n"
+      "  for (int j = 2; j >= 0; j--) c += u_L[j];\n"
+      "  gl_FragColor = vec4(c, 1.0);\n"
+      "}\n";
+  const auto result = validate(kVertex, fragment);
+  EXPECT_TRUE(result.ok());  // a warning: WebGL links it, and what it reads is undefined
+  std::vector<std::string> seen;
+  for (const auto& d : result.diagnostics)
+    if (d.message.find("past its last element") != std::string::npos) seen.push_back(std::to_string(d.line) + ": " + d.message);
+  ASSERT_EQ(seen.size(), 2u) << (seen.empty() ? "" : seen.front());
+  EXPECT_NE(seen[0].find("7: u_K[i]: i runs from 0 to 1 (the loop at line 6)"), std::string::npos) << seen[0];
+  EXPECT_NE(seen[0].find("u_K has 1 element"), std::string::npos) << seen[0];
+  EXPECT_NE(seen[1].find("9: u_L[j]: j runs from 2 to 0"), std::string::npos) << seen[1];
+}
+
 TEST(WebglText, EveryLineKeptAndTheBrowsersWarningsLocated) {
   const std::string fragment =
       "#extension GL_OES_standard_derivatives : enable\n"   // 1: not enabled by the page: a warning
