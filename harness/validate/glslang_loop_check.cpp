@@ -112,7 +112,30 @@ class PastTheEnd : public glslang::TIntermTraverser {
     }
     const auto wrapper = wrappers_.find(loop);
     auto range = rangeOf(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop);
+    // A loop that may end early (`if (i >= u_count) break;`) may never reach
+    // the indices past the end: its range proves nothing.
+    if (range && loop->getBody() && leavesEarly(*loop->getBody())) range.reset();
     ranges_.push_back({range.value_or(LoopRange{}), loop->getLoc().line});
+    return true;
+  }
+
+  // An index under an `if` or `?:` whose condition reads it may be guarded
+  // (`if (i < 1)`): not judged. A condition on something else (a mode
+  // switch) guards nothing.
+  bool visitSelection(glslang::TVisit visit, glslang::TIntermSelection* node) override {
+    std::vector<long long> read;
+    if (auto* condition = node->getCondition()) {
+      struct Symbols : glslang::TIntermTraverser {
+        std::vector<long long>* ids;
+        void visitSymbol(glslang::TIntermSymbol* s) override { ids->push_back(s->getId()); }
+      } symbols;
+      symbols.ids = &read;
+      condition->traverse(&symbols);
+    }
+    for (const long long id : read) {
+      if (visit == glslang::EvPreVisit) guarded_.insert(id);
+      else if (const auto it = guarded_.find(id); it != guarded_.end()) guarded_.erase(it);
+    }
     return true;
   }
 
@@ -123,8 +146,9 @@ class PastTheEnd : public glslang::TIntermTraverser {
     if (!array || index < 0 || !array->getType().isArray() || array->getType().getOuterArraySize() <= 0) return true;
     const int size = array->getType().getOuterArraySize();
     for (auto it = ranges_.rbegin(); it != ranges_.rend(); ++it) {
-      const LoopRange& r = it->first;
+      const LoopRange& r = it->range;
       if (r.index != index) continue;
+      if (guarded_.count(index)) break;
       const double lowest = std::min(r.first, r.last), highest = std::max(r.first, r.last);
       if (r.count > 0 && (lowest < 0 || highest > size - 1)) {
         const std::string name = array->getName().c_str();
@@ -134,7 +158,7 @@ class PastTheEnd : public glslang::TIntermTraverser {
                            fmt::format("{}[{}]: {} runs from {:g} to {:g} (the loop at line {}), past its last element: {} has {} element{}; "
                                        "what a read past an array's end gives is undefined in GLSL ES (a browser may clamp the index, "
                                        "another read 0): keep the index within 0 to {}",
-                                       name, r.name, r.name, r.first, r.last, source_.map(it->second).line, name, size, size == 1 ? "" : "s",
+                                       name, r.name, r.name, r.first, r.last, source_.map(it->line).line, name, size, size == 1 ? "" : "s",
                                        size - 1),
                            "phongcheck"});
       }
@@ -146,8 +170,26 @@ class PastTheEnd : public glslang::TIntermTraverser {
  private:
   const PreparedSource& source_;
   std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
-  std::vector<std::pair<LoopRange, int>> ranges_;  // the loops around, innermost last, with their lines
+  struct Around {
+    LoopRange range;
+    int line = 0;
+  };
+  std::vector<Around> ranges_;        // the loops around, innermost last
+  std::multiset<long long> guarded_;  // symbols read by the conditions of the ifs and ?: around
   std::set<std::pair<std::string, int>> said_;
+
+  static bool leavesEarly(TIntermNode& body) {
+    struct Branches : glslang::TIntermTraverser {
+      bool found = false;
+      bool visitBranch(glslang::TVisit, glslang::TIntermBranch* b) override {
+        const auto op = b->getFlowOp();
+        found = found || op == glslang::EOpBreak || op == glslang::EOpReturn || op == glslang::EOpKill;
+        return true;
+      }
+    } branches;
+    body.traverse(&branches);
+    return branches.found;
+  }
 };
 
 class Iterations : public glslang::TIntermTraverser {

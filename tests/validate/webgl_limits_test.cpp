@@ -111,6 +111,29 @@ TEST(LoopIndex, AnArrayReadPastItsEndByALoopIndexIsAWarning) {
   EXPECT_NE(seen[0].find("7: u_K[i]: i runs from 0 to 1 (the loop at line 6)"), std::string::npos) << seen[0];
   EXPECT_NE(seen[0].find("u_K has 1 element"), std::string::npos) << seen[0];
   EXPECT_NE(seen[1].find("9: u_L[j]: j runs from 2 to 0"), std::string::npos) << seen[1];
+  // Under a mode switch's if, the index is still read past the end.
+  const std::string switched =
+      "precision mediump float;\nuniform vec3 u_K[1];\nuniform float u_Mode;\n"
+      "void main() {\n"
+      "  vec3 c = vec3(0.0);\n"
+      "  for (int i = 0; i < 2; i++) { if (u_Mode == 1.0) { c += u_K[i]; } else { c -= u_K[i]; } }\n"
+      "  gl_FragColor = vec4(c, 1.0);\n"
+      "}\n";
+  int warned = 0;
+  for (const auto& d : validate(kVertex, switched).diagnostics) warned += d.message.find("past its last element") != std::string::npos;
+  EXPECT_EQ(warned, 1);  // one line, said once
+  // Where the loop may end early, or the index is guarded, its range proves nothing: silent.
+  const std::string guarded =
+      "precision mediump float;\nuniform vec3 u_K[1];\nuniform int u_n;\n"
+      "void main() {\n"
+      "  vec3 c = vec3(0.0);\n"
+      "  for (int i = 0; i < 4; i++) { if (i >= u_n) break; c += u_K[i]; }\n"
+      "  for (int i = 0; i < 4; i++) { if (i < 1) c += u_K[i]; }\n"
+      "  for (int i = 0; i < 4; i++) c += i == 0 ? u_K[i] : vec3(0.0);\n"
+      "  gl_FragColor = vec4(c, 1.0);\n"
+      "}\n";
+  for (const auto& d : validate(kVertex, guarded).diagnostics)
+    EXPECT_EQ(d.message.find("past its last element"), std::string::npos) << d.line << ": " << d.message;
 }
 
 TEST(WebglText, EveryLineKeptAndTheBrowsersWarningsLocated) {
