@@ -31,11 +31,28 @@ Vec3<T> widen(const glm::dvec3& v) {
   return Vec3<T>(T(v.x), T(v.y), T(v.z));
 }
 
+// The P that L = light − P starts from, in eye space: the point, or the
+// wrong models' normalised one. The view is rigid, so the world-space P
+// normalised is (P − o)/|P − o| + o in eye space, o the world's origin.
+template <typename T>
+Vec3<T> pointTowardsLightIn(const glm::dvec3& positionEye, const EyeLight& light, PointNormalised how) {
+  const Vec3<T> P = widen<T>(positionEye);
+  switch (how) {
+    case PointNormalised::No: return P;
+    case PointNormalised::InEye: return glm::normalize(P);
+    case PointNormalised::InWorld: {
+      const Vec3<T> origin = widen<T>(light.worldOriginEye);
+      return glm::normalize(P - origin) + origin;
+    }
+  }
+  return P;
+}
+
 // L = light − P as the options read it (which light position, which P).
 template <typename T>
 Vec3<T> towardsLightIn(const glm::dvec3& positionEye, const EyeLight& light, const LightingOptions& o) {
-  const Vec3<T> P = o.pointNormalised ? glm::normalize(widen<T>(positionEye)) : widen<T>(positionEye);
-  return widen<T>(o.lightPositionsInWorld ? light.light.positionWorld : light.positionEye) - P;
+  return widen<T>(o.lightPositionsInWorld ? light.light.positionWorld : light.positionEye) -
+         pointTowardsLightIn<T>(positionEye, light, o.pointNormalised);
 }
 
 // The lecture's sum in precision T; one line per term.
@@ -44,7 +61,7 @@ Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const 
               const Material& m, const LightingOptions& o, LightingTerms* terms, std::vector<LightGeometry>* geometry,
               const InterpolatedDirections* directions = nullptr) {
   const Vec3<T> N = widen<T>(normalEye);
-  const Vec3<T> P = o.pointNormalised ? glm::normalize(widen<T>(positionEye)) : widen<T>(positionEye);
+  const Vec3<T> P = widen<T>(positionEye);  // V and the distance to the eye: the point as it is
   const T shininess = T(o.fixedShininess > 0.0 ? o.fixedShininess : m.shininess);
   Vec3<T> emissive(T(0)), ambient(T(0)), diffuse(T(0)), specular(T(0));
   if (!o.emissivePerLight) emissive = widen<T>(m.emissive);
@@ -55,7 +72,7 @@ Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const 
     const Vec3<T> lightPos = widen<T>(o.lightPositionsInWorld ? light.positionWorld
                                       : o.lightMovedByModel  ? eyeLight.positionEyeMovedByModel
                                                              : eyeLight.positionEye);
-    const Vec3<T> toLight = lightPos - P;
+    const Vec3<T> toLight = lightPos - pointTowardsLightIn<T>(positionEye, eyeLight, o.pointNormalised);
     const Vec3<T> L = glm::normalize(given ? widen<T>(directions->towardsLights[i]) : toLight);  // unit, towards the light
     const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(given ? widen<T>(directions->towardsEye) : -P);  // unit, towards the eye
     const T d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)

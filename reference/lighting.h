@@ -17,6 +17,9 @@
 namespace reference {
 
 enum class Specular { None, Phong, BlinnPhong };
+// Where a wrong model normalises P before L = light − P: eye-space code
+// normalises the eye-space P, world-space code the world-space one.
+enum class PointNormalised { No, InEye, InWorld };
 enum class AttenuationDistance { ToLight, ToEye, OfUnitVector };
 // Wrong readings of the attenuation formula the scene's light asks for.
 enum class AttenuationChange {
@@ -35,7 +38,7 @@ struct LightingOptions {
   // Wrong models (false/default = correct).
   bool lightPositionsInWorld = false;  // light world position used with eye-space points
   bool reflectLAboutN = false;         // reflect(L, N) instead of reflect(−L, N)
-  bool pointNormalised = false;        // P normalised before L = light − P
+  PointNormalised pointNormalised = PointNormalised::No;  // P normalised before L = light − P
   bool halfVectorUnit = true;          // H normalised
   bool clampSpecular = true;           // max(0, R·V)
   double fixedShininess = 0.0;         // > 0: Se replaced by this
@@ -55,6 +58,7 @@ struct EyeLight {
   Light light;
   glm::dvec3 positionEye{0.0};
   glm::dvec3 positionEyeMovedByModel{0.0};  // eyeFromWorld · worldFromModel · position: the wrong model that moves it
+  glm::dvec3 worldOriginEye{0.0};           // eyeFromWorld · (0, 0, 0): the wrong model that normalises the world-space P
 };
 
 struct LightingTerms {

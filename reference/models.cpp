@@ -29,7 +29,8 @@ ShadingContext makeShadingContext(const Scene& scene) {
   c.transforms = deriveTransforms(scene);
   for (const auto& light : scene.lights) {
     c.lights.push_back({light, glm::dvec3(c.transforms.eyeFromWorld * glm::dvec4(light.positionWorld, 1.0)),
-                        glm::dvec3(c.transforms.eyeFromModel * glm::dvec4(light.positionWorld, 1.0))});
+                        glm::dvec3(c.transforms.eyeFromModel * glm::dvec4(light.positionWorld, 1.0)),
+                        glm::dvec3(c.transforms.eyeFromWorld * glm::dvec4(0.0, 0.0, 0.0, 1.0))});
   }
   return c;
 }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <vector>
 
 namespace {
 
@@ -36,10 +37,8 @@ struct NotDiagnosed {
   const char* wrongModel;
   const char* why;
 };
-const NotDiagnosed kNotDiagnosed[] = {
-    {"4-phong-diffuse", "point-normalised",
-     "the shader normalises the world-space P; the catalogue's model normalises the eye-space P, so no wrong model matches (the divergence names toLight's line)"},
-};
+// None today: add {step, wrong model, why} when a mutant cannot be named.
+const std::vector<NotDiagnosed> kNotDiagnosed{};
 
 // At least three per step; each `find` must occur in the bundled file.
 const Mutant kMutants[] = {
@@ -61,7 +60,7 @@ const Mutant kMutants[] = {
     {"3-specular", "vertex", "ambient + diffuse + specular", "ambient + specular", ""},
     {"4-phong-diffuse", "fragment", "vec3 normal = normalize(v_Normal);", "vec3 normal = v_Normal;", "normal-not-renormalised"},
     {"4-phong-diffuse", "fragment", "u_Lamp0Diff * u_Kd * nDotL", "u_Lamp0Diff * u_Kd", ""},
-    {"4-phong-diffuse", "fragment", "u_Lamp0Pos - v_Position", "u_Lamp0Pos - normalize(v_Position)", "point-normalised"},
+    {"4-phong-diffuse", "fragment", "u_Lamp0Pos - v_Position", "u_Lamp0Pos - normalize(v_Position)", "point-normalised-in-world"},
     {"4-phong-specular", "fragment", "pow(rDotV, u_Kshiny)", "pow(rDotV, 20.0)", "shininess-fixed-20", "the specular exponent is 20"},
     {"4-phong-specular", "fragment", "reflect(-lightDirection, normal)", "reflect(lightDirection, normal)", "reflect-l-about-n"},
     {"4-phong-specular", "fragment", "vec3 normal = normalize(v_Normal);", "vec3 normal = v_Normal;", "normal-not-renormalised"},

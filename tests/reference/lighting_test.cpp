@@ -38,6 +38,21 @@ TEST(Lighting, LightAlongTheNormalGivesFullDiffuse) {
   EXPECT_NEAR(t.diffuse.g, 0.6, 1e-15);
 }
 
+TEST(Lighting, APointNormalisedInWorldSpaceIsTheWorldPointMadeUnit) {
+  // The camera 5 along world z, looking down −z: eyeFromWorld moves by (0, 0, −5).
+  const glm::dvec3 originEye{0, 0, -5};
+  const glm::dvec3 pointWorld{0, 3, 4};  // |P| = 5, so normalize(P) = (0, 0.6, 0.8)
+  EyeLight light = lightAt({1, 2, 3});  // in eye space; only its eye position is used here
+  light.worldOriginEye = originEye;
+  LightingOptions o;
+  o.pointNormalised = reference::PointNormalised::InWorld;
+  const glm::dvec3 towards = reference::towardsLight(pointWorld + originEye, light, o);
+  EXPECT_NEAR(glm::length(towards - (light.positionEye - (glm::dvec3{0, 0.6, 0.8} + originEye))), 0.0, 1e-12);
+  o.pointNormalised = reference::PointNormalised::InEye;  // the eye-space P (0, 3, −1) made unit instead
+  EXPECT_NEAR(glm::length(reference::towardsLight(pointWorld + originEye, light, o) -
+                          (light.positionEye - glm::normalize(glm::dvec3{0, 3, -1}))), 0.0, 1e-12);
+}
+
 TEST(Lighting, LightBehindTheSurfaceGivesNoDiffuseButAmbient) {
   // L = −N: max(0, N·L) = 0; ambient Ia·Ka stays.
   const auto t = reference::lightPoint(kP, kN, {lightAt({0, 0, -5})}, white(10), {});
