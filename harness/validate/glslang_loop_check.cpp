@@ -88,17 +88,12 @@ std::optional<LoopRange> rangeOf(const glslang::TIntermAggregate* wrapper, glsla
   return LoopRange{index, test->getLeft()->getAsSymbolNode()->getName().c_str(), trips, *start, *start + *step * double(std::max(trips - 1, 0LL))};
 }
 
-std::optional<long long> tripCount(const glslang::TIntermAggregate* wrapper, glslang::TIntermLoop& loop) {
-  const auto range = rangeOf(wrapper, loop);
-  if (!range) return std::nullopt;
-  return range->count;
-}
-
-// Each `a[i]` inside a loop on i whose range leaves a's elements.
-class PastTheEnd : public glslang::TIntermTraverser {
+// Walks the tree handing each loop its range (nothing where rangeOf finds
+// none) on the way in, and saying when it is left. glslang puts a for loop
+// and its initialiser in a sequence of their own, seen before the loop.
+class ForLoops : public glslang::TIntermTraverser {
  public:
-  explicit PastTheEnd(const PreparedSource& source) : TIntermTraverser(true, false, true), source_(source) {}
-  std::vector<Diagnostic> found;
+  ForLoops() : TIntermTraverser(true, false, true) {}
 
   bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
     if (const auto* loop = visit == glslang::EvPreVisit ? forLoopIn(*node) : nullptr) wrappers_[loop] = node;
@@ -107,17 +102,27 @@ class PastTheEnd : public glslang::TIntermTraverser {
 
   bool visitLoop(glslang::TVisit visit, glslang::TIntermLoop* loop) override {
     if (visit == glslang::EvPostVisit) {
-      ranges_.pop_back();
+      leaveLoop();
       return true;
     }
     const auto wrapper = wrappers_.find(loop);
-    auto range = rangeOf(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop);
-    // A loop that may end early (`if (i >= u_count) break;`) may never reach
-    // the indices past the end: its range proves nothing.
-    if (range && loop->getBody() && leavesEarly(*loop->getBody())) range.reset();
-    ranges_.push_back({range.value_or(LoopRange{}), loop->getLoc().line});
+    enterLoop(*loop, rangeOf(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop));
     return true;
   }
+
+ protected:
+  virtual void enterLoop(glslang::TIntermLoop& loop, std::optional<LoopRange> range) = 0;
+  virtual void leaveLoop() = 0;
+
+ private:
+  std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
+};
+
+// Each `a[i]` inside a loop on i whose range leaves a's elements.
+class PastTheEnd : public ForLoops {
+ public:
+  explicit PastTheEnd(const PreparedSource& source) : source_(source) {}
+  std::vector<Diagnostic> found;
 
   // An index under an `if` or `?:` whose condition reads it may be guarded
   // (`if (i < 1)`): not judged. A condition on something else (a mode
@@ -168,8 +173,15 @@ class PastTheEnd : public glslang::TIntermTraverser {
   }
 
  private:
+  void enterLoop(glslang::TIntermLoop& loop, std::optional<LoopRange> range) override {
+    // A loop that may end early (`if (i >= u_count) break;`) may never reach
+    // the indices past the end: its range proves nothing.
+    if (range && loop.getBody() && leavesEarly(*loop.getBody())) range.reset();
+    ranges_.push_back({range.value_or(LoopRange{}), loop.getLoc().line});
+  }
+  void leaveLoop() override { ranges_.pop_back(); }
+
   const PreparedSource& source_;
-  std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
   struct Around {
     LoopRange range;
     int line = 0;
@@ -192,30 +204,20 @@ class PastTheEnd : public glslang::TIntermTraverser {
   }
 };
 
-class Iterations : public glslang::TIntermTraverser {
+class Iterations : public ForLoops {
  public:
-  explicit Iterations(const PreparedSource& source) : TIntermTraverser(true, false, true), source_(source) {}
+  explicit Iterations(const PreparedSource& source) : source_(source) {}
   LoopBudget budget;
 
-  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
-    // glslang puts a for loop and its initialiser in a sequence of their own.
-    if (const auto* loop = visit == glslang::EvPreVisit ? forLoopIn(*node) : nullptr) wrappers_[loop] = node;
-    return true;
-  }
-
-  bool visitLoop(glslang::TVisit visit, glslang::TIntermLoop* loop) override {
-    if (visit == glslang::EvPostVisit) {
-      multipliers_.pop_back();
-      return true;
-    }
-    const auto wrapper = wrappers_.find(loop);
-    const long long count = tripCount(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop).value_or(1);
+ private:
+  void enterLoop(glslang::TIntermLoop& loop, std::optional<LoopRange> range) override {
+    const long long count = range ? range->count : 1;
     const long long around = multipliers_.empty() ? 1 : multipliers_.back();
     const long long here = (long long)std::min(1e15, double(around) * double(count));
     budget.iterations = (long long)std::min(1e15, double(budget.iterations) + double(here));
     if (budget.iterations > kLlvmpipeLoopIterations && !budget.overBudget) {
-      const SourceLine where = source_.map(loop->getLoc().line);
-      budget.overBudget = Diagnostic{where.file, where.line, loop->getLoc().column, Severity::Warning,
+      const SourceLine where = source_.map(loop.getLoc().line);
+      budget.overBudget = Diagnostic{where.file, where.line, loop.getLoc().column, Severity::Warning,
                                      "with this loop the shader runs " + std::to_string(budget.iterations) +
                                          " loop iterations or more per pixel or vertex; Mesa's llvmpipe, which draws here, stops a shader after " +
                                          std::to_string(kLlvmpipeLoopIterations) +
@@ -223,12 +225,10 @@ class Iterations : public glslang::TIntermTraverser {
                                      "phongcheck"};
     }
     multipliers_.push_back(here);
-    return true;
   }
+  void leaveLoop() override { multipliers_.pop_back(); }
 
- private:
   const PreparedSource& source_;
-  std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
   std::vector<long long> multipliers_;
 };
 
