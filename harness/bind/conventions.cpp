@@ -121,70 +121,72 @@ std::optional<std::string> materialFieldQuantity(std::string field) {
   return std::nullopt;
 }
 
-// A struct's field, in lower case: u_lampset[1].diff, u_light0.id, u_lights[1].is,
-// u_matlset[0].shiny, u_material.kd. The light index is the array's or the
-// name's digit; a struct that is neither a lamp, light nor material is no convention.
-std::optional<std::string> structFieldQuantity(const std::string& name) {
+// A struct's field in lower case, taken apart: u_lampset[1].diff is
+// ("u_lampset", 1, "diff"), u_light0.id ("u_light", 0, "id"), u_material.kd
+// ("u_material", 0, "kd"). The index is the array's or the name's last
+// digit, 0 to 7.
+struct StructField {
+  std::string base;
+  int index = 0;
+  std::string field;
+};
+std::optional<StructField> structFieldOf(const std::string& name) {
   const auto dot = name.rfind('.');
   if (dot == std::string::npos) return std::nullopt;
-  std::string base = name.substr(0, dot);
-  const std::string field = name.substr(dot + 1);
+  StructField out{name.substr(0, dot), 0, name.substr(dot + 1)};
   std::string index = "0";
-  if (const auto open = base.find('['); open != std::string::npos) {
-    index = base.substr(open + 1, base.find(']') - open - 1);
-    base = base.substr(0, open);
-  } else if (!base.empty() && std::isdigit(static_cast<unsigned char>(base.back()))) {
-    index = base.substr(base.size() - 1);
+  if (const auto open = out.base.find('['); open != std::string::npos) {
+    index = out.base.substr(open + 1, out.base.find(']') - open - 1);
+    out.base.resize(open);
+  } else if (!out.base.empty() && std::isdigit(static_cast<unsigned char>(out.base.back()))) {
+    index = out.base.substr(out.base.size() - 1);
+    out.base.pop_back();
   }
-  if (index.size() != 1 || !std::isdigit(static_cast<unsigned char>(index[0])) || index[0] > '7') return std::nullopt;
-  if (base.find("lamp") != std::string::npos || base.find("light") != std::string::npos) {
-    if (const auto f = lightFieldQuantity(field)) return "light[" + index + "]." + *f;
-  } else if (base.find("mat") != std::string::npos && index == "0") {
-    if (const auto f = materialFieldQuantity(field)) return "material." + *f;
-  }
-  return std::nullopt;
+  if (index.size() != 1 || index[0] < '0' || index[0] > '7') return std::nullopt;
+  out.index = index[0] - '0';
+  return out;
 }
 
-// The set of lights a lower-case name belongs to and its index in that set:
-// ("u_lampset", 1) for u_lampset[1].diff, ("u_lamp", 0) for u_lamp0pos.
-struct LightSlot {
+bool namesALight(const std::string& base) {
+  return base.find("lamp") != std::string::npos || base.find("light") != std::string::npos;
+}
+
+// A per-light name in lower case: the set of lights it belongs to, its
+// index in that set and the light quantity it holds. The course starter's
+// flat u_lamp<i>pos/amb/diff/spec (set "u_lamp") and the fields of a lamp
+// or light struct (set: the struct's name).
+struct LightName {
   std::string set;
   int index = 0;
+  std::string quantity;  // position_world, ambient, …
 };
-std::optional<LightSlot> lightSlotOf(const std::string& lowered) {
+std::optional<LightName> lightNameOf(const std::string& lowered) {
   static const std::regex flatLamp(R"(^(u_lamp)([0-7])(pos|amb|diff|spec)$)");
   std::smatch m;
-  if (std::regex_match(lowered, m, flatLamp)) return LightSlot{m[1].str(), m[2].str()[0] - '0'};
-  const auto dot = lowered.rfind('.');
-  if (dot == std::string::npos || !lightFieldQuantity(lowered.substr(dot + 1))) return std::nullopt;
-  std::string base = lowered.substr(0, dot);
-  char index = '0';
-  if (const auto open = base.find('['); open != std::string::npos) {
-    if (base.size() < open + 3) return std::nullopt;
-    index = base[open + 1];
-    base.resize(open);
-  } else if (!base.empty() && std::isdigit(static_cast<unsigned char>(base.back()))) {
-    index = base.back();
-    base.pop_back();
-  }
-  if (index < '0' || index > '7' || (base.find("lamp") == std::string::npos && base.find("light") == std::string::npos)) return std::nullopt;
-  return LightSlot{base, index - '0'};
+  if (std::regex_match(lowered, m, flatLamp)) return LightName{m[1].str(), m[2].str()[0] - '0', *lightFieldQuantity(m[3])};
+  const auto field = structFieldOf(lowered);
+  if (!field || !namesALight(field->base)) return std::nullopt;
+  const auto quantity = lightFieldQuantity(field->field);
+  if (!quantity) return std::nullopt;
+  return LightName{field->base, field->index, *quantity};
 }
 
-// A name in lower case against the tables, the course starter's per-light
-// patterns (flat u_Lamp<i>Pos/Amb/Diff/Spec; u_LampSet[i].pos/… and
-// u_MatlSet[0].emit/… are struct fields) and the struct field sets.
+// A name in lower case against the tables, the per-light names above, the
+// flat material names (u_Ka, u_Kshiny, …) and a material struct's fields
+// (u_matlset[0].emit, u_material.kd: one material, index 0).
 std::optional<std::string> lowerCaseQuantity(const std::string& lowered) {
   for (const auto& c : kConventions)
     if (asciiLower(std::string(c.variable)) == lowered) return std::string(c.quantity);
   for (const auto& c : kAliases)
     if (c.variable == lowered) return std::string(c.quantity);
-  static const std::regex flatLamp(R"(^u_lamp([0-7])(pos|amb|diff|spec)$)");
+  if (const auto light = lightNameOf(lowered)) return "light[" + std::to_string(light->index) + "]." + light->quantity;
   static const std::regex flatMaterial(R"(^u_(ke|ka|kd|ks|kshiny|se)$)");
   std::smatch m;
-  if (std::regex_match(lowered, m, flatLamp)) return "light[" + m[1].str() + "]." + *lightFieldQuantity(m[2]);
   if (std::regex_match(lowered, m, flatMaterial)) return "material." + *materialFieldQuantity(m[1]);
-  return structFieldQuantity(lowered);
+  const auto field = structFieldOf(lowered);
+  if (!field || namesALight(field->base) || field->base.find("mat") == std::string::npos || field->index != 0) return std::nullopt;
+  if (const auto f = materialFieldQuantity(field->field)) return "material." + *f;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -208,7 +210,7 @@ ProgramConventions::ProgramConventions(const std::vector<std::string>& inputName
   std::vector<std::pair<std::string, std::set<int>>> sets;
   for (const auto& name : inputNames) {
     if (name.size() > 64 || !conventionalQuantity(name)) continue;
-    const auto slot = lightSlotOf(asciiLower(name));
+    const auto slot = lightNameOf(asciiLower(name));
     if (!slot) continue;
     auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == slot->set; });
     if (it == sets.end()) it = sets.insert(sets.end(), {slot->set, {}});
@@ -226,7 +228,7 @@ ProgramConventions::ProgramConventions(const std::vector<std::string>& inputName
 std::optional<Quantity> ProgramConventions::quantity(const std::string& variableName) const {
   auto q = conventionalQuantity(variableName);
   if (!q || offsets_.empty() || !infoOf(q->kind).perLight) return q;
-  if (const auto slot = lightSlotOf(asciiLower(variableName)))
+  if (const auto slot = lightNameOf(asciiLower(variableName)))
     if (const auto it = offsets_.find(slot->set); it != offsets_.end()) q->light += it->second;
   return q;
 }
