@@ -19,6 +19,7 @@ add_executable(harness_tests
   validate/webgl_names_test.cpp
   validate/complexity_test.cpp
   validate/webgl_limits_test.cpp
+  validate/hidden_locals_test.cpp
   validate/webgl_text_test.cpp
   init/discover_test.cpp
   diagnose/undefined_ops_test.cpp

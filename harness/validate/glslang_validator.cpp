@@ -6,6 +6,7 @@
 #include "harness/validate/glslang_complexity.h"
 #include "harness/validate/glslang_facts.h"
 #include "harness/validate/glslang_global_init.h"
+#include "harness/validate/glslang_hidden_locals.h"
 #include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_resource_limits.h"
 #include "harness/validate/glslang_stage_io.h"
@@ -171,6 +172,8 @@ class GlslangValidator final : public Validator {
       }
       auto pastTheEnd = glslang_detail::indicesPastTheEnd(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), pastTheEnd.begin(), pastTheEnd.end());
+      auto hidden = glslang_detail::checkHiddenLocals(*shader->getIntermediate(), *source);
+      result.diagnostics.insert(result.diagnostics.end(), hidden.begin(), hidden.end());
       auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());
       auto globals = glslang_detail::checkGlobalInitialisers(*shader->getIntermediate(), *source);

@@ -1,0 +1,101 @@
+#include "harness/validate/glslang_hidden_locals.h"
+
+#include <glslang/Include/intermediate.h>
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include <fmt/format.h>
+
+#include <map>
+#include <set>
+#include <string>
+
+namespace phongcheck::glslang_detail {
+namespace {
+
+struct Place {
+  int line = 0, column = 0;
+  auto operator<=>(const Place&) const = default;
+};
+
+// One variable as a function sees it: where it is first named (its
+// declaration, for a local or a parameter), where last, and whether
+// anything reads it.
+struct Variable {
+  std::string name;
+  bool local = false;  // declared in a block of this function (not a parameter, not a global)
+  Place first{INT32_MAX, INT32_MAX}, last{0, 0};
+  bool read = false;
+};
+
+// Every symbol of every function, by function and symbol id; a symbol that
+// only receives an assignment (`x = …`, `x.y = …`, `x[i] = …`) is written,
+// not read.
+class Uses : public glslang::TIntermTraverser {
+ public:
+  std::map<const glslang::TIntermAggregate*, std::map<long long, Variable>> byFunction;
+
+  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
+    if (node->getOp() == glslang::EOpFunction) function_ = visit == glslang::EvPreVisit ? node : nullptr;
+    return true;
+  }
+
+  bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
+    if (visit != glslang::EvPreVisit || node->getOp() != glslang::EOpAssign) return true;
+    TIntermNode* target = node->getLeft();
+    while (auto* part = target->getAsBinaryNode()) {
+      const auto op = part->getOp();
+      if (op != glslang::EOpIndexDirect && op != glslang::EOpIndexIndirect && op != glslang::EOpIndexDirectStruct &&
+          op != glslang::EOpVectorSwizzle)
+        break;
+      target = part->getLeft();
+    }
+    if (auto* symbol = target->getAsSymbolNode()) written_.insert(symbol);
+    return true;
+  }
+
+  void visitSymbol(glslang::TIntermSymbol* node) override {
+    if (!function_) return;
+    Variable& v = byFunction[function_][node->getId()];
+    v.name = node->getName().c_str();
+    v.local = node->getQualifier().storage == glslang::EvqTemporary;
+    const Place at{node->getLoc().line, node->getLoc().column};
+    v.first = std::min(v.first, at);
+    v.last = std::max(v.last, at);
+    v.read = v.read || !written_.count(node);
+  }
+
+ private:
+  const glslang::TIntermAggregate* function_ = nullptr;
+  std::set<const glslang::TIntermSymbol*> written_;
+};
+
+}  // namespace
+
+std::vector<Diagnostic> checkHiddenLocals(const glslang::TIntermediate& intermediate, const PreparedSource& source) {
+  std::vector<Diagnostic> out;
+  Uses uses;
+  if (auto* root = intermediate.getTreeRoot()) root->traverse(&uses);
+  for (const auto& [function, variables] : uses.byFunction) {
+    for (const auto& [innerId, inner] : variables) {
+      if (!inner.local || inner.read || inner.name.empty()) continue;
+      // The outer one: declared before the inner, and named again after it,
+      // so the inner one was declared while the outer was still in scope.
+      // Of several, the latest declared.
+      const Variable* outer = nullptr;
+      for (const auto& [id, v] : variables)
+        if (id != innerId && v.name == inner.name && v.first < inner.first && inner.first < v.last && (!outer || outer->first < v.first))
+          outer = &v;
+      if (!outer) continue;
+      const SourceLine at = source.map(inner.first.line);
+      out.push_back({at.file, at.line, inner.first.column, Severity::Warning,
+                     fmt::format("`{0}` declared here hides the `{0}` of line {1}, and nothing reads what this `{0}` is given: "
+                                 "line {2} reads the other one, which this does not change; to assign that one, leave out the type "
+                                 "(`{0} = …`)",
+                                 inner.name, source.map(outer->first.line).line, source.map(outer->last.line).line),
+                     "phongcheck"});
+    }
+  }
+  return out;
+}
+
+}  // namespace phongcheck::glslang_detail

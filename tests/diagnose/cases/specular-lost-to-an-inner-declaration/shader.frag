@@ -1,0 +1,31 @@
+precision highp float;
+uniform vec3 u_Lamp0Pos;     // world space
+uniform vec3 u_Lamp0Amb;
+uniform vec3 u_Lamp0Diff;
+uniform vec3 u_Lamp0Spec;
+uniform vec3 u_Ke;
+uniform vec3 u_Ka;
+uniform vec3 u_Kd;
+uniform vec3 u_Ks;
+uniform float u_Kshiny;
+uniform vec3 u_eyePosWorld;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+
+void main() {
+  vec3 N = normalize(v_Normal);
+  vec3 L = normalize(u_Lamp0Pos - v_Position);
+  vec3 V = normalize(u_eyePosWorld - v_Position);
+  float nDotL = max(dot(N, L), 0.0);
+  float shine = 0.0;
+  if (nDotL > 0.0) {
+    vec3 R = reflect(-L, N);
+    float shine = pow(max(dot(R, V), 0.0), u_Kshiny);
+  }
+  vec3 emissive = u_Ke;
+  vec3 ambient = u_Lamp0Amb * u_Ka;
+  vec3 diffuse = u_Lamp0Diff * u_Kd * nDotL;
+  vec3 specular = u_Lamp0Spec * u_Ks * shine;
+  vec3 colour = emissive + ambient + diffuse + specular;
+  gl_FragColor = vec4(colour, 1.0);
+}
