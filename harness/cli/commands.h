@@ -88,6 +88,8 @@ struct WatchCommand {
   std::string step;
   std::string vertexFile, fragmentFile;
   std::vector<std::string> binds, sets;
+  WebglTarget webgl;                // with --step, as check's --webgl and --extension
+  std::vector<std::string> limits;  // with --step, as check's --limit
 };
 
 struct GradeCommand {

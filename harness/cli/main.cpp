@@ -72,6 +72,18 @@ void addCommon(CLI::App& app, phongcheck::CommonOptions& common) {
   addFaultInjection(app, common.fault);
 }
 
+// What the page compiles a pair for: the context, its extensions, raised
+// device limits (check, and watch with --step).
+void addPageOptions(CLI::App& app, phongcheck::WebglTarget& webgl, std::vector<std::string>& limits, const std::string& only) {
+  app.add_option("--webgl", webgl.webgl, "1 (default) or 2: the page's context; GLSL ES 3.00 needs a WebGL 2 one" + only)
+      ->check(CLI::IsMember({1, 2}));
+  app.add_option("--extension", webgl.extensions, "an extension the page enables (OES_standard_derivatives, …)" + only)
+      ->take_all()
+      ->check(CLI::IsMember(phongcheck::shaderExtensionNames()));
+  app.add_option("--limit", limits, "KEY=N: a device limit the course's machines have (max_fragment_uniform_vectors=64, …)" + only)
+      ->allow_extra_args(false);  // one value each time (it repeats), so the shaders after it stay positional
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"phongcheck: checks WebGL Phong-lighting shaders step by step against a CPU reference"};
   app.set_version_flag("--version", phongcheck::kVersion);
@@ -84,13 +96,7 @@ int dispatch(int argc, char** argv) {
   checkApp->add_option("FRAG", check.fragmentFile, "fragment shader file")->required();
   checkApp->add_option("--bind", check.binds, "NAME=QUANTITY: what the shader's input NAME receives")->take_all();
   checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all();
-  checkApp->add_option("--webgl", check.webgl.webgl, "1 (default) or 2: the page's context; GLSL ES 3.00 needs a WebGL 2 one")
-      ->check(CLI::IsMember({1, 2}));
-  checkApp->add_option("--extension", check.webgl.extensions, "an extension the page enables (OES_standard_derivatives, …)")
-      ->take_all()
-      ->check(CLI::IsMember(phongcheck::shaderExtensionNames()));
-  checkApp->add_option("--limit", check.limits, "KEY=N: a device limit the course's machines have (max_fragment_uniform_vectors=64, …)")
-      ->allow_extra_args(false);  // one value each time (it repeats), so the shaders after it stay positional
+  addPageOptions(*checkApp, check.webgl, check.limits, "");
   checkApp->add_option("--points", check.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*checkApp, check.common);
 
@@ -125,6 +131,7 @@ int dispatch(int argc, char** argv) {
   watchApp->add_option("--step", watch.step, "watch one shader pair against this step");
   watchApp->add_option("--bind", watch.binds, "NAME=QUANTITY (with --step)")->take_all();
   watchApp->add_option("--set", watch.sets, "NAME=VALUE[,VALUE…] (with --step)")->take_all();
+  addPageOptions(*watchApp, watch.webgl, watch.limits, " (with --step)");
   addCommon(*watchApp, watch.common);
   watchApp->remove_option(watchApp->get_option("--junit"));
   watchApp->remove_option(watchApp->get_option("--json"));
@@ -224,6 +231,10 @@ int dispatch(int argc, char** argv) {
       if (watch.step.empty() && watchTargets.size() == 1) watch.submission = watchTargets[0];
       else if (!watch.step.empty() && watchTargets.size() == 2) watch.vertexFile = watchTargets[0], watch.fragmentFile = watchTargets[1];
       else return phongcheck::usageError("watch takes a submission folder, or --step ID with the vertex and fragment files");
+      if (watch.step.empty() && (!watch.binds.empty() || !watch.sets.empty() || !watch.limits.empty() ||
+                                 !watch.webgl.extensions.empty() || watch.webgl.webgl != phongcheck::WebglTarget{}.webgl))
+        return phongcheck::usageError("--bind, --set, --webgl, --extension and --limit go with --step; a submission says them in its "
+                                      "phongcheck.toml ([bind], [set], [webgl])");
       return phongcheck::runWatch(watch);
     }
   } catch (const std::exception& e) {

@@ -78,7 +78,7 @@ struct WatchPlan {
 WatchPlan makePlan(const WatchCommand& command, const CommonOptions& common) {
   WatchPlan plan;
   if (!command.step.empty()) {
-    CheckCommand check{common, command.step, command.vertexFile, command.fragmentFile, command.binds, command.sets};
+    CheckCommand check{common, command.step, command.vertexFile, command.fragmentFile, command.binds, command.sets, command.webgl, command.limits};
     PairCommand prepared = preparePairCommand(check);
     if (prepared.exitCode) return {{}, {}, {}, prepared.exitCode};
     plan.suite = std::move(prepared.suite);

@@ -100,7 +100,7 @@ ResourceCheck checkResourceLimits(const std::vector<ActiveVariable>& attributes,
   std::vector<Diagnostic>& out = check.diagnostics;
   // At the default limits what every WebGL device has: a device with more would link it.
   const std::string raise =
-      " (a course that targets more capable devices can raise it in phongcheck.toml's [webgl] table, or with check's --limit KEY=N)";
+      " (a course that targets more capable devices can raise it in phongcheck.toml's [webgl] table, or with --limit KEY=N on check and watch --step)";
 
   std::vector<PackedVarying> varyings;
   for (const auto& [name, v] : fragmentIo.varyings)

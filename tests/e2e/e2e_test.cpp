@@ -493,6 +493,7 @@ class Watch : public ::testing::Test {
     // A diagnosis under ASan takes many times its usual seconds.
     if (phongcheck::kAddressSanitizer && std::find(args.begin(), args.end(), "--timeout") == args.end())
       args.insert(args.end(), {"--timeout", "120"});
+    std::ofstream(scratch_ / "out", std::ios::trunc);  // before the fork: a second start must not read the first one's checks
     pid_ = fork();
     ASSERT_GE(pid_, 0);
     if (pid_ == 0) {
@@ -590,6 +591,23 @@ TEST_F(Watch, AShaderThatHangsTimesOutAndWatchingGoesOn) {
   EXPECT_NE(check.find("4-phong-specular  timeout"), std::string::npos) << check;
   write("lit.frag", good);
   EXPECT_NE(lastCheck(waitForChecks(3)).find("4-phong-specular  pass"), std::string::npos);
+  stop();
+}
+
+// `watch --step` takes the page's options as `check` does: nine varyings
+// pass WebGL's guaranteed eight only where --limit says the machine has more.
+TEST_F(Watch, APageLimitOnTheCommandLineReachesTheCheck) {
+  const fs::path nine = kCases / "webgl-limits-check-raises-on-its-command-line";
+  fs::copy_file(nine / "nine.vert", scratch_ / "phong.vert", fs::copy_options::overwrite_existing);
+  fs::copy_file(nine / "nine.frag", scratch_ / "lit.frag", fs::copy_options::overwrite_existing);
+  start();
+  std::string check = lastCheck(waitForChecks(1));
+  EXPECT_NE(check.find("4-phong-specular  invalid"), std::string::npos) << check;
+  stop();
+  start({"--limit", "max_varying_vectors=15"});
+  check = lastCheck(waitForChecks(1));
+  EXPECT_EQ(check.find("invalid"), std::string::npos) << check;  // drawn and judged: a normals shader fails this step
+  EXPECT_NE(check.find("4-phong-specular  fail"), std::string::npos) << check;
   stop();
 }
 
