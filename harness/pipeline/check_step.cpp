@@ -299,8 +299,19 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
   const SceneSpec& spec = step.scenes[chosen];
   const auto& worst = *result.scenes[chosen].comparison->worst;
   const reference::Mesh mesh = meshFor(spec);
-  result.scenes[chosen].probes = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, worst.x,
-                                                worst.y, context.validator, renderer);
+  auto& probes = result.scenes[chosen].probes;
+  probes = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, worst.x, worst.y,
+                          context.validator, renderer);
+  // A value lost to a second declaration of its name (GlslHiddenLocal):
+  // the AST proves why the variable kept its old value.
+  if (!probes || !probes->firstDiverging()) return;
+  ProbedVariable* first = &probes->variables.back();  // the first that diverges is the last probed
+  const bool perVertex = step.model.evaluation == reference::Evaluation::PerVertex;
+  const PreparedSource& source = perVertex ? context.validated.vertex : context.validated.fragment;
+  for (const auto& hidden : (perVertex ? context.validated.vertexFacts : context.validated.fragmentFacts).hiddenLocals) {
+    const SourceLine outer = source.map(hidden.outerLine);
+    if (hidden.name == first->name && outer.file == first->file && outer.line == first->line) first->lostToLine = source.map(hidden.line).line;
+  }
 }
 
 // A scene drawn and judged, with what its diagnosis needs afterwards: the

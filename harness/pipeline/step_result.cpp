@@ -21,6 +21,9 @@ std::string Divergence::sentence() const {
       s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, formatValues(v.value));
       if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, formatValues(v.closestValue));
       s += " — the first value that diverges";
+      if (v.lostToLine > 0)
+        s += fmt::format("; line {} declares another `{}` inside a block, and what that one is given never reaches this one", v.lostToLine,
+                         v.name);
     }
   }
   return s;

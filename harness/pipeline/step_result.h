@@ -27,6 +27,9 @@ struct ProbedVariable {
   std::string sameAs;   // it equals what an earlier variable already holds: that variable (a mix-up, like V = L)
   std::string closest;  // when it equals none: the nearest of the same size, and its value
   std::vector<double> closestValue;
+  // The first diverging variable's value lost to a second declaration of its
+  // name inside a block (GlslHiddenLocal): that declaration's line; 0: none.
+  int lostToLine = 0;
 };
 
 struct Divergence {

@@ -122,6 +122,7 @@ ojson sceneJson(const SceneResult& s) {
       ojson pv{{"name", v.name}, {"file", v.file}, {"line", v.line}, {"value", numbers(v.value)}, {"equals", v.equals}};
       if (!v.sameAs.empty()) pv["same_as"] = v.sameAs;
       if (!v.closest.empty()) pv["nearest"] = {{"name", v.closest}, {"value", numbers(v.closestValue)}};
+      if (v.lostToLine > 0) pv["lost_to_line"] = v.lostToLine;
       variables.push_back(std::move(pv));
     }
     const auto* first = s.probes->firstDiverging();
@@ -172,6 +173,7 @@ SceneResult sceneFrom(const json& j) {
     for (const auto& v : p.at("variables")) {
       ProbedVariable pv{v.at("name"), v.at("file"), v.at("line"), numbersFrom(v.at("value")), v.at("equals"), v.value("same_as", ""), {}, {}};
       if (v.contains("nearest")) pv.closest = v["nearest"]["name"], pv.closestValue = numbersFrom(v["nearest"]["value"]);
+      pv.lostToLine = v.value("lost_to_line", 0);
       d.variables.push_back(std::move(pv));
     }
     s.probes = std::move(d);

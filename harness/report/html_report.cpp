@@ -179,6 +179,8 @@ void writeProbes(std::string& out, const Divergence& d, const SourceLines& lines
     if (v.equals.empty()) {
       equals = "none of the reference's quantities";
       if (!v.closest.empty()) equals += " (nearest: " + htmlEscaped(v.closest) + " = " + formatValues(v.closestValue) + ")";
+      if (v.lostToLine > 0) equals += "; what " + placeText(lines, v.file, v.lostToLine) + " gives another <code>" + htmlEscaped(v.name) +
+                                      "</code> inside a block never reaches this one";
     }
     out += "<tr><td><code>" + htmlEscaped(v.name) + "</code></td><td>" + placeText(lines, v.file, v.line) + "</td><td>" +
            formatValues(v.value) + "</td><td>" + equals + "</td></tr>\n";

@@ -90,6 +90,18 @@ struct GlslComparison {
   int line = 0;
 };
 
+// A local declared again in an inner block and never read there
+// (`float shine = pow(…);` inside an `if` below an outer `float shine`):
+// what the inner one is given is lost, and the outer one, read after the
+// block, keeps its old value. Compiler lines.
+struct GlslHiddenLocal {
+  std::string name;
+  std::string function;
+  int line = 0, column = 0;  // the inner declaration
+  int outerLine = 0;         // where the outer one first appears (its declaration)
+  int readLine = 0;          // where the outer one is last named, after the inner declaration
+};
+
 struct GlslFacts {
   std::vector<GlslFunction> functions;  // in source order
   std::vector<GlslVariable> variables;  // one per variable, in order of first appearance
@@ -97,6 +109,7 @@ struct GlslFacts {
   std::vector<GlslOperation> operations;  // in source order
   std::vector<GlslMatrixProduct> matrixProducts;
   std::vector<GlslComparison> comparisons;
+  std::vector<GlslHiddenLocal> hiddenLocals;
   std::vector<std::string> builtInsCalled;  // of dot, reflect, length, distance, pow: each called, once, in order
   std::vector<std::size_t> mainReturns;  // offsets of each `return` keyword in main()
   std::string colourOutput;              // gl_FragColor, gl_FragData or the `out vec4` written; "" in a vertex shader

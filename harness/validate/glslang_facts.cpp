@@ -1,6 +1,7 @@
 #include "harness/validate/glslang_facts.h"
 
 #include "harness/validate/glsl_text.h"
+#include "harness/validate/glslang_hidden_locals.h"
 #include "harness/validate/glslang_stage_io.h"
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -380,6 +381,7 @@ GlslFacts collectFacts(const glslang::TIntermediate& intermediate, const std::st
       if (auto* agg = child->getAsAggregate(); agg && agg->getOp() == glslang::EOpLinkerObjects) collector.declareGlobals(agg);
   }
   root->traverse(&collector);
+  facts.hiddenLocals = findHiddenLocals(intermediate);
   return facts;
 }
 

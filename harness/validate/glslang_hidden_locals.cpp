@@ -71,8 +71,8 @@ class Uses : public glslang::TIntermTraverser {
 
 }  // namespace
 
-std::vector<Diagnostic> checkHiddenLocals(const glslang::TIntermediate& intermediate, const PreparedSource& source) {
-  std::vector<Diagnostic> out;
+std::vector<GlslHiddenLocal> findHiddenLocals(const glslang::TIntermediate& intermediate) {
+  std::vector<GlslHiddenLocal> out;
   Uses uses;
   if (auto* root = intermediate.getTreeRoot()) root->traverse(&uses);
   for (const auto& [function, variables] : uses.byFunction) {
@@ -86,14 +86,24 @@ std::vector<Diagnostic> checkHiddenLocals(const glslang::TIntermediate& intermed
         if (id != innerId && v.name == inner.name && v.first < inner.first && inner.first < v.last && (!outer || outer->first < v.first))
           outer = &v;
       if (!outer) continue;
-      const SourceLine at = source.map(inner.first.line);
-      out.push_back({at.file, at.line, inner.first.column, Severity::Warning,
-                     fmt::format("`{0}` declared here hides the `{0}` of line {1}, and nothing reads what this `{0}` is given: "
-                                 "line {2} reads the other one, which this does not change; to assign that one, leave out the type "
-                                 "(`{0} = …`)",
-                                 inner.name, source.map(outer->first.line).line, source.map(outer->last.line).line),
-                     "phongcheck"});
+      const std::string mangled = function->getName().c_str();  // "main(", "lamp(vf3;f1;"
+      out.push_back({inner.name, mangled.substr(0, mangled.find('(')), inner.first.line, inner.first.column, outer->first.line,
+                     outer->last.line});
     }
+  }
+  return out;
+}
+
+std::vector<Diagnostic> hiddenLocalWarnings(const GlslFacts& facts, const PreparedSource& source) {
+  std::vector<Diagnostic> out;
+  for (const auto& h : facts.hiddenLocals) {
+    const SourceLine at = source.map(h.line);
+    out.push_back({at.file, at.line, h.column, Severity::Warning,
+                   fmt::format("`{0}` declared here hides the `{0}` of line {1}, and nothing reads what this `{0}` is given: "
+                               "line {2} reads the other one, which this does not change; to assign that one, leave out the type "
+                               "(`{0} = …`)",
+                               h.name, source.map(h.outerLine).line, source.map(h.readLine).line),
+                   "phongcheck"});
   }
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include "harness/core/diagnostic.h"
 #include "harness/source/shader_source.h"
+#include "harness/validate/glsl_facts.h"
 
 #include <vector>
 
@@ -17,6 +18,9 @@ class TIntermediate;
 
 namespace phongcheck::glslang_detail {
 
-[[nodiscard]] std::vector<Diagnostic> checkHiddenLocals(const glslang::TIntermediate& intermediate, const PreparedSource& source);
+// Every such local of the shader (GlslFacts::hiddenLocals).
+[[nodiscard]] std::vector<GlslHiddenLocal> findHiddenLocals(const glslang::TIntermediate& intermediate);
+// The warning at each, in the user's lines.
+[[nodiscard]] std::vector<Diagnostic> hiddenLocalWarnings(const GlslFacts& facts, const PreparedSource& source);
 
 }  // namespace phongcheck::glslang_detail

@@ -172,7 +172,7 @@ class GlslangValidator final : public Validator {
       }
       auto pastTheEnd = glslang_detail::indicesPastTheEnd(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), pastTheEnd.begin(), pastTheEnd.end());
-      auto hidden = glslang_detail::checkHiddenLocals(*shader->getIntermediate(), *source);
+      auto hidden = glslang_detail::hiddenLocalWarnings(shader == &vertex ? result.vertexFacts : result.fragmentFacts, *source);
       result.diagnostics.insert(result.diagnostics.end(), hidden.begin(), hidden.end());
       auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());

@@ -56,7 +56,7 @@ StepResult everyField() {
   c.firstNan = PixelDifference{5, 6, {0.4, 0.5, 0.6}, {kNan, 0.0, 1.0}, kNan, 0.004, kNan};
   scene.comparison = c;
   Divergence d{7, 8, {}};
-  d.variables.push_back({"rDotV", "f.frag", 22, {-kInf}, "", "", "R·V", {0.5}});
+  d.variables.push_back({"rDotV", "f.frag", 22, {-kInf}, "", "", "R·V", {0.5}, 24});
   scene.probes = d;
   step.scenes.push_back(scene);
   return step;
@@ -178,6 +178,7 @@ TEST(JobMessage, EveryFieldTheReportsReadComesBack) {
   EXPECT_EQ(v.value, std::vector<double>{-kInf});
   EXPECT_EQ(v.closest, "R·V");
   EXPECT_EQ(v.closestValue, std::vector<double>{0.5});
+  EXPECT_EQ(v.lostToLine, 24);
 }
 
 TEST(JobMessage, NonFiniteNumbersTravelByNameAndTheReportWritesNull) {
