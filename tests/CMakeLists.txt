@@ -71,6 +71,13 @@ target_compile_definitions(mutation_tests PRIVATE PHONGCHECK_SHADERS_DIR="${PROJ
 phongcheck_compile_options(mutation_tests)
 add_test(NAME mutation COMMAND mutation_tests)
 
+# Renderers drawn with for real (GL, unlike harness_tests).
+add_executable(render_tests render/two_renderers_test.cpp)
+target_link_libraries(render_tests PRIVATE phongcheck_glslang phongcheck_render GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+phongcheck_compile_options(render_tests)
+gtest_discover_tests(render_tests TEST_PREFIX "render.")
+
 # The diagnosis measured on the cases of tests/diagnose/cases: `diagnosis_cases`
 # prints "diagnosed right: D of K; false claims: F in N cases".
 add_executable(diagnosis_cases diagnose/diagnosis_cases.cpp)

@@ -88,6 +88,7 @@ class OsmesaRenderer final : public Renderer {
   }
 
   ~OsmesaRenderer() override {
+    ownContext();  // the GL objects below are this context's
     releaseProgram();
     for (auto& [size, target] : targets_) {
       glDeleteFramebuffers(1, &target.framebuffer);
@@ -100,6 +101,7 @@ class OsmesaRenderer final : public Renderer {
   std::string describe() const override { return description_; }
 
   CompileResult compile(const std::string& vertexText, const std::string& fragmentText) override {
+    ownContext();
     // The same texts again (init tries a program at many steps, a probe
     // restores the drawn one): the linked program is reused, its uniforms
     // set back to 0 as a new link leaves them, and no JIT is paid twice.
@@ -151,6 +153,7 @@ class OsmesaRenderer final : public Renderer {
   }
 
   DrawResult draw(const DrawRequest& request) override {
+    ownContext();
     DrawResult result;
     if (program_ == 0) {
       result.error = "draw without a compiled program";
@@ -180,6 +183,14 @@ class OsmesaRenderer final : public Renderer {
   }
 
  private:
+  // GL has one current context per thread. Where two renderers live in one
+  // process (init's beside a check's, in a bench or a test), each call makes
+  // this one current again, else it would draw in the other's, or in none
+  // once that one is destroyed.
+  void ownContext() {
+    if (OSMesaGetCurrentContext() != context_) (void)OSMesaMakeCurrent(context_, dummyPixel_, GL_UNSIGNED_BYTE, 1, 1);
+  }
+
   struct Target {
     GLuint framebuffer = 0;
     GLuint renderbuffers[2] = {0, 0};
