@@ -22,7 +22,8 @@ struct Place {
 // anything reads it.
 struct Variable {
   std::string name;
-  bool local = false;  // declared in a block of this function (not a parameter, not a global)
+  bool local = false;      // declared in a block of this function (not a parameter, not a global)
+  bool parameter = false;  // one of this function's parameters
   Place first{INT32_MAX, INT32_MAX}, last{0, 0};
   bool read = false;
 };
@@ -57,7 +58,10 @@ class Uses : public glslang::TIntermTraverser {
     if (!function_) return;
     Variable& v = byFunction[function_][node->getId()];
     v.name = node->getName().c_str();
-    v.local = node->getQualifier().storage == glslang::EvqTemporary;
+    const auto storage = node->getQualifier().storage;
+    v.local = storage == glslang::EvqTemporary;
+    v.parameter = storage == glslang::EvqIn || storage == glslang::EvqOut || storage == glslang::EvqInOut ||
+                  storage == glslang::EvqConstReadOnly;
     const Place at{node->getLoc().line, node->getLoc().column};
     v.first = std::min(v.first, at);
     v.last = std::max(v.last, at);
@@ -78,12 +82,14 @@ std::vector<GlslHiddenLocal> findHiddenLocals(const glslang::TIntermediate& inte
   for (const auto& [function, variables] : uses.byFunction) {
     for (const auto& [innerId, inner] : variables) {
       if (!inner.local || inner.read || inner.name.empty()) continue;
-      // The outer one: declared before the inner, and named again after it,
-      // so the inner one was declared while the outer was still in scope.
-      // Of several, the latest declared.
+      // The outer one: a local or parameter declared before the inner and
+      // named again after it, so the inner one was declared while the outer
+      // was still in scope. Of several, the latest declared. (A global's
+      // first place in a function is a use, not its declaration: not said.)
       const Variable* outer = nullptr;
       for (const auto& [id, v] : variables)
-        if (id != innerId && v.name == inner.name && v.first < inner.first && inner.first < v.last && (!outer || outer->first < v.first))
+        if (id != innerId && (v.local || v.parameter) && v.name == inner.name && v.first < inner.first && inner.first < v.last &&
+            (!outer || outer->first < v.first))
           outer = &v;
       if (!outer) continue;
       const std::string mangled = function->getName().c_str();  // "main(", "lamp(vf3;f1;"

@@ -60,6 +60,7 @@ TEST(HiddenLocals, SilentWhereTheInnerOneIsReadOrNothingIsHidden) {
       "  vec3 total = c;\n"
       "  { vec3 c = u_Kd * 2.0; total += c; }\n"                   // hides c, but is read: on purpose
       "  { vec3 u_Kd = vec3(1.0); total *= u_Kd; }\n"              // hides a uniform, read
+      "  { vec3 u_Kd = vec3(0.5); }\n"                            // hides a uniform, never read: a global is not said
       "  vec3 unused = u_Kd;\n"                                    // written, never read, hides nothing
       "  gl_FragColor = vec4(total + c, 1.0);\n"
       "}\n");
