@@ -99,7 +99,7 @@ struct GlslHiddenLocal {
   std::string function;
   int line = 0, column = 0;  // the inner declaration
   int outerLine = 0;         // where the outer one first appears (its declaration)
-  int readLine = 0;          // where the outer one is last named, after the inner declaration
+  int readLine = 0;          // where the outer one is last read, after the inner declaration
 };
 
 struct GlslFacts {

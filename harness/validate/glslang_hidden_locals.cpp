@@ -18,14 +18,14 @@ struct Place {
 };
 
 // One variable as a function sees it: where it is first named (its
-// declaration, for a local or a parameter), where last, and whether
-// anything reads it.
+// declaration, for a local or a parameter), and where it is last read
+// (nowhere: {0, 0}).
 struct Variable {
   std::string name;
   bool local = false;      // declared in a block of this function (not a parameter, not a global)
   bool parameter = false;  // one of this function's parameters
-  Place first{INT32_MAX, INT32_MAX}, last{0, 0};
-  bool read = false;
+  Place first{INT32_MAX, INT32_MAX}, lastRead{0, 0};
+  [[nodiscard]] bool read() const { return lastRead.line > 0; }
 };
 
 // Every symbol of every function, by function and symbol id; a symbol that
@@ -64,8 +64,7 @@ class Uses : public glslang::TIntermTraverser {
                   storage == glslang::EvqConstReadOnly;
     const Place at{node->getLoc().line, node->getLoc().column};
     v.first = std::min(v.first, at);
-    v.last = std::max(v.last, at);
-    v.read = v.read || !written_.count(node);
+    if (!written_.count(node)) v.lastRead = std::max(v.lastRead, at);
   }
 
  private:
@@ -81,20 +80,20 @@ std::vector<GlslHiddenLocal> findHiddenLocals(const glslang::TIntermediate& inte
   if (auto* root = intermediate.getTreeRoot()) root->traverse(&uses);
   for (const auto& [function, variables] : uses.byFunction) {
     for (const auto& [innerId, inner] : variables) {
-      if (!inner.local || inner.read || inner.name.empty()) continue;
+      if (!inner.local || inner.read() || inner.name.empty()) continue;
       // The outer one: a local or parameter declared before the inner and
-      // named again after it, so the inner one was declared while the outer
-      // was still in scope. Of several, the latest declared. (A global's
+      // read after it, so the inner one was declared while the outer was
+      // still in scope, and the read is what the warning names. Of several, the latest declared. (A global's
       // first place in a function is a use, not its declaration: not said.)
       const Variable* outer = nullptr;
       for (const auto& [id, v] : variables)
-        if (id != innerId && (v.local || v.parameter) && v.name == inner.name && v.first < inner.first && inner.first < v.last &&
+        if (id != innerId && (v.local || v.parameter) && v.name == inner.name && v.first < inner.first && inner.first < v.lastRead &&
             (!outer || outer->first < v.first))
           outer = &v;
       if (!outer) continue;
       const std::string mangled = function->getName().c_str();  // "main(", "lamp(vf3;f1;"
       out.push_back({inner.name, mangled.substr(0, mangled.find('(')), inner.first.line, inner.first.column, outer->first.line,
-                     outer->last.line});
+                     outer->lastRead.line});
     }
   }
   return out;
