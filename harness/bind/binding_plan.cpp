@@ -82,10 +82,15 @@ std::vector<std::string> unboundWarnings(const std::vector<Unbound>& unbound, co
   for (const auto& u : unbound) {
     const auto element = u.attribute ? std::nullopt : elementOf(u.variable.name);
     if (!element) {
+      const std::string said = std::string(u.attribute ? "attribute " : "uniform ") + u.variable.name + " (" +
+                               std::string(glslTypeName(u.variable.type)) + ") is not bound to anything and stays 0";
+      // A sampler or texture coordinates: no quantity has that type, so binding advice would send the user nowhere.
+      if (quantityNamesFor(u.variable.type, u.attribute).empty()) {
+        warnings.push_back(said + "; no quantity phongcheck delivers has its type (the scenes use no texture)");
+        continue;
+      }
       const auto guesses = closestNames(u.variable.name, placeableNames());
-      warnings.push_back(std::string(u.attribute ? "attribute " : "uniform ") + u.variable.name + " (" +
-                         std::string(glslTypeName(u.variable.type)) + ") is not bound to anything and stays 0" +
-                         (guesses.empty() ? "" : "; closest known names: " + joined(guesses)) + "; " +
+      warnings.push_back(said + (guesses.empty() ? "" : "; closest known names: " + joined(guesses)) + "; " +
                          bindAdvice(request, u.variable.name, "QUANTITY"));
       continue;
     }
@@ -125,13 +130,11 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
     // from one number): said, never drawn.
     const std::string where = request.manifestName.empty() ? request.fileForMessages : request.manifestName;
     const std::string said = request.manifestName.empty() ? "--set " + variable.name : "set " + variable.name;
-    const int wanted = componentCount(variable.type);
-    if (attribute) {
-      plan.diagnostics.push_back({where, 0, 0, Severity::Error,
-                                  said + ": " + variable.name + " is an attribute, a value per vertex; set gives a uniform one value. " +
-                                      bindAdvice(request, variable.name, "QUANTITY"),
-                                  "phongcheck"});
-    } else if (wanted == 0 || int(c->second.size()) != wanted) {
+    // An attribute set to a constant gets that value at every vertex (a
+    // tint the page fills with white); a matrix attribute spans several slots and is not given one.
+    const int n = componentCount(variable.type);
+    const int wanted = attribute && (!isFloatBased(variable.type) || n > 4) ? 0 : n;
+    if (wanted == 0 || int(c->second.size()) != wanted) {
       plan.diagnostics.push_back({where, 0, 0, Severity::Error,
                                   said + " gives " + std::to_string(c->second.size()) + (c->second.size() == 1 ? " value" : " values") +
                                       ", but " + variable.name + " is declared " + std::string(glslTypeName(variable.type)) +

@@ -112,6 +112,16 @@ AttributeStream attributeStream(const InputBinding& b, const Scene& scene, const
   return s;
 }
 
+// A constant attribute (`set`): the same value at every vertex, as WebGL's
+// vertexAttrib4f gives a disabled array.
+AttributeStream constantAttribute(const InputBinding& b, const reference::Mesh& mesh) {
+  AttributeStream s{b.variable, std::max(1, componentCount(b.type)), {}};
+  s.data.reserve(mesh.positionsModel.size() * std::size_t(s.components));
+  for (std::size_t v = 0; v < mesh.positionsModel.size(); ++v)
+    for (int c = 0; c < s.components; ++c) s.data.push_back(std::size_t(c) < b.constant.size() ? float(b.constant[std::size_t(c)]) : 0.0f);
+  return s;
+}
+
 }  // namespace
 
 std::string undeliverable(const BindingPlan& plan, const Scene& scene) {
@@ -134,6 +144,7 @@ Delivery deliver(const BindingPlan& plan, const Scene& scene, const reference::M
   for (const auto& b : plan.inputs) {
     if (b.attribute) {
       if (b.quantity) out.attributes.push_back(attributeStream(b, scene, mesh));
+      else if (!b.constant.empty()) out.attributes.push_back(constantAttribute(b, mesh));
       continue;
     }
     if (b.quantity) {

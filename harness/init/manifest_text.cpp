@@ -172,11 +172,12 @@ std::string manifestText(const Discovery& found, const StepMapping& mapping, con
     for (const auto* list : {&validated.interface.attributes, &validated.interface.uniforms}) {
       const bool attribute = list == &validated.interface.attributes;
       for (const auto& v : *list) {
+        if (byRendering.count(v.name)) continue;  // its line is above, with the evidence
         if (const auto q = conventions.quantity(v.name)) {
           recognised[v.name] = quantityName(*q);
           continue;
         }
-        if (unplaced.count(v.name) || switches.count(v.name) || byRendering.count(v.name)) continue;
+        if (unplaced.count(v.name) || switches.count(v.name)) continue;
         // Of the quantities its type can hold: the closest names, or all of them when few.
         const auto candidates = quantityNamesFor(v.type, attribute);
         const auto guesses = closestNames(v.name, candidates, 2);

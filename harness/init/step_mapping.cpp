@@ -2,6 +2,7 @@
 
 #include "harness/bind/binding_plan.h"
 #include "harness/pipeline/check_step.h"
+#include "harness/pipeline/reference_cache.h"
 
 #include <fmt/format.h>
 
@@ -43,33 +44,59 @@ std::vector<FlagCheck> checkFlags(const StepSpec& step, const ShaderPair& pair, 
   return out;
 }
 
-// The one input of the program no name places (not a switch), or none
-// when every input is placed or several are not (their combinations are
-// not searched).
-std::optional<ActiveVariable> loneUnplacedInput(const ValidationResult& validated, const StepSpec& step, const ShaderPair& pair,
-                                                const CheckOptions& options, const ProgramReading& reading, bool& attribute) {
+// The input a search looks for a value of. A vertex colour its name makes
+// Kd, in a program whose uniforms hold Kd too, is a tint on the lit colour
+// (the page fills it with white): bound as Kd, the surface is Kd² and no
+// step passes, so white is tried.
+struct SearchedInput {
+  ActiveVariable variable;
+  bool attribute = false;
+  bool tint = false;
+};
+
+// The one input of the program no name places (not a switch); else the
+// tint; else none (several unplaced inputs: their combinations are not searched).
+std::optional<SearchedInput> inputToSearch(const ValidationResult& validated, const StepSpec& step, const ShaderPair& pair,
+                                           const CheckOptions& options, const ProgramReading& reading) {
   const BindingPlan plan = planBindings(validated.interface, bindingRequestFor(step, pair, options));
-  std::optional<ActiveVariable> lone;
+  std::optional<SearchedInput> lone, tint;
   int unplaced = 0;
+  const bool uniformKd = std::any_of(plan.inputs.begin(), plan.inputs.end(), [](const InputBinding& b) {
+    return !b.attribute && b.quantity && b.quantity->kind == QuantityKind::MaterialDiffuse;
+  });
   for (const auto& b : plan.inputs) {
+    if (b.attribute && uniformKd && b.quantity && b.quantity->kind == QuantityKind::Color && !options.constants.count(b.variable))
+      tint = SearchedInput{{b.variable, b.type}, true, true};
     const bool isSwitch = std::any_of(reading.switches.begin(), reading.switches.end(), [&](const auto& s) { return s.name == b.variable; });
-    if (b.quantity || !b.constant.empty() || isSwitch) continue;
+    // A sampler, or texture coordinates: no quantity fits, so no search can find a value.
+    if (b.quantity || !b.constant.empty() || isSwitch || quantityNamesFor(b.type, b.attribute).empty()) continue;
     ++unplaced;
-    lone = ActiveVariable{b.variable, b.type};
-    attribute = b.attribute;
+    lone = SearchedInput{{b.variable, b.type}, b.attribute, false};
   }
-  return unplaced == 1 ? lone : std::nullopt;
+  if (unplaced == 1) return lone;
+  return unplaced == 0 ? tint : std::nullopt;
 }
 
-// For a program whose inputs all bind but one: each quantity that input's
-// type can hold (and 1 for a float input: a gain the page leaves at one),
-// on every scene of each step the reading allows. The value that passes
-// the most steps binds it; a tie (the model matrix and the identity, a
-// white light and 1) binds nothing.
+// The values a search tries: each quantity the input's type can hold (and
+// 1 for a float input: a gain the page leaves at one); white for a tint.
+std::vector<FoundBinding> valuesToTry(const SearchedInput& input) {
+  std::vector<FoundBinding> out;
+  const int n = componentCount(input.variable.type);
+  if (input.tint) return {{input.variable.name, "", std::vector<double>(std::size_t(n), 1.0), ""}};
+  for (const auto& quantity : quantityNamesFor(input.variable.type, input.attribute)) out.push_back({input.variable.name, quantity, {}, ""});
+  if (!input.attribute && n >= 1 && n <= 4 && isFloatBased(input.variable.type))
+    out.push_back({input.variable.name, "", std::vector<double>(std::size_t(n), 1.0), ""});
+  return out;
+}
+
+// For a program that passes nothing with the bindings its names give: the
+// values of inputToSearch, on every scene of each step the reading allows.
+// The value that passes the most steps binds it; a tie (the model matrix
+// and the identity, a white light and 1) binds nothing.
 std::optional<FoundBinding> searchBinding(const FoundProgram& program, const ValidationResult& validated, const ProgramReading& reading,
                                           const std::map<std::string, std::string>& found,
                                           const std::map<std::string, std::vector<double>>& foundConstants, const Suite& suite,
-                                          Validator& validator, Renderer& renderer) {
+                                          Validator& validator, Renderer& renderer, ReferenceCache& references) {
   const ShaderPair pair{program.vertex.source, program.fragment.source};
   const auto settings = switchSettings(reading, 1);  // the first setting only
   std::vector<std::pair<FoundBinding, int>> tried;   // each value, and how many steps it passes
@@ -79,15 +106,12 @@ std::optional<FoundBinding> searchBinding(const FoundProgram& program, const Val
     if (checks >= kBindingChecksPerProgram) break;  // init's time stays bounded (a step is all its scenes)
     CheckOptions options = checkOptionsFor(step, {}, found, foundConstants);
     options.diagnose = false;
+    options.references = &references;
     for (const auto& [name, value] : settings.front()) options.constants[name] = {value};
-    bool attribute = false;
-    const auto input = loneUnplacedInput(validated, step, pair, options, reading, attribute);
+    const auto input = inputToSearch(validated, step, pair, options, reading);
     if (!input) return std::nullopt;
-    if (tried.empty()) {
-      for (const auto& quantity : quantityNamesFor(input->type, attribute)) tried.push_back({{input->name, quantity, {}, ""}, 0});
-      if (const int n = componentCount(input->type); !attribute && n >= 1 && n <= 4 && isFloatBased(input->type))
-        tried.push_back({{input->name, "", std::vector<double>(std::size_t(n), 1.0), ""}, 0});
-    }
+    if (tried.empty())
+      for (auto& value : valuesToTry(*input)) tried.push_back({std::move(value), 0});
     for (auto& [value, steps] : tried) {
       ++checks;
       CheckOptions trial = options;
@@ -110,6 +134,8 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
   std::map<std::string, std::vector<Trial>> passing;  // step → what passes it
   std::map<std::size_t, int> stepsPassed;             // program → steps it passes
   std::set<std::size_t> searched;                     // programs whose inputs were searched for a binding
+  // Every setting of every program asks for the same scenes' images.
+  ReferenceCache references;
   for (std::size_t i = 0; i < programs.size();) {
     const ShaderPair pair{programs[i].vertex.source, programs[i].fragment.source};
     const ValidationResult validated = validator.validate(pair);
@@ -134,6 +160,7 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
         for (const auto& [name, value] : setting) options.constants[name] = {value};
         options.sceneLimit = 1;
         options.diagnose = false;
+        options.references = &references;
         const StepResult r = checkStep(step, pair, options, validator, *renderer);
         if (r.status == Status::Pass || r.status == Status::Fail) verdicts.judged = true;
         else if (verdicts.whyNot.empty()) verdicts.whyNot = r.reason;
@@ -153,7 +180,7 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
     // (one drawn before may declare the same name): the mapping starts over.
     if (validated.ok() && renderer && stepsPassed[i] == 0 && !searched.count(i)) {
       searched.insert(i);
-      if (auto binding = searchBinding(programs[i], validated, verdicts.reading, found, foundConstants, suite, validator, *renderer)) {
+      if (auto binding = searchBinding(programs[i], validated, verdicts.reading, found, foundConstants, suite, validator, *renderer, references)) {
         out.bindings.push_back(std::move(*binding));
         out.programs.clear();
         passing.clear();

@@ -69,7 +69,7 @@ struct StepMapping {
 };
 
 // Settings tried per program: the switches' combinations beyond it are not drawn.
-inline constexpr std::size_t kSettingsPerProgram = 8;
+inline constexpr std::size_t kSettingsPerProgram = 27;
 // Whole-step checks one program's binding search may make (values × steps).
 inline constexpr std::size_t kBindingChecksPerProgram = 96;
 

@@ -72,6 +72,20 @@ TEST(Binding, UnplacedNameWarnsWithClosestGuess) {
   EXPECT_NE(plan.warnings[0].find("u_MvpMatrix"), std::string::npos) << plan.warnings[0];
 }
 
+// A sampler and texture coordinates hold nothing phongcheck delivers:
+// telling the user to bind them to a QUANTITY sent them looking for one.
+TEST(Binding, AnInputNoQuantityFitsGetsNoBindingAdvice) {
+  ProgramInterface interface;
+  interface.attributes = {{"a_uv1", GlslType::Vec2}};
+  interface.uniforms = {{"u_Checker", GlslType::Sampler2D}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  ASSERT_EQ(plan.warnings.size(), 2u);
+  for (const auto& w : plan.warnings) {
+    EXPECT_EQ(w.find("--bind"), std::string::npos) << w;
+    EXPECT_NE(w.find("no quantity phongcheck delivers has its type"), std::string::npos) << w;
+  }
+}
+
 TEST(Binding, AttributeQuantityOnAUniformIsRefused) {
   ProgramInterface interface;
   interface.uniforms = {{"u_n", GlslType::Vec3}};
@@ -147,6 +161,37 @@ TEST(Delivery, ConstantsFollowTheDeclaredType) {
   EXPECT_EQ(uniform(d, "u_isBlinn")->ints, std::vector<int>{1});
   EXPECT_EQ(uniform(d, "u_mode")->ints, std::vector<int>{1});
   EXPECT_EQ(uniform(d, "u_gain")->floats, std::vector<float>{0.25f});
+}
+
+// A vertex colour the page fills with white (a tint on the lit colour) is
+// `set` like a uniform: the same value at every vertex, and it wins over
+// the convention that would make it Kd. The size must be the declared one;
+// a matrix attribute, which spans several slots, cannot be set.
+TEST(Delivery, AnAttributeSetToAConstantHasThatValueAtEveryVertex) {
+  ProgramInterface interface;
+  interface.attributes = {{"a_Position", GlslType::Vec4}, {"a_Color", GlslType::Vec4}, {"a_Gain", GlslType::Float}};
+  auto r = request();
+  r.constants = {{"a_Color", {1.0, 1.0, 1.0, 1.0}}, {"a_Gain", {0.5}}};
+  const auto plan = phongcheck::planBindings(interface, r);
+  ASSERT_TRUE(plan.ok());
+  const auto mesh = reference::makeUvSphere(4, 2);
+  const auto d = phongcheck::deliver(plan, reference::Scene{}, mesh);
+  const auto stream = [&](const std::string& name) {
+    for (const auto& a : d.attributes)
+      if (a.name == name) return &a;
+    return static_cast<const phongcheck::AttributeStream*>(nullptr);
+  };
+  ASSERT_NE(stream("a_Color"), nullptr);
+  EXPECT_EQ(stream("a_Color")->components, 4);
+  EXPECT_EQ(stream("a_Color")->data, std::vector<float>(mesh.positionsModel.size() * 4, 1.0f));
+  ASSERT_NE(stream("a_Gain"), nullptr);
+  EXPECT_EQ(stream("a_Gain")->data, std::vector<float>(mesh.positionsModel.size(), 0.5f));
+
+  r.constants = {{"a_Color", {1.0, 1.0, 1.0}}};
+  EXPECT_FALSE(phongcheck::planBindings(interface, r).ok());
+  interface.attributes.push_back({"a_Instance", GlslType::Mat4});
+  r.constants = {{"a_Instance", std::vector<double>(16, 0.0)}};
+  EXPECT_FALSE(phongcheck::planBindings(interface, r).ok());
 }
 
 }  // namespace
