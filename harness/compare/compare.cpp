@@ -82,8 +82,12 @@ Comparison compareImages(const FloatImage& actual, const reference::ReferenceIma
     return result;
   }
   double sumSquares = 0.0;
-  for (int y = 0; y < height; ++y) {
+  for (int y = 0; y < height && !result.partial; ++y) {
     for (int x = 0; x < width; ++x) {
+      if (settings.stopOnceFailed && result.failingPixels > settings.allowedFailingPixels) {
+        result.partial = true;
+        break;
+      }
       const auto rgba = actual.at(x, y);
       const auto shown = canvas(rgba);
       const auto want = canvas(expected.colourAt(x, y));

@@ -24,6 +24,10 @@ inline constexpr float kAlphaOneTolerance = 0.5f / 255.0f;
 struct CompareSettings {
   double tolerance = 1.0 / 255.0;  // per channel, absolute
   int allowedFailingPixels = 0;
+  // Only the verdict is wanted: stop at the first pixel past the allowance.
+  // A failing comparison's counts, error mask and worst pixel are then
+  // partial (Comparison::partial); a passing one is always whole.
+  bool stopOnceFailed = false;
 };
 
 struct PixelDifference {
@@ -63,6 +67,7 @@ struct Comparison {
   std::optional<PixelDifference> worst;  // the pixel furthest beyond its allowance, per channel (a passing stiff pixel never outranks a failing one)
   std::optional<PixelDifference> firstNan;
   std::vector<PixelVerdict> verdicts;    // image order: the error mask
+  bool partial = false;                  // stopped once failed (CompareSettings::stopOnceFailed)
   [[nodiscard]] bool passed(const CompareSettings& s) const { return failingPixels <= s.allowedFailingPixels; }
 };
 

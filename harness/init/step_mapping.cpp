@@ -106,6 +106,7 @@ std::optional<FoundBinding> searchBinding(const FoundProgram& program, const Val
     if (checks >= kBindingChecksPerProgram) break;  // init's time stays bounded (a step is all its scenes)
     CheckOptions options = checkOptionsFor(step, {}, found, foundConstants);
     options.diagnose = false;
+    options.verdictOnly = true;
     options.references = &references;
     for (const auto& [name, value] : settings.front()) options.constants[name] = {value};
     const auto input = inputToSearch(validated, step, pair, options, reading);
@@ -160,6 +161,7 @@ StepMapping mapSteps(const Discovery& found, const Suite& suite, Validator& vali
         for (const auto& [name, value] : setting) options.constants[name] = {value};
         options.sceneLimit = 1;
         options.diagnose = false;
+        options.verdictOnly = true;
         options.references = &references;
         const StepResult r = checkStep(step, pair, options, validator, *renderer);
         if (r.status == Status::Pass || r.status == Status::Fail) verdicts.judged = true;

@@ -399,6 +399,7 @@ std::optional<JudgedScene> judgeScene(const SceneSpec& spec, const StepSpec& ste
 
   judged.settings = spec.compare;
   if (options.strict) judged.settings.tolerance = spec.strictTolerance;
+  judged.settings.stopOnceFailed = options.verdictOnly;
   const CompareSettings& settings = judged.settings;
   result.tolerance = settings.tolerance;
 
@@ -657,6 +658,9 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   for (std::size_t i = 0; i < judgedScenes.size(); ++i) {
     judged.push_back(judgeScene(*judgedScenes[i], step, plan, options, renderer, result, context, result.scenes.emplace_back(),
                                 [&] { return references.take(i); }));
+    // One failing scene is the step's verdict; the scenes after it are not drawn.
+    const Status scene = result.scenes.back().status;
+    if (options.verdictOnly && scene != Status::Pass && scene != Status::Skipped) break;
   }
   result.status = worstOf(result.scenes);
   const bool diagnosing = (result.status == Status::Fail && options.diagnose) || options.explainHiddenNan;

@@ -38,6 +38,10 @@ struct CheckOptions {
   // False: a failing scene gets its verdict and nothing more (no probes,
   // no term fit): init asks only whether a program passes.
   bool diagnose = true;
+  // Only pass or fail is read (init's draws): a failing scene's comparison
+  // stops at its first pixel past the allowance, so its counts and worst
+  // pixel are partial. A passing scene's are whole.
+  bool verdictOnly = false;
   // The worker's reference images, kept from step to step (not owned);
   // null: each is computed afresh.
   ReferenceCache* references = nullptr;

@@ -62,6 +62,30 @@ TEST(Compare, OnePixelOffIsLocatedInImageCoordinates) {
   EXPECT_NEAR(c.rmse, std::sqrt(0.01 / 27.0), 1e-6);
 }
 
+// Init asks only pass or fail: a comparison told to stop once failed stops
+// at the first pixel past the allowance and says it is partial; one that
+// passes is the whole comparison all the same.
+TEST(Compare, StoppingOnceFailedKeepsTheVerdictAndSaysTheRestIsPartial) {
+  const auto ref = makeReference();
+  auto img = imageFrom(ref);
+  set(img, 0, 0, 0.9f, 0.4f, 0.6f);
+  set(img, 1, 2, 0.9f, 0.4f, 0.6f);
+  phongcheck::CompareSettings verdictOnly;
+  verdictOnly.stopOnceFailed = true;
+  const auto stopped = phongcheck::compareImages(img, ref, verdictOnly);
+  EXPECT_FALSE(stopped.passed(verdictOnly));
+  EXPECT_TRUE(stopped.partial);
+  EXPECT_EQ(stopped.failingPixels, 1);  // the second wrong pixel was never reached
+  EXPECT_EQ(phongcheck::compareImages(img, ref, {}).failingPixels, 2);
+
+  verdictOnly.allowedFailingPixels = 2;  // now both are allowed: the whole image is read
+  const auto whole = phongcheck::compareImages(img, ref, verdictOnly);
+  EXPECT_TRUE(whole.passed(verdictOnly));
+  EXPECT_FALSE(whole.partial);
+  EXPECT_EQ(whole.failingPixels, 2);
+  EXPECT_EQ(whole.comparedPixels, 9);
+}
+
 TEST(Compare, WithinToleranceIsNotFailing) {
   const auto ref = makeReference();
   auto img = imageFrom(ref);

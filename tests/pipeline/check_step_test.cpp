@@ -71,12 +71,12 @@ phongcheck::ShaderPair bundledPair(const phongcheck::StepSpec& step) {
   return {read(step.vertexShader), read(step.fragmentShader)};
 }
 
-phongcheck::StepResult runWith(FakeRenderer::Mode mode, int* draws = nullptr) {
+phongcheck::StepResult runWith(FakeRenderer::Mode mode, int* draws = nullptr, const phongcheck::CheckOptions& options = {}) {
   const auto step = stepOne();
   FakeRenderer renderer(mode);
   renderer.step = &step;
   auto validator = phongcheck::makeGlslangValidator();
-  auto result = phongcheck::checkStep(step, bundledPair(step), {}, *validator, renderer);
+  auto result = phongcheck::checkStep(step, bundledPair(step), options, *validator, renderer);
   if (draws) *draws = renderer.draws;
   return result;
 }
@@ -96,6 +96,23 @@ TEST(CheckStep, BlackImageFailsWithWhereExpectedAndActual) {
   EXPECT_NE(result.scenes[0].reason.find("worst at ("), std::string::npos) << result.scenes[0].reason;
   EXPECT_NE(result.scenes[0].reason.find("expected ("), std::string::npos);
   EXPECT_NE(result.scenes[0].reason.find("got (0.000, 0.000, 0.000)"), std::string::npos);
+}
+
+// Init's draws read only the verdict: the first failing scene is the
+// step's, so the scenes after it are not drawn; a passing step draws all.
+TEST(CheckStep, AVerdictOnlyCheckStopsAtTheFirstFailingScene) {
+  phongcheck::CheckOptions verdictOnly;
+  verdictOnly.diagnose = false;
+  verdictOnly.verdictOnly = true;
+  int draws = 0;
+  const auto failing = runWith(FakeRenderer::Mode::Black, &draws, verdictOnly);
+  EXPECT_EQ(failing.status, Status::Fail);
+  EXPECT_EQ(draws, 1);
+  EXPECT_EQ(failing.scenes.size(), 1u);
+  ASSERT_GT(stepOne().scenes.size(), 1u);
+  const auto passing = runWith(FakeRenderer::Mode::Correct, &draws, verdictOnly);
+  EXPECT_EQ(passing.status, Status::Pass);
+  EXPECT_EQ(draws, int(stepOne().scenes.size()));
 }
 
 TEST(CheckStep, MesaOnlyErrorIsInvalidAtTheUsersLine) {
