@@ -88,8 +88,10 @@ phongcheck_compile_options(phongcheck_core)
 # The glslang seam.
 add_library(phongcheck_glslang STATIC
   validate/glslang_facts.cpp
+  validate/glslang_for_loops.cpp
   validate/glslang_loop_check.cpp
   validate/glslang_hidden_locals.cpp
+  validate/glslang_unset_locals.cpp
   validate/glslang_complexity.cpp
   validate/glslang_global_init.cpp
   validate/glslang_resource_limits.cpp

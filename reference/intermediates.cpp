@@ -3,6 +3,7 @@
 #include "reference/reference_image.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace reference {
 namespace {
@@ -24,30 +25,50 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
   const glm::dvec3 N = glm::normalize(normalEye);
   both("N", N, false);
   both("P", positionEye, true);
-  if (!context.lights.empty()) {
-    const glm::dvec3 toLight = towardsLight(positionEye, context.lights.front(), {});
+  // Each light's own vectors, and in a scene of several its own terms: a
+  // lamp loop's variables hold one light's values, and the sums hold them
+  // all. Light 0 keeps the plain names.
+  for (std::size_t k = 0; k < context.lights.size(); ++k) {
+    const std::string of = k == 0 ? "" : " of light " + std::to_string(k);
+    const EyeLight& light = context.lights[k];
+    const glm::dvec3 toLight = towardsLight(positionEye, light, {});
     const glm::dvec3 L = glm::normalize(toLight), V = glm::normalize(-positionEye);
     const glm::dvec3 R = glm::reflect(-L, N), H = glm::normalize(L + V);
-    both("L", L, false);
-    both("V", V, false);
-    both("light − P", toLight, false);  // L before normalising
-    both("eye − P", -positionEye, false);
-    both("L + V", L + V, false);        // H before normalising
-    both("R", R, false);
-    both("H", H, false);
-    values.push_back({"N·L", "", {glm::dot(N, L)}});
-    values.push_back({"max(0, N·L)", "", {std::max(0.0, glm::dot(N, L))}});
-    values.push_back({"R·V", "", {glm::dot(R, V)}});
-    values.push_back({"max(0, R·V)", "", {std::max(0.0, glm::dot(R, V))}});
-    values.push_back({"N·H", "", {glm::dot(N, H)}});
-    values.push_back({"max(0, N·H)", "", {std::max(0.0, glm::dot(N, H))}});
-    values.push_back({"d", "", {glm::length(toLight)}});
-    values.push_back({"Att", "", {attenuation(context.lights.front().light, glm::length(toLight))}});
+    both("L" + of, L, false);
+    if (k == 0) {
+      both("V", V, false);
+      both("eye − P", -positionEye, false);
+    }
+    both("light − P" + of, toLight, false);  // L before normalising
+    both("L + V" + of, L + V, false);        // H before normalising
+    both("R" + of, R, false);
+    both("H" + of, H, false);
+    values.push_back({"N·L" + of, "", {glm::dot(N, L)}});
+    values.push_back({"max(0, N·L)" + of, "", {std::max(0.0, glm::dot(N, L))}});
+    values.push_back({"R·V" + of, "", {glm::dot(R, V)}});
+    values.push_back({"max(0, R·V)" + of, "", {std::max(0.0, glm::dot(R, V))}});
+    values.push_back({"N·H" + of, "", {glm::dot(N, H)}});
+    values.push_back({"max(0, N·H)" + of, "", {std::max(0.0, glm::dot(N, H))}});
+    // The highlight's factor before Is·Ks (`e64 = pow(…)`), with either cosine.
+    const double se = context.scene->material.shininess;
+    values.push_back({"max(0, R·V)^Se" + of, "", {std::pow(std::max(0.0, glm::dot(R, V)), se)}});
+    values.push_back({"max(0, N·H)^Se" + of, "", {std::pow(std::max(0.0, glm::dot(N, H)), se)}});
+    values.push_back({"d" + of, "", {glm::length(toLight)}});
+    values.push_back({"Att" + of, "", {attenuation(light.light, glm::length(toLight))}});
+  }
+  if (!context.lights.empty()) {
     const LightingTerms t = lightPoint(positionEye, N, context.lights, context.scene->material, model.lighting);
     values.push_back({"emissive", "", v3(t.emissive)});
     values.push_back({"ambient", "", v3(t.ambient)});
     values.push_back({"diffuse", "", v3(t.diffuse)});
     values.push_back({"specular", "", v3(t.specular)});
+  }
+  for (std::size_t k = 0; context.lights.size() > 1 && k < context.lights.size(); ++k) {
+    const LightingTerms t = lightPoint(positionEye, N, {context.lights[k]}, context.scene->material, model.lighting);
+    const std::string of = " of light " + std::to_string(k);
+    values.push_back({"ambient" + of, "", v3(t.ambient)});
+    values.push_back({"diffuse" + of, "", v3(t.diffuse)});
+    values.push_back({"specular" + of, "", v3(t.specular)});
   }
   return values;
 }

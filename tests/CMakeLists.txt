@@ -20,6 +20,7 @@ add_executable(harness_tests
   validate/complexity_test.cpp
   validate/webgl_limits_test.cpp
   validate/hidden_locals_test.cpp
+  validate/unset_locals_test.cpp
   validate/webgl_text_test.cpp
   init/discover_test.cpp
   diagnose/undefined_ops_test.cpp

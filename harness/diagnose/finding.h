@@ -25,6 +25,7 @@ inline constexpr const char* kDoesNotArrive = "does-not-arrive";           // an
 inline constexpr const char* kNanSource = "nan-source";                    // where a NaN the image shows was made
 inline constexpr const char* kFirstUse = "first-use";                      // an attribute not as sent where first transformed
 inline constexpr const char* kDivergence = "divergence";                   // the first probed variable unlike every reference quantity
+inline constexpr const char* kUnsetLocal = "unset-local";                  // a local read before anything is written to it (GlslUnsetRead)
 }  // namespace finding_kind
 
 struct Finding {

@@ -15,6 +15,8 @@
 #include "reference/catalogue.h"
 #include "reference/reference_image.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -312,6 +314,35 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
     const SourceLine outer = source.map(hidden.outerLine);
     if (hidden.name == first->name && outer.file == first->file && outer.line == first->line) first->lostToLine = source.map(hidden.line).line;
   }
+}
+
+// A local read before anything is written to it (GlslUnsetRead), in a
+// failing step: the AST proves the read. The compiler may fold whatever
+// meets an undefined value (llvmpipe made a lamp loop's sum a constant), so
+// what the image as a whole shows proves nothing about the code there: an
+// input that changed no pixel, a term the image lacks, a wrong model it
+// looks like. Those claims are not made beside it; the probes of single
+// values and the watched operations measure what they name, and stay.
+void sayUnsetReads(StepResult& result, const ValidationResult& validated) {
+  const auto failing = std::find_if(result.scenes.begin(), result.scenes.end(), [](const SceneResult& s) { return s.status == Status::Fail; });
+  if (failing == result.scenes.end()) return;
+  bool any = false;
+  for (const auto* stage : {&validated.vertex, &validated.fragment}) {
+    const GlslFacts& facts = stage == &validated.vertex ? validated.vertexFacts : validated.fragmentFacts;
+    for (const auto& u : facts.unsetReads) {
+      const SourceLine at = stage->map(u.line);
+      addFinding(result, {finding_kind::kUnsetLocal,
+                          fmt::format("`{}` is read at {}:{} before anything is written to it, so its value is undefined in GLSL ES "
+                                      "and so is whatever it reaches; give it a value where it is declared",
+                                      u.name, at.file, at.line),
+                          u.name, Certainty::Proven, failing->name, at.file, at.line});
+      any = true;
+    }
+  }
+  if (any)
+    std::erase_if(result.findings, [](const Finding& f) {
+      return f.kind == finding_kind::kDoesNotArrive || f.kind == finding_kind::kTermFit || f.kind == finding_kind::kWrongModel;
+    });
 }
 
 // A scene drawn and judged, with what its diagnosis needs afterwards: the
@@ -682,6 +713,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   std::erase_if(result.findings, [&](const Finding& f) {
     return f.kind == finding_kind::kDoesNotArrive && std::find(context.arrived.begin(), context.arrived.end(), f.subject) != context.arrived.end();
   });
+  sayUnsetReads(result, context.validated);
   // A probe compares values at one pixel; where an attribute is not what was
   // sent, the pixel shows another point of the sphere and every value there
   // differs: no divergence claim. Nor one without a variable that diverges.

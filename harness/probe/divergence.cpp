@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -56,6 +57,32 @@ bool names(const std::string& code, const std::set<std::string>& names) {
   return false;
 }
 
+// Whether a declaration gives its variable a constant (`float shine = 0.0;`,
+// `vec3 sum = vec3(0.0);`): a start value, which a later line replaces.
+// Probed where it is declared it matches no quantity, and that proves nothing.
+bool constantInitialiser(const std::string& code) {
+  const auto equals = code.find('=');
+  if (equals == std::string::npos) return false;
+  const auto end = code.find(';', equals);
+  const std::string value = code.substr(equals + 1, end == std::string::npos ? std::string::npos : end - equals - 1);
+  static const std::set<std::string> constructors{"float", "int", "vec2", "vec3", "vec4"};
+  bool any = false;
+  for (std::size_t i = 0; i < value.size();) {
+    const char c = value[i];
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      std::size_t word = i;
+      while (word < value.size() && glsl_text::identifierChar(value[word])) ++word;
+      if (!constructors.count(value.substr(i, word - i))) return false;
+      i = word;
+      continue;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c))) any = true;
+    else if (!std::isspace(static_cast<unsigned char>(c)) && std::string_view("().,+-").find(c) == std::string_view::npos) return false;
+    ++i;
+  }
+  return any;
+}
+
 }  // namespace
 
 std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
@@ -84,11 +111,19 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     std::string type, name;
   };
   std::vector<Candidate> candidates;
+  const ValidationResult validated = validator.validate(shaders);  // cheap beside a draw: the facts below
+  const PreparedSource& prepared = perVertex ? validated.vertex : validated.fragment;
+  const GlslFacts& facts = perVertex ? validated.vertexFacts : validated.fragmentFacts;
+  // A start value is worth probing only where an inner declaration of its
+  // name keeps it from changing (GlslHiddenLocal): then it is the value that stays.
+  std::set<std::pair<std::string, int>> keptByAHidingOne;
+  for (const auto& hidden : facts.hiddenLocals) keptByAHidingOne.insert({hidden.name, prepared.map(hidden.outerLine).line});
   // Variables made from lights the scene lacks, and from those: not probed.
   std::set<std::string> ofAbsentLights = inputsOfAbsentLights(plan, scene.lights.size());
   for (const auto& [line, code] : linesOfMain(source)) {
     std::smatch m;
     if (!std::regex_search(code, m, declaration)) continue;
+    if (constantInitialiser(code) && !keptByAHidingOne.count({m[2], line})) continue;
     if (!ofAbsentLights.empty() && names(code, ofAbsentLights)) {
       ofAbsentLights.insert(m[2]);
       continue;
@@ -96,10 +131,16 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     candidates.push_back({line, m[1], m[2]});
   }
   if (candidates.empty()) return std::nullopt;
-  // After the last line probed: a pixel it reaches, every earlier line reaches too.
+  // After the last line probed: a pixel it reaches, every earlier line in
+  // straight code reaches too. A declaration in a branch, a loop or after a
+  // return may be passed by (a mode the setting does not choose): its
+  // probe would show whatever the pixel holds, so it is first proven reached.
   if (!probeReaches(shaders, {stage, "", candidates.back().line}, request, x, y, validator, renderer)) return std::nullopt;
+  std::set<std::pair<std::string, int>> conditional;
+  for (const auto& [name, line] : facts.conditionalLocals) conditional.insert({name, prepared.map(line).line});
   Divergence out{x, y, {}};
   for (const auto& [line, type, name] : candidates) {
+    if (conditional.count({name, line}) && !probeReaches(shaders, {stage, "", line}, request, x, y, validator, renderer)) continue;
     const auto drawn = drawProbed(shaders, {stage, name, line}, type, request, validator, renderer);
     if (!drawn) continue;
     ProbedVariable v{name, source.file, line, {}, {}, {}, {}, {}};

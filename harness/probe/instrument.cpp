@@ -111,7 +111,12 @@ std::optional<ShaderPair> instrumentForProbe(const ShaderPair& pair, const Probe
     return out;
   }
   const bool modern = es300(out.vertex.text);
-  if (!insertAt(out.vertex, site.afterLine, "pc_probe = " + value + ";", modern ? "out highp vec4 pc_probe; " : "varying highp vec4 pc_probe; ", error) ||
+  // The vertex shader cannot return before gl_Position is written, so the
+  // first pass through the line is kept: in a lamp loop that is lamp 0, as
+  // the fragment probe's return keeps it.
+  const std::string statement = "if (!pc_probed) { pc_probe = " + value + "; pc_probed = true; }";
+  const std::string declarations = std::string(modern ? "out highp vec4 pc_probe; " : "varying highp vec4 pc_probe; ") + "bool pc_probed = false; ";
+  if (!insertAt(out.vertex, site.afterLine, statement, declarations, error) ||
       !insertAt(out.fragment, std::nullopt, colour + " = pc_probe;", es300(out.fragment.text) ? "in highp vec4 pc_probe; " : "varying highp vec4 pc_probe; ", error)) {
     return std::nullopt;
   }

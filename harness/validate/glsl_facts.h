@@ -102,6 +102,20 @@ struct GlslHiddenLocal {
   int readLine = 0;          // where the outer one is last read, after the inner declaration
 };
 
+// A local variable read where nothing can have been written to it yet
+// (`vec3 diffuse;` then `diffuse += …` in the lamp loop): GLSL ES leaves its
+// value undefined, and the compiler may make anything of what it meets.
+// Said only where the read surely runs before any write: its first
+// appearance in its function is that read, and no `if`, `?:`, `&&`, `||`,
+// loop that may not run, or earlier break / continue / return / discard
+// stands between the function's start and it. Compiler lines.
+struct GlslUnsetRead {
+  std::string name;
+  std::string function;
+  std::string type;  // "vec3", "float", a struct's name; "" where no example value is written
+  int line = 0, column = 0;
+};
+
 struct GlslFacts {
   std::vector<GlslFunction> functions;  // in source order
   std::vector<GlslVariable> variables;  // one per variable, in order of first appearance
@@ -110,6 +124,12 @@ struct GlslFacts {
   std::vector<GlslMatrixProduct> matrixProducts;
   std::vector<GlslComparison> comparisons;
   std::vector<GlslHiddenLocal> hiddenLocals;
+  std::vector<GlslUnsetRead> unsetReads;
+  // Locals whose first appearance (the declaration, where it has a value)
+  // may not run at a given pixel or vertex: inside an `if`, `?:`, `&&`,
+  // `||`, a loop that may not run, or after a break / continue / return /
+  // discard. (name, compiler line). A probe there must prove it is reached.
+  std::vector<std::pair<std::string, int>> conditionalLocals;
   std::vector<std::string> builtInsCalled;  // of dot, reflect, length, distance, pow: each called, once, in order
   std::vector<std::size_t> mainReturns;  // offsets of each `return` keyword in main()
   std::string colourOutput;              // gl_FragColor, gl_FragData or the `out vec4` written; "" in a vertex shader

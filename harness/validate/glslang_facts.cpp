@@ -2,6 +2,7 @@
 
 #include "harness/validate/glsl_text.h"
 #include "harness/validate/glslang_hidden_locals.h"
+#include "harness/validate/glslang_unset_locals.h"
 #include "harness/validate/glslang_stage_io.h"
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -382,6 +383,9 @@ GlslFacts collectFacts(const glslang::TIntermediate& intermediate, const std::st
   }
   root->traverse(&collector);
   facts.hiddenLocals = findHiddenLocals(intermediate);
+  auto appearances = findLocalAppearances(intermediate);
+  facts.unsetReads = std::move(appearances.unsetReads);
+  facts.conditionalLocals = std::move(appearances.conditionalLocals);
   return facts;
 }
 

@@ -1,6 +1,6 @@
 #include "harness/validate/glslang_loop_check.h"
 
-#include "harness/validate/glslang_stage_io.h"
+#include "harness/validate/glslang_for_loops.h"
 
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -15,108 +15,6 @@
 
 namespace phongcheck::glslang_detail {
 namespace {
-
-std::optional<double> constantOf(glslang::TIntermTyped* node) {
-  auto* c = node ? node->getAsConstantUnion() : nullptr;
-  if (!c || c->getConstArray().size() != 1) return std::nullopt;
-  const auto& value = c->getConstArray()[0];
-  switch (value.getType()) {
-    case glslang::EbtInt: return double(value.getIConst());
-    case glslang::EbtFloat: return value.getDConst();
-    default: return std::nullopt;
-  }
-}
-
-long long indexOf(glslang::TIntermTyped* node) {
-  auto* symbol = node ? node->getAsSymbolNode() : nullptr;
-  return symbol ? symbol->getId() : -1;
-}
-
-// `for (i = a; i OP b; i += s)`: its index, how many times the body runs and
-// the index's first and last value, or nothing where any part is not a
-// constant on the loop's index.
-struct LoopRange {
-  long long index = -1;
-  std::string name;
-  long long count = 0;
-  double first = 0, last = 0;
-};
-
-std::optional<LoopRange> rangeOf(const glslang::TIntermAggregate* wrapper, glslang::TIntermLoop& loop) {
-  auto* test = loop.getTest() ? loop.getTest()->getAsBinaryNode() : nullptr;
-  if (!test) return std::nullopt;
-  const long long index = indexOf(test->getLeft());
-  const auto bound = constantOf(test->getRight());
-  if (index < 0 || !bound) return std::nullopt;
-
-  std::optional<double> start;
-  const auto initialises = [&](TIntermNode* node) {
-    auto* assign = node ? node->getAsBinaryNode() : nullptr;
-    if (assign && assign->getOp() == glslang::EOpAssign && indexOf(assign->getLeft()) == index) start = constantOf(assign->getRight());
-  };
-  if (wrapper) {
-    TIntermNode* init = wrapper->getSequence()[0];
-    if (auto* list = init->getAsAggregate()) for (TIntermNode* each : list->getSequence()) initialises(each);
-    else initialises(init);
-  }
-  if (!start) return std::nullopt;
-
-  std::optional<double> step;
-  if (auto* unary = loop.getTerminal() ? loop.getTerminal()->getAsUnaryNode() : nullptr; unary && indexOf(unary->getOperand()) == index) {
-    switch (unary->getOp()) {
-      case glslang::EOpPostIncrement: case glslang::EOpPreIncrement: step = 1; break;
-      case glslang::EOpPostDecrement: case glslang::EOpPreDecrement: step = -1; break;
-      default: break;
-    }
-  } else if (auto* binary = loop.getTerminal() ? loop.getTerminal()->getAsBinaryNode() : nullptr; binary && indexOf(binary->getLeft()) == index) {
-    const auto by = constantOf(binary->getRight());
-    if (by && binary->getOp() == glslang::EOpAddAssign) step = *by;
-    if (by && binary->getOp() == glslang::EOpSubAssign) step = -*by;
-  }
-  if (!step || *step == 0) return std::nullopt;
-
-  const double span = (*bound - *start) / *step;  // steps from the start to the bound
-  double count = 0;
-  switch (test->getOp()) {
-    case glslang::EOpLessThan: case glslang::EOpGreaterThan: count = std::ceil(span); break;
-    case glslang::EOpLessThanEqual: case glslang::EOpGreaterThanEqual: count = std::floor(span) + 1; break;
-    case glslang::EOpNotEqual: count = span == std::floor(span) ? span : -1; break;
-    default: return std::nullopt;
-  }
-  if (count < 0) return std::nullopt;  // never ends, or never starts: nothing to count
-  const long long trips = (long long)std::min(count, 1e15);
-  return LoopRange{index, test->getLeft()->getAsSymbolNode()->getName().c_str(), trips, *start, *start + *step * double(std::max(trips - 1, 0LL))};
-}
-
-// Walks the tree handing each loop its range (nothing where rangeOf finds
-// none) on the way in, and saying when it is left. glslang puts a for loop
-// and its initialiser in a sequence of their own, seen before the loop.
-class ForLoops : public glslang::TIntermTraverser {
- public:
-  ForLoops() : TIntermTraverser(true, false, true) {}
-
-  bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
-    if (const auto* loop = visit == glslang::EvPreVisit ? forLoopIn(*node) : nullptr) wrappers_[loop] = node;
-    return true;
-  }
-
-  bool visitLoop(glslang::TVisit visit, glslang::TIntermLoop* loop) override {
-    if (visit == glslang::EvPostVisit) {
-      leaveLoop();
-      return true;
-    }
-    const auto wrapper = wrappers_.find(loop);
-    enterLoop(*loop, rangeOf(wrapper == wrappers_.end() ? nullptr : wrapper->second, *loop));
-    return true;
-  }
-
- protected:
-  virtual void enterLoop(glslang::TIntermLoop& loop, std::optional<LoopRange> range) = 0;
-  virtual void leaveLoop() = 0;
-
- private:
-  std::map<const glslang::TIntermLoop*, const glslang::TIntermAggregate*> wrappers_;
-};
 
 // Each `a[i]` inside a loop on i whose range leaves a's elements.
 class PastTheEnd : public ForLoops {
@@ -147,7 +45,7 @@ class PastTheEnd : public ForLoops {
   bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
     if (visit != glslang::EvPreVisit || node->getOp() != glslang::EOpIndexIndirect) return true;
     const auto* array = node->getLeft()->getAsSymbolNode();
-    const long long index = indexOf(node->getRight());
+    const long long index = symbolIdOf(node->getRight());
     if (!array || index < 0 || !array->getType().isArray() || array->getType().getOuterArraySize() <= 0) return true;
     const int size = array->getType().getOuterArraySize();
     for (auto it = ranges_.rbegin(); it != ranges_.rend(); ++it) {

@@ -7,6 +7,7 @@
 #include "harness/validate/glslang_facts.h"
 #include "harness/validate/glslang_global_init.h"
 #include "harness/validate/glslang_hidden_locals.h"
+#include "harness/validate/glslang_unset_locals.h"
 #include "harness/validate/glslang_loop_check.h"
 #include "harness/validate/glslang_resource_limits.h"
 #include "harness/validate/glslang_stage_io.h"
@@ -174,6 +175,8 @@ class GlslangValidator final : public Validator {
       result.diagnostics.insert(result.diagnostics.end(), pastTheEnd.begin(), pastTheEnd.end());
       auto hidden = glslang_detail::hiddenLocalWarnings(shader == &vertex ? result.vertexFacts : result.fragmentFacts, *source);
       result.diagnostics.insert(result.diagnostics.end(), hidden.begin(), hidden.end());
+      auto unset = glslang_detail::unsetReadWarnings(shader == &vertex ? result.vertexFacts : result.fragmentFacts, *source);
+      result.diagnostics.insert(result.diagnostics.end(), unset.begin(), unset.end());
       auto complexity = glslang_detail::checkComplexity(*shader->getIntermediate(), *source);
       result.diagnostics.insert(result.diagnostics.end(), complexity.begin(), complexity.end());
       auto globals = glslang_detail::checkGlobalInitialisers(*shader->getIntermediate(), *source);

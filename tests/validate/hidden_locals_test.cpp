@@ -2,7 +2,7 @@
 // outer variable of the same name, read after the block, never gets that
 // value (REAL-CODE.md: "shadowed locals that disable a term"). A warning at
 // the inner declaration; silent wherever the inner variable is read.
-#include "harness/validate/validator.h"
+#include "tests/validate/fragment_warnings.h"
 
 #include <gtest/gtest.h>
 
@@ -10,17 +10,7 @@ namespace {
 
 using namespace phongcheck;
 
-const std::string kVertex = "attribute vec4 a_Position;\nvoid main() { gl_Position = a_Position; }\n";
-
-std::vector<Diagnostic> hidingWarnings(const std::string& fragment) {
-  auto validator = makeGlslangValidator();
-  const auto result = validator->validate(ShaderPair{{"a.vert", kVertex}, {"a.frag", fragment}});
-  EXPECT_TRUE(result.ok()) << (result.diagnostics.empty() ? "" : result.diagnostics.front().message);
-  std::vector<Diagnostic> out;
-  for (const auto& d : result.diagnostics)
-    if (d.message.find("hides the") != std::string::npos) out.push_back(d);
-  return out;
-}
+std::vector<Diagnostic> hidingWarnings(const std::string& fragment) { return test::fragmentWarningsSaying(fragment, "hides the"); }
 
 TEST(HiddenLocals, ALocalDeclaredAgainAndNeverReadIsAWarning) {
   const auto warned = hidingWarnings(
