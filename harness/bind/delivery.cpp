@@ -14,9 +14,16 @@ namespace {
 using reference::Light;
 using reference::Scene;
 
-// A light the scene lacks is black, disabled and unattenuated (DESIGN.md).
+// A light the scene lacks is black, disabled and unattenuated (DESIGN.md),
+// and sits at the eye: there L = V, so no normalize(L + V), distance or
+// reflection of the program's is undefined for a light the page would have
+// placed somewhere. (At the world's origin, the sphere's centre, L + V was
+// 0 where the surface faces the eye, and a correct Blinn program failed.)
 Light lightOrNeutral(const Scene& scene, int index) {
-  return index < int(scene.lights.size()) ? scene.lights[std::size_t(index)] : Light{};
+  if (index < int(scene.lights.size())) return scene.lights[std::size_t(index)];
+  Light neutral;
+  neutral.positionWorld = scene.camera.eyeWorld;
+  return neutral;
 }
 
 std::vector<double> fromVec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }

@@ -139,17 +139,22 @@ TEST(Delivery, IntShininessIsTruncatedAndTheReferenceUsesIt) {
 }
 
 TEST(Delivery, AbsentLightIsNeutral) {
-  // Light 1 is not in the scene: black, disabled, attenuation (1, 0, 0).
+  // Light 1 is not in the scene: black, disabled, attenuation (1, 0, 0),
+  // and at the eye, where L = V makes nothing of the program's undefined.
   ProgramInterface interface;
-  interface.uniforms = {{"d", GlslType::Vec4}, {"on", GlslType::Bool}, {"att", GlslType::Vec3}};
-  const auto plan = phongcheck::planBindings(
-      interface, request({{"d", "light[1].diffuse"}, {"on", "light[1].enabled"}, {"att", "light[1].attenuation"}}));
+  interface.uniforms = {{"d", GlslType::Vec4}, {"on", GlslType::Bool}, {"att", GlslType::Vec3}, {"pos", GlslType::Vec3}};
+  const auto plan = phongcheck::planBindings(interface, request({{"d", "light[1].diffuse"},
+                                                                  {"on", "light[1].enabled"},
+                                                                  {"att", "light[1].attenuation"},
+                                                                  {"pos", "light[1].position_world"}}));
   reference::Scene scene;
   scene.lights.push_back(reference::Light{{1, 1, 1}, {0.1, 0.1, 0.1}, {1, 1, 1}, {1, 1, 1}});
+  scene.camera.eyeWorld = {0.5, 2.0, 4.0};
   const auto d = phongcheck::deliver(plan, scene, reference::makeUvSphere(4, 2));
   EXPECT_EQ(uniform(d, "d")->floats, (std::vector<float>{0, 0, 0, 1}));
   EXPECT_EQ(uniform(d, "on")->ints, std::vector<int>{0});
   EXPECT_EQ(uniform(d, "att")->floats, (std::vector<float>{1, 0, 0}));
+  EXPECT_EQ(uniform(d, "pos")->floats, (std::vector<float>{0.5f, 2.0f, 4.0f}));
 }
 
 TEST(Delivery, ConstantsFollowTheDeclaredType) {
