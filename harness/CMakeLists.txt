@@ -90,6 +90,7 @@ add_library(phongcheck_glslang STATIC
   validate/glslang_facts.cpp
   validate/glslang_for_loops.cpp
   validate/glslang_loop_check.cpp
+  validate/glslang_dead_values.cpp
   validate/glslang_hidden_locals.cpp
   validate/glslang_unset_locals.cpp
   validate/glslang_complexity.cpp

@@ -125,6 +125,7 @@ std::optional<WatchedProgram> watchUndefinedOperations(const ValidationResult& v
     const PreparedSource& source = stage == Stage::Vertex ? validated.vertex : validated.fragment;
     StagePlan& plan = stage == Stage::Vertex ? vertex : fragment;
     for (const auto& op : facts.operations) {
+      if (op.dead) continue;  // its result reaches no pixel: undefined or not, it decides nothing
       if (k >= kMaxWatchedOperations) break;
       if (!watchable(op)) return std::nullopt;  // a macro made it, or a type not wrapped: do not watch half of them
       plan.prelude += std::string("highp float ") + kFlag + std::to_string(k) + " = 0.0; " + wrapperFor(op, k);

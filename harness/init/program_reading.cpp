@@ -87,8 +87,17 @@ ProgramReading readProgram(const ValidationResult& validated) {
   // Switches: the uniforms the source compares with constants, and bools.
   std::map<std::string, std::vector<GlslComparison>> tests;
   std::vector<std::string> order;
+  // A varying the vertex shader sets to a uniform, and nothing else: its
+  // comparisons in the fragment shader are the uniform's.
+  std::map<std::string, std::set<std::string>> copies;  // varying → what is assigned to it
+  for (const auto& a : vs.assignments) copies[a.target].insert(a.copiedUniform);
   for (const GlslFacts* f : {&vs, &fs}) {
-    for (const auto& c : f->comparisons) {
+    for (auto c : f->comparisons) {
+      if (c.ofVarying) {
+        const auto copy = copies.find(c.uniform);
+        if (copy == copies.end() || copy->second.size() != 1 || copy->second.begin()->empty()) continue;
+        c.uniform = *copy->second.begin();
+      }
       if (!tests.count(c.uniform)) order.push_back(c.uniform);
       tests[c.uniform].push_back(c);
     }

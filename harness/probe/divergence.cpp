@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <regex>
@@ -39,6 +40,20 @@ std::set<std::string> inputsOfAbsentLights(const BindingPlan& plan, std::size_t 
     (ofAbsentLight ? absent : present).insert(baseName(b.variable));
   }
   for (const auto& name : present) absent.erase(name);
+  return absent;
+}
+
+// The array elements that hold only lights the scene lacks (`u_LampSet[1]`
+// in a one-light scene), where the array's other elements hold lights it has.
+std::set<std::string> elementsOfAbsentLights(const BindingPlan& plan, std::size_t lightsInScene) {
+  std::set<std::string> absent, present;
+  for (const auto& b : plan.inputs) {
+    const auto close = b.variable.find(']');
+    if (close == std::string::npos) continue;
+    const bool ofAbsentLight = b.quantity && infoOf(b.quantity->kind).perLight && std::size_t(b.quantity->light) >= lightsInScene;
+    (ofAbsentLight ? absent : present).insert(b.variable.substr(0, close + 1));
+  }
+  for (const auto& element : present) absent.erase(element);
   return absent;
 }
 
@@ -118,12 +133,21 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   // name keeps it from changing (GlslHiddenLocal): then it is the value that stays.
   std::set<std::pair<std::string, int>> keptByAHidingOne;
   for (const auto& hidden : facts.hiddenLocals) keptByAHidingOne.insert({hidden.name, prepared.map(hidden.outerLine).line});
+  // A value nothing live reads reaches no pixel: however wrong, it is not why the colour is.
+  std::set<std::pair<std::string, int>> dead;
+  for (const auto& [name, line] : facts.deadLocals) dead.insert({name, prepared.map(line).line});
   // Variables made from lights the scene lacks, and from those: not probed.
   std::set<std::string> ofAbsentLights = inputsOfAbsentLights(plan, scene.lights.size());
+  const std::set<std::string> absentElements = elementsOfAbsentLights(plan, scene.lights.size());
   for (const auto& [line, code] : linesOfMain(source)) {
     std::smatch m;
     if (!std::regex_search(code, m, declaration)) continue;
+    if (std::any_of(absentElements.begin(), absentElements.end(), [&](const std::string& e) { return code.find(e) != std::string::npos; })) {
+      ofAbsentLights.insert(m[2]);
+      continue;
+    }
     if (constantInitialiser(code) && !keptByAHidingOne.count({m[2], line})) continue;
+    if (dead.count({m[2], line})) continue;
     if (!ofAbsentLights.empty() && names(code, ofAbsentLights)) {
       ofAbsentLights.insert(m[2]);
       continue;

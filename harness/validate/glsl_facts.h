@@ -45,6 +45,7 @@ struct GlslAssignment {
   std::string op;        // "=", "+=", "*=", …
   std::string function;
   int line = 0;
+  std::string copiedUniform;  // `v_State = u_State;`: the scalar uniform the value is, whole; else ""
 };
 
 // The operations whose result GLSL ES 1.00 (§8) leaves undefined for some
@@ -69,6 +70,9 @@ struct GlslOperation {
   // The built-in its result flows straight into through arithmetic, if one
   // of those that drop NaN on llvmpipe: "max", "min", "clamp", "mix", "step", "smoothstep".
   std::string hiddenBy;
+  // Its result reaches nothing the shader outputs (glslang_dead_values.h):
+  // undefined or not, it changes no pixel, so it is not watched.
+  bool dead = false;
 };
 
 struct GlslMatrixProduct {
@@ -83,11 +87,12 @@ struct GlslMatrixProduct {
 // (written either way round; kept with the uniform on the left). What
 // values a mode switch takes is written only here.
 struct GlslComparison {
-  std::string uniform;
+  std::string uniform;  // or, with ofVarying, the varying compared (a copy the vertex shader makes of a uniform)
   std::string op;  // "==", "!=", "<", ">", "<=", ">="
   double value = 0.0;
   std::string function;
   int line = 0;
+  bool ofVarying = false;
 };
 
 // A local declared again in an inner block and never read there
@@ -130,6 +135,9 @@ struct GlslFacts {
   // `||`, a loop that may not run, or after a break / continue / return /
   // discard. (name, compiler line). A probe there must prove it is reached.
   std::vector<std::pair<std::string, int>> conditionalLocals;
+  // Each value given to a local that nothing live reads (it reaches no
+  // output, condition, return or call): (name, compiler line).
+  std::vector<std::pair<std::string, int>> deadLocals;
   std::vector<std::string> builtInsCalled;  // of dot, reflect, length, distance, pow: each called, once, in order
   std::vector<std::size_t> mainReturns;  // offsets of each `return` keyword in main()
   std::string colourOutput;              // gl_FragColor, gl_FragData or the `out vec4` written; "" in a vertex shader

@@ -1,6 +1,7 @@
 #include "harness/validate/glslang_facts.h"
 
 #include "harness/validate/glsl_text.h"
+#include "harness/validate/glslang_dead_values.h"
 #include "harness/validate/glslang_hidden_locals.h"
 #include "harness/validate/glslang_unset_locals.h"
 #include "harness/validate/glslang_stage_io.h"
@@ -92,7 +93,8 @@ class EarliestLoc : public glslang::TIntermTraverser {
 
 class FactsCollector : public glslang::TIntermTraverser {
  public:
-  FactsCollector(GlslFacts& facts, const std::string& code, bool vertex) : facts_(facts), code_(code), vertex_(vertex) {}
+  FactsCollector(GlslFacts& facts, const std::string& code, bool vertex, std::set<const TIntermNode*> dead)
+      : facts_(facts), code_(code), vertex_(vertex), dead_(std::move(dead)) {}
 
   void declareGlobals(TIntermNode* linkerObjects) {
     inLinkerObjects_ = true;
@@ -138,7 +140,11 @@ class FactsCollector : public glslang::TIntermTraverser {
     const auto op = node->getOp();
     if (isAssignment(op)) {
       if (const auto* target = baseSymbol(node->getLeft())) {
-        facts_.assignments.push_back({target->getName().c_str(), assignmentName(op), function_, node->getLoc().line});
+        const auto* value = node->getRight()->getAsSymbolNode();
+        const bool copiesAUniform = op == glslang::EOpAssign && value && value->getQualifier().storage == glslang::EvqUniform &&
+                                    value->getType().isScalar();
+        facts_.assignments.push_back({target->getName().c_str(), assignmentName(op), function_, node->getLoc().line,
+                                      copiesAUniform ? value->getName().c_str() : ""});
         noteColourOutput(*target, node->getLeft());
       }
     }
@@ -184,7 +190,9 @@ class FactsCollector : public glslang::TIntermTraverser {
       constant = node.getLeft()->getAsConstantUnion();
       op = flipped;
     }
-    if (!symbol || !constant || symbol->getQualifier().storage != glslang::EvqUniform || !symbol->getType().isScalar()) return;
+    // A varying in the fragment shader may be a copy of a uniform (`v_State = u_State` in the vertex shader).
+    const auto storage = symbol ? symbol->getQualifier().storage : glslang::EvqTemporary;
+    if (!symbol || !constant || (storage != glslang::EvqUniform && storage != glslang::EvqVaryingIn) || !symbol->getType().isScalar()) return;
     const auto& value = constant->getConstArray()[0];
     double v = 0.0;
     switch (value.getType()) {
@@ -194,7 +202,7 @@ class FactsCollector : public glslang::TIntermTraverser {
       case glslang::EbtFloat: case glslang::EbtDouble: v = value.getDConst(); break;
       default: return;
     }
-    facts_.comparisons.push_back({symbol->getName().c_str(), op, v, function_, node.getLoc().line});
+    facts_.comparisons.push_back({symbol->getName().c_str(), op, v, function_, node.getLoc().line, storage == glslang::EvqVaryingIn});
   }
 
   VariableStorage storageOf(const glslang::TIntermSymbol& symbol) const {
@@ -270,6 +278,7 @@ class FactsCollector : public glslang::TIntermTraverser {
 
   void operation(UndefinedOpKind kind, glslang::TIntermOperator& node) {
     GlslOperation op{kind, function_, node.getLoc().line, typeName(node.getType())};
+    op.dead = dead_.count(&node) > 0;
     op.precision = precisionName(node.getType());
     op.hiddenBy = hiddenBy();
     const std::string name = undefinedOpName(kind);
@@ -311,6 +320,7 @@ class FactsCollector : public glslang::TIntermTraverser {
     op.precision = precisionName(node.getRight()->getType());
     if (op.precision.empty()) op.precision = precisionName(node.getType());
     op.compoundAssignment = node.getOp() == glslang::EOpDivAssign;
+    op.dead = dead_.count(&node) > 0;
     op.hiddenBy = op.compoundAssignment ? std::string() : hiddenBy();
     const std::size_t slash = text::offsetAt(code_, node.getLoc().line, node.getLoc().column);
     const bool assign = slash != kNoOffset && slash + 1 < code_.size() && code_[slash + 1] == '=';
@@ -363,6 +373,7 @@ class FactsCollector : public glslang::TIntermTraverser {
   GlslFacts& facts_;
   const std::string& code_;
   bool vertex_;
+  std::set<const TIntermNode*> dead_;  // operations whose result reaches no output
   bool inLinkerObjects_ = false;
   std::string function_;
   std::map<long long, std::size_t> seen_;
@@ -373,7 +384,9 @@ class FactsCollector : public glslang::TIntermTraverser {
 GlslFacts collectFacts(const glslang::TIntermediate& intermediate, const std::string& text) {
   GlslFacts facts;
   const std::string code = glsl_text::codeOnly(text);
-  FactsCollector collector(facts, code, intermediate.getStage() == EShLangVertex);
+  DeadValues dead = findDeadValues(intermediate);
+  facts.deadLocals = std::move(dead.locals);
+  FactsCollector collector(facts, code, intermediate.getStage() == EShLangVertex, std::move(dead.operations));
   TIntermNode* root = intermediate.getTreeRoot();
   if (root == nullptr) return facts;
   // Globals first (the linker-objects node comes last in the tree), then the code in order.

@@ -88,6 +88,37 @@ TEST(UndefinedOps, ANormalizeInsideANormalizeIsTwoOperations) {
   EXPECT_TRUE(again.ok());
 }
 
+// A value nothing reads changes no pixel, undefined or not: its operations
+// are not watched (an outside project's unused `att0`, made from pow of a
+// lamp's coordinates, failed a correct step). What feeds an output, a
+// varying, a condition or a call of the program's own is watched.
+TEST(UndefinedOps, AnOperationWhoseValueNothingReadsIsNotWatched) {
+  auto validator = makeGlslangValidator();
+  const auto validated = validate(*validator,
+      "attribute vec4 a_Position;\nuniform vec3 u_Lamp;\nuniform float u_k;\nvarying float v_a;\n"
+      "float halved(float x) { return x / u_k; }\n"
+      "void main() {\n"
+      "  float r = sqrt(pow(u_Lamp.x, 2.0) + pow(u_Lamp.y, 2.0));\n"   // 7: read only by att
+      "  float att = 1.0 / (1.0 + 0.0 * r);\n"                          // 8: read by nothing
+      "  float used = pow(u_k, 3.0);\n"                                  // 9: reaches v_a
+      "  float sum = 0.0; sum += log(u_k); sum += 1.0;\n"               // 10: read only by itself
+      "  if (sqrt(u_k) > 1.0) used += 1.0;\n"                           // 11: a condition
+      "  float viaCall = halved(normalize(u_Lamp).x);\n"                  // 12: an argument of the program's own function
+      "  v_a = used;\n"
+      "  gl_Position = a_Position;\n"
+      "}\n",
+      "precision mediump float;\nvarying float v_a;\nvoid main() { gl_FragColor = vec4(v_a); }\n");
+  ASSERT_TRUE(validated.ok());
+  std::vector<std::pair<int, bool>> seen;  // line, dead
+  for (const auto& op : validated.vertexFacts.operations) seen.push_back({validated.vertex.map(op.line).line, op.dead});
+  const std::vector<std::pair<int, bool>> expected{{5, false}, {7, true}, {7, true}, {7, true}, {8, true},
+                                                   {9, false}, {10, true}, {11, false}, {12, false}};
+  EXPECT_EQ(seen, expected);
+  const auto watched = watchUndefinedOperations(validated);
+  ASSERT_TRUE(watched);
+  for (const auto& op : watched->operations) EXPECT_NE(op.where.line, 7) << "a dead operation is watched";
+}
+
 TEST(UndefinedOps, NothingToWatchLeavesTheProgramAlone) {
   auto validator = makeGlslangValidator();
   const auto validated = validate(*validator, "attribute vec4 p;\nvoid main() { gl_Position = p; }\n",

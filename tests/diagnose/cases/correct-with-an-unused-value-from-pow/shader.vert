@@ -1,0 +1,12 @@
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+varying vec3 v_Pos;
+varying vec3 v_Norm;
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_Pos = (u_ModelMatrix * a_Position).xyz;
+  v_Norm = (u_NormalMatrix * a_Normal).xyz;
+}
