@@ -108,6 +108,10 @@ std::optional<std::string> lightFieldQuantity(std::string field) {
   if (field == "color" || field == "colour") return "color";
   if (field == "on" || field == "enabled" || field == "ison" || field == "islit" || field == "lit" || field == "lighton" || field == "islighton")
     return "enabled";
+  // One switch per term (`ambi_on`, `diff_on`, `spec_on`): at 1 each term
+  // is there, as for the light's own switch; left at 0 the sphere is black.
+  for (const char* term : {"ambi", "amb", "ambient", "diff", "diffuse", "spec", "specular"})
+    if (field == std::string(term) + "_on" || field == std::string(term) + "on") return "enabled";
   return std::nullopt;
 }
 

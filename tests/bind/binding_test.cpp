@@ -296,4 +296,16 @@ TEST(Binding, ALightStructsIsLitFieldIsItsOnOffFlag) {
   EXPECT_EQ(quantityOf(plan, "u_light0.lightOn"), "light[2].enabled");  // a second set, after u_LampSet's two
 }
 
+// Switches per term (an outside project's `ambi_on`, `diff_on`, `spec_on`)
+// left unbound stayed 0 and made every step black.
+TEST(Binding, ALightStructsPerTermSwitchesAreItsOnOffFlags) {
+  ProgramInterface interface;
+  interface.uniforms = {{"u_LampSet[0].ambi_on", GlslType::Float}, {"u_LampSet[0].diff_on", GlslType::Float},
+                        {"u_LampSet[1].spec_on", GlslType::Float}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[0].ambi_on"), "light[0].enabled");
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[0].diff_on"), "light[0].enabled");
+  EXPECT_EQ(quantityOf(plan, "u_LampSet[1].spec_on"), "light[1].enabled");
+}
+
 }  // namespace
