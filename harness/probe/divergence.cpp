@@ -142,7 +142,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   for (const auto& [line, code] : linesOfMain(source)) {
     std::smatch m;
     if (!std::regex_search(code, m, declaration)) continue;
-    if (std::any_of(absentElements.begin(), absentElements.end(), [&](const std::string& e) { return code.find(e) != std::string::npos; })) {
+    const std::string& text = code;  // clang 14 does not capture a structured binding
+    if (std::any_of(absentElements.begin(), absentElements.end(), [&](const std::string& e) { return text.find(e) != std::string::npos; })) {
       ofAbsentLights.insert(m[2]);
       continue;
     }
