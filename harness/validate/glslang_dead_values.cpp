@@ -1,5 +1,7 @@
 #include "harness/validate/glslang_dead_values.h"
 
+#include "harness/validate/glslang_stage_io.h"
+
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
@@ -7,28 +9,6 @@
 
 namespace phongcheck::glslang_detail {
 namespace {
-
-bool isAssignment(glslang::TOperator op) {
-  switch (op) {
-    case glslang::EOpAssign: case glslang::EOpAddAssign: case glslang::EOpSubAssign: case glslang::EOpMulAssign:
-    case glslang::EOpDivAssign: case glslang::EOpModAssign: case glslang::EOpVectorTimesMatrixAssign:
-    case glslang::EOpVectorTimesScalarAssign: case glslang::EOpMatrixTimesScalarAssign: case glslang::EOpMatrixTimesMatrixAssign:
-      return true;
-    default: return false;
-  }
-}
-
-// The symbol a target names, through swizzles, indices and struct fields.
-const glslang::TIntermSymbol* baseSymbol(TIntermNode* node) {
-  while (auto* part = node ? node->getAsBinaryNode() : nullptr) {
-    const auto op = part->getOp();
-    if (op != glslang::EOpIndexDirect && op != glslang::EOpIndexIndirect && op != glslang::EOpIndexDirectStruct &&
-        op != glslang::EOpVectorSwizzle)
-      break;
-    node = part->getLeft();
-  }
-  return node ? node->getAsSymbolNode() : nullptr;
-}
 
 // What one value reads: its symbols, the watched operations in it, and
 // whether it calls one of the program's functions.

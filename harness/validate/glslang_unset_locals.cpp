@@ -1,6 +1,7 @@
 #include "harness/validate/glslang_unset_locals.h"
 
 #include "harness/validate/glslang_for_loops.h"
+#include "harness/validate/glslang_stage_io.h"
 
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -29,19 +30,6 @@ std::string typeText(const glslang::TType& type) {
   }
 }
 
-// The symbol an assignment's target or an argument names, through swizzles,
-// indices and struct fields (`v.x`, `a[i]`, `lamp.pos`).
-glslang::TIntermSymbol* baseSymbol(TIntermNode* node) {
-  while (auto* part = node ? node->getAsBinaryNode() : nullptr) {
-    const auto op = part->getOp();
-    if (op != glslang::EOpIndexDirect && op != glslang::EOpIndexIndirect && op != glslang::EOpIndexDirectStruct &&
-        op != glslang::EOpVectorSwizzle)
-      break;
-    node = part->getLeft();
-  }
-  return node ? node->getAsSymbolNode() : nullptr;
-}
-
 // Visits each function's code in the order it runs on the first pass
 // through (an assignment's value before its target), noting each local's
 // first appearance: whether it surely runs, and if so whether it is a read.
@@ -60,7 +48,7 @@ class FirstAppearances : public ForLoops {
     // appearance there is taken as a write.
     if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpFunctionCall)
       for (TIntermNode* argument : node->getSequence())
-        if (auto* symbol = baseSymbol(argument)) written_.insert(symbol);
+        if (const auto* symbol = baseSymbol(argument)) written_.insert(symbol);
     return ForLoops::visitAggregate(visit, node);
   }
 
@@ -70,7 +58,7 @@ class FirstAppearances : public ForLoops {
     if (op == glslang::EOpAssign) {
       // The value is computed before it is stored: `s = s + x` reads s first.
       node->getRight()->traverse(this);
-      if (auto* target = baseSymbol(node->getLeft())) written_.insert(target);
+      if (const auto* target = baseSymbol(node->getLeft())) written_.insert(target);
       node->getLeft()->traverse(this);
       return false;
     }
