@@ -24,7 +24,7 @@ constexpr std::array kVariants{
     ModelChange{"normal-not-normalised-at-vertex", "N normalised only in the fragment shader",
                 [](const ShadingModel& m, const StepTraits&) { return perPixel(m); },
                 [](ShadingModel& m) { m.normaliseAtVertex = false; }},
-    ModelChange{"directions-per-vertex", "L and V computed per vertex and interpolated, renormalised per pixel (the lecture's overview)",
+    ModelChange{"directions-per-vertex", "L and V (or one of them) computed per vertex and interpolated, renormalised per pixel (the lecture's overview)",
                 [](const ShadingModel& m, const StepTraits&) { return perPixel(m); },
                 [](ShadingModel& m) { m.directionsPerVertex = true; }},
     ModelChange{"blinn-phong-highlights", "Blinn-Phong highlights (N·H)^Se, chosen at step 4 and carried on",

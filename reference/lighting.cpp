@@ -74,7 +74,8 @@ Vec3<T> sumIn(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const 
                                                              : eyeLight.positionEye);
     const Vec3<T> toLight = lightPos - pointTowardsLightIn<T>(positionEye, eyeLight, o.pointNormalised);
     const Vec3<T> L = glm::normalize(given ? widen<T>(directions->towardsLights[i]) : toLight);  // unit, towards the light
-    const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(given ? widen<T>(directions->towardsEye) : -P);  // unit, towards the eye
+    const bool eyeGiven = directions && directions->towardsEye;
+    const Vec3<T> V = o.lightAsViewer ? L : glm::normalize(eyeGiven ? widen<T>(*directions->towardsEye) : -P);  // unit, towards the eye
     const T d = o.attenuationDistance == AttenuationDistance::ToLight ? glm::length(toLight)
               : o.attenuationDistance == AttenuationDistance::ToEye   ? glm::length(P)
                                                                       : T(1);

@@ -12,6 +12,7 @@
 
 #include "reference/scene.h"
 
+#include <optional>
 #include <vector>
 
 namespace reference {
@@ -79,11 +80,13 @@ struct LightGeometry {
 
 // L and V as a fragment shader gets them when the vertex shader computed
 // them (unit there) and they were interpolated: one towards each light, one
-// towards the eye, normalised again per pixel here. The distance for
+// towards the eye, normalised again per pixel here. Either may be missing
+// (no lights listed, no eye direction): that one comes from P, as a
+// shader that computes only L per vertex has it. The distance for
 // attenuation still comes from P.
 struct InterpolatedDirections {
   std::vector<glm::dvec3> towardsLights;
-  glm::dvec3 towardsEye{0.0};
+  std::optional<glm::dvec3> towardsEye;
 };
 
 // P and N in eye space; N need not be unit (a caller that forgets to

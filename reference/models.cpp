@@ -43,7 +43,9 @@ InterpolatedDirections directionsAt(const std::array<glm::dvec3, 3>& p, const st
     for (int k = 0; k < 3; ++k) sum += w[std::size_t(k)] * glm::normalize(towardsLight(p[std::size_t(k)], light, options));
     d.towardsLights.push_back(sum);
   }
-  for (int k = 0; k < 3; ++k) d.towardsEye += w[std::size_t(k)] * glm::normalize(-p[std::size_t(k)]);
+  glm::dvec3 towardsEye(0.0);
+  for (int k = 0; k < 3; ++k) towardsEye += w[std::size_t(k)] * glm::normalize(-p[std::size_t(k)]);
+  d.towardsEye = towardsEye;
   return d;
 }
 

@@ -1,6 +1,7 @@
 #include "reference/reference_image.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 
@@ -86,13 +87,27 @@ ReferenceImage renderReference(const Scene& scene, const Mesh& mesh, const Shadi
       }
       const Conditioning pc = conditionAt(model, interpolated.positionEye, interpolated.normalEye, model.renormalisePerPixel, context);
       image.colour[i] = pc.colour ? *pc.colour : shadePixel(model, interpolated, context);  // the sum once per pixel
+      glm::dvec3 mixSpread(0.0);
       if (model.directionsPerVertex && model.kind == ModelKind::Lighting) {
-        // L and V from the vertices; the spread estimated at P's own directions is close enough for a tolerance.
-        const auto directions = directionsAt({a.positionEye, b.positionEye, c.positionEye}, frag.weights, context, model.lighting);
+        // L, V or both from the vertices (a shader may make only one of them
+        // there): the colour spans those three and P's own directions, so
+        // each mix passes. The spread estimated at P's own directions is
+        // close enough for a tolerance.
+        const InterpolatedDirections both = directionsAt({a.positionEye, b.positionEye, c.positionEye}, frag.weights, context, model.lighting);
+        InterpolatedDirections lightOnly = both, eyeOnly = both;
+        lightOnly.towardsEye.reset();
+        eyeOnly.towardsLights.clear();
         const glm::dvec3 N = model.renormalisePerPixel ? glm::normalize(interpolated.normalEye) : interpolated.normalEye;
-        image.colour[i] = lightPoint(interpolated.positionEye, N, context.lights, context.scene->material, model.lighting, nullptr, &directions).sum();
+        glm::dvec3 low = image.colour[i], high = image.colour[i];
+        for (const InterpolatedDirections* d : std::array<const InterpolatedDirections*, 3>{&both, &lightOnly, &eyeOnly}) {
+          const glm::dvec3 mix = lightPoint(interpolated.positionEye, N, context.lights, context.scene->material, model.lighting, nullptr, d).sum();
+          low = glm::min(low, mix);
+          high = glm::max(high, mix);
+        }
+        image.colour[i] = 0.5 * (low + high);
+        mixSpread = 0.5 * (high - low);
       }
-      image.spread[i] = pc.spread;
+      image.spread[i] = pc.spread + mixSpread;
       image.undefined[i] = pc.undefined;
       if (pc.undefined == Undefined::None) {
         auditPoint(audit, model, interpolated.positionEye,
