@@ -30,6 +30,11 @@ struct ModelChange {
   std::string_view lecture;  // what it means, in the lecture's terms
   bool (*appliesTo)(const ShadingModel&, const StepTraits&);
   void (*apply)(ShadingModel&);
+  // The quantity it computes otherwise, as the probes name it ("R"): a
+  // shader whose own value of it equals the lecture's does not make this
+  // mistake, however well the image fits (another mistake can make the same
+  // image). Empty: it changes no single probed quantity.
+  std::string_view replaces = {};
 };
 
 [[nodiscard]] std::span<const ModelChange> acceptedVariants();

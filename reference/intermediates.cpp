@@ -20,11 +20,13 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({name, "eye", v3(eyeDirection)});
     values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection)});
   };
-  values.push_back({"N", "model", v3(normalModel)});
   values.push_back({"length(N)", "", {glm::length(normalEye)}});
   const glm::dvec3 N = glm::normalize(normalEye);
   both("N", N, false);
   both("P", positionEye, true);
+  // After the spaces lighting is done in: where the model matrix is the
+  // identity a right normal equals this too, and is named by those first.
+  values.push_back({"N", "model", v3(normalModel)});
   // Each light's own vectors, and in a scene of several its own terms: a
   // lamp loop's variables hold one light's values, and the sums hold them
   // all. Light 0 keeps the plain names.

@@ -251,6 +251,23 @@ struct SceneContext {
 // together, as likely.
 // A reading another failing scene tried and found to explain less than half
 // of its failing pixels is refuted: the same code made every scene.
+// A wrong model whose own quantity the divergence probe found right (the
+// shader's R equal to the lecture's R at the pixel, not its negative) is not
+// what the shader does, however well its image fits: another mistake makes
+// the same image (V reversed looks like R reflected the wrong way).
+bool refutedByProbes(const Finding& f, const std::vector<SceneResult>& scenes) {
+  if (f.kind != finding_kind::kWrongModel) return false;
+  const reference::ModelChange* change = reference::findChange(f.subject);
+  if (!change || change->replaces.empty()) return false;
+  const std::string own = std::string(change->replaces) + " (", perLight = std::string(change->replaces) + " of light ";
+  for (const auto& scene : scenes) {
+    if (!scene.probes) continue;
+    for (const auto& v : scene.probes->variables)
+      if (v.equals.rfind(own, 0) == 0 || v.equals.rfind(perLight, 0) == 0) return true;
+  }
+  return false;
+}
+
 std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const std::vector<std::map<std::string, double>>& sceneShares) {
   std::map<std::string, double> score;
   const auto key = [](const Finding& f) { return readingKey(f.kind, f.subject); };
@@ -708,6 +725,7 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
     if (judged[i]) explainScene(*judged[i], step, plan, options, renderer, result, context, result.scenes[i]);
   result.status = worstOf(result.scenes);  // uploads that did not arrive make a scene `error`
   if (result.status == Status::Fail && options.diagnose) probeDivergence(result, step, plan, context, renderer);
+  std::erase_if(context.explanations, [&](const Finding& f) { return refutedByProbes(f, result.scenes); });
   if (auto best = bestExplanation(context.explanations, context.sceneShares)) addFinding(result, std::move(*best));
   // An input one scene saw change nothing but another saw change the image does reach the colour.
   std::erase_if(result.findings, [&](const Finding& f) {

@@ -21,6 +21,15 @@ std::string Divergence::sentence() const {
       s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, formatValues(v.value));
       if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, formatValues(v.closestValue));
       s += " — the first value that diverges";
+      // A value held with the opposite sign passes for right (L from the
+      // light, used consistently); where this line's result still diverges,
+      // that sign is the first suspect.
+      for (const auto& earlier : variables) {
+        const auto flipped = earlier.equals.find(kOppositeSign);
+        if (flipped == std::string::npos) continue;
+        s += fmt::format("; {} holds {}: check whether line {} needs that sign", earlier.name, earlier.equals.substr(0, flipped), v.line);
+        break;
+      }
       if (v.lostToLine > 0)
         s += fmt::format("; line {} declares another `{}` inside a block, and what that one is given never reaches this one", v.lostToLine,
                          v.name);

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phongcheck {
@@ -18,6 +19,9 @@ namespace phongcheck {
 // The divergence probe's findings (harness/probe/divergence.h): the
 // student's variables at a failing pixel, each with the reference quantity
 // it equals, up to the first that equals none.
+// Said after the quantity a variable equals with its sign reversed ("−V (eye)").
+inline constexpr std::string_view kOppositeSign = " (the opposite sign convention)";
+
 struct ProbedVariable {
   std::string name;
   std::string file;

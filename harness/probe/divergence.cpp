@@ -178,14 +178,24 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     const std::string w = !homogeneous ? "" : std::abs(v.value[3]) <= kProbeAgreement ? " with w = 0" : " with w = 1";
     std::vector<double> negated = xyz;
     for (double& c : negated) c = -c;
-    for (const auto& q : ref.values) {
+    // A point (w = 1) is named as P first where other quantities hold the
+    // same numbers (on the unit sphere at the origin P is N).
+    std::vector<const reference::NamedValue*> order;
+    for (const auto& q : ref.values)
+      if (w == " with w = 1" && q.name == "P") order.push_back(&q);
+    for (const auto& q : ref.values)
+      if (!(w == " with w = 1" && q.name == "P")) order.push_back(&q);
+    for (const auto* quantity : order) {
+      const auto& q = *quantity;
       if (q.value.size() != xyz.size()) continue;
       const double d = largestComponentDifference(xyz, q.value);
-      if (d <= kProbeAgreement && v.equals.empty()) v.equals = label(q) + w;
+      // A zero equals every quantity that is zero at this pixel (diffuse and
+      // specular in shadow alike): it is said as 0, naming none of them.
+      if (d <= kProbeAgreement && v.equals.empty()) v.equals = isZero(xyz) && isZero(q.value) ? "0" + w : label(q) + w;
       // A vector equal to −Q is Q under the other sign convention (L from the light): consistent, not wrong.
       // Only L and V have such a convention; a negated R is reflect(L, N), a mistake.
       if ((q.name == "L" || q.name == "V") && !isZero(q.value) && v.equals.empty() && agrees(negated, q.value))
-        v.equals = "−" + label(q) + w + " (the opposite sign convention)";
+        v.equals = "−" + label(q) + w + std::string(kOppositeSign);
       if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
     if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();

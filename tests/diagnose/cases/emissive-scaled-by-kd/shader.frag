@@ -1,0 +1,27 @@
+precision highp float;
+uniform vec3 u_Lamp0Pos;     // world space
+uniform vec3 u_Lamp0Amb;
+uniform vec3 u_Lamp0Diff;
+uniform vec3 u_Lamp0Spec;
+uniform vec3 u_Ke;
+uniform vec3 u_Ka;
+uniform vec3 u_Kd;
+uniform vec3 u_Ks;
+uniform float u_Kshiny;
+uniform vec3 u_eyePosWorld;
+varying vec3 v_Position;
+varying vec3 v_Normal;
+
+void main() {
+  vec3 N = normalize(v_Normal);
+  vec3 L = normalize(u_Lamp0Pos - v_Position);
+  vec3 V = normalize(u_eyePosWorld - v_Position);
+  vec3 R = reflect(-L, N);
+  float diffuseAmount = max(dot(N, L), 0.0);
+  float specularAmount = pow(max(dot(R, V), 0.0), u_Kshiny);
+  vec3 emission = u_Ke;
+  vec3 lit = u_Lamp0Amb * u_Ka + u_Lamp0Diff * u_Kd * diffuseAmount
+           + u_Lamp0Spec * u_Ks * specularAmount;
+  vec3 total = emission * u_Kd + lit;
+  gl_FragColor = vec4(total, 1.0);
+}
