@@ -702,8 +702,10 @@ class Grade : public ::testing::Test {
     unsetenv("GITHUB_STEP_SUMMARY");
   }
   void TearDown() override { fs::remove_all(scratch_); }
-  // dan's endless loop costs one timeout per grading that checks it.
-  static constexpr const char* kTimeout = phongcheck::kAddressSanitizer ? "8" : "2";
+  // dan's endless loop costs one timeout per grading that checks it. At 2 s
+  // a right submission's step once ran past it under a loaded ctest -j2,
+  // and the sharded and whole gradings differed.
+  static constexpr const char* kTimeout = phongcheck::kAddressSanitizer ? "8" : "4";
   Outcome grade(std::vector<std::string> extra) {
     std::vector<std::string> args = {"grade", "class", "--suite", PHONGCHECK_TESTS_DIR "/e2e/suites/two-steps.toml", "--timeout", kTimeout};
     args.insert(args.end(), extra.begin(), extra.end());
