@@ -3,6 +3,7 @@
 // of the whole bundled ladder, with Mesa's shader cache warm (one run first,
 // not timed). Issue 13's budgets on 2 cores: check ≤ 120 ms, ladder ≤ 0.2 s.
 // And `watch`: a save of the fragment shader to the verdict line, p50 ≤ 100 ms.
+// The *Served ones time the same commands sent to `phongcheck serve`.
 #include "bench/run_quietly.h"
 
 #include <benchmark/benchmark.h>
@@ -28,19 +29,70 @@ namespace {
 
 using bench::runQuietly;
 
-void timeCommand(benchmark::State& state, const std::vector<std::string>& args) {
+// `phongcheck serve` for the benchmarks named *Served: in a runtime folder
+// of its own, so no server of the person running the bench answers.
+class Server {
+ public:
+  Server() : folder_(std::filesystem::temp_directory_path() / ("phongcheck-bench-serve-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(folder_);
+    std::filesystem::permissions(folder_, std::filesystem::perms::owner_all);
+    setenv("XDG_RUNTIME_DIR", folder_.c_str(), 1);
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 2);
+      execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "serve", "--idle", "600", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    for (int i = 0; i < 200 && !listening(); ++i) ::usleep(10000);
+  }
+  ~Server() {
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+    unsetenv("XDG_RUNTIME_DIR");
+    std::filesystem::remove_all(folder_);
+  }
+  [[nodiscard]] bool listening() const {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(folder_ / "phongcheck", ec))
+      if (e.path().extension() == ".sock") return true;
+    return false;
+  }
+
+ private:
+  std::filesystem::path folder_;
+  pid_t pid_ = -1;
+};
+
+void timeCommand(benchmark::State& state, const std::vector<std::string>& args, bool served = false) {
+  std::optional<Server> server;
+  if (served) {
+    unsetenv("PHONGCHECK_NO_SERVER");
+    server.emplace();
+    if (!server->listening()) return state.SkipWithError("the server did not start");
+  } else {
+    setenv("PHONGCHECK_NO_SERVER", "1", 1);  // whatever server the person running the bench has
+  }
   if (runQuietly(args) != 0) state.SkipWithError("the command did not pass");  // also warms the shader cache
   for (auto _ : state) benchmark::DoNotOptimize(runQuietly(args));
+  unsetenv("PHONGCHECK_NO_SERVER");
 }
 
-void CliCheckOneStep(benchmark::State& state) {
-  timeCommand(state, {PHONGCHECK_BINARY, "check", "--step", "4-phong-specular", PHONGCHECK_SHADERS_DIR "/phong.vert",
-                      PHONGCHECK_SHADERS_DIR "/4-phong-specular.frag"});
-}
+const std::vector<std::string> kCheckOneStep = {PHONGCHECK_BINARY, "check", "--step", "4-phong-specular",
+                                                PHONGCHECK_SHADERS_DIR "/phong.vert", PHONGCHECK_SHADERS_DIR "/4-phong-specular.frag"};
+
+void CliCheckOneStep(benchmark::State& state) { timeCommand(state, kCheckOneStep); }
 BENCHMARK(CliCheckOneStep)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true)->UseRealTime();
 
 void CliWholeLadder(benchmark::State& state) { timeCommand(state, {PHONGCHECK_BINARY, "run"}); }
 BENCHMARK(CliWholeLadder)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
+
+// The same two with `phongcheck serve` running: the renderer is loaded once.
+void CliCheckOneStepServed(benchmark::State& state) { timeCommand(state, kCheckOneStep, true); }
+BENCHMARK(CliCheckOneStepServed)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true)->UseRealTime();
+
+void CliWholeLadderServed(benchmark::State& state) { timeCommand(state, {PHONGCHECK_BINARY, "run"}, true); }
+BENCHMARK(CliWholeLadderServed)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
 
 void CliVersion(benchmark::State& state) { timeCommand(state, {PHONGCHECK_BINARY, "--version"}); }
 BENCHMARK(CliVersion)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(9)->ReportAggregatesOnly(true)->UseRealTime();

@@ -138,7 +138,10 @@ add_executable(phongcheck
   cli/probe_command.cpp
   cli/program_key.cpp
   cli/versions_command.cpp
-  cli/watch_command.cpp)
+  cli/watch_command.cpp
+  serve/command_server.cpp
+  serve/server_client.cpp
+  serve/server_wire.cpp)
 target_link_libraries(phongcheck PRIVATE phongcheck_glslang phongcheck_render_loader CLI11::CLI11)
 phongcheck_compile_options(phongcheck)
 

@@ -5,6 +5,8 @@
 #include "harness/core/status.h"
 #include "harness/core/terminal.h"
 #include "harness/core/version.h"
+#include "harness/serve/command_server.h"
+#include "harness/serve/server_client.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,6 +21,12 @@
 #include <iostream>
 
 namespace {
+
+// The streams' own buffers, under the cleaners main() puts in front of them.
+std::streambuf* rawOut = nullptr;
+std::streambuf* rawErr = nullptr;
+
+int runCommandLine(int argc, char** argv);
 
 // A number of seconds: finite and in [min, max]. (CLI::Range lets NaN
 // through: every comparison with NaN is false.)
@@ -195,6 +203,10 @@ int dispatch(int argc, char** argv) {
   initApp->add_option("--memory-limit", init.memoryLimitMiB, "MiB of address space the reading worker may use (0: no limit)")
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
 
+  double serveIdle = 1800.0;
+  auto* serveApp = app.add_subcommand("serve", "stay resident with the renderer loaded: check, run and the rest start ~70 ms sooner while it runs");
+  serveApp->add_option("--idle", serveIdle, "seconds without a command before it stops (default 1800)")->check(secondsIn(0.1, 86400.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -227,6 +239,13 @@ int dispatch(int argc, char** argv) {
     if (*versionsApp) return phongcheck::runVersions(versions);
     if (*gradeApp) return phongcheck::runGrade(grade);
     if (*mergeApp) return phongcheck::runMerge(merge);
+    if (*serveApp) {
+      return phongcheck::runServe({serveIdle}, [](int childArgc, char** childArgv) {
+        std::cout.rdbuf(rawOut);  // the child cleans its output as any command does
+        std::cerr.rdbuf(rawErr);
+        return runCommandLine(childArgc, childArgv);
+      });
+    }
     if (*watchApp) {
       if (watch.step.empty() && watchTargets.size() == 1) watch.submission = watchTargets[0];
       else if (!watch.step.empty() && watchTargets.size() == 2) watch.vertexFile = watchTargets[0], watch.fragmentFile = watchTargets[1];
@@ -244,18 +263,12 @@ int dispatch(int argc, char** argv) {
   return int(phongcheck::ExitCode::BadUsage);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Keep large buffers (images, rasters) in the heap instead of fresh mmaps
-  // that fault in again on every allocation: measured here, the second
-  // reference render of a run fell from ~11.7 ms to ~1.6 ms.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+// The command line as this process runs it.
+int runCommandLine(int argc, char** argv) {
   // Everything printed is cleaned (harness/core/clean_text.h): a shader's
   // bytes never reach the terminal raw.
-  std::streambuf* const rawOut = std::cout.rdbuf();
-  std::streambuf* const rawErr = std::cerr.rdbuf();
+  rawOut = std::cout.rdbuf();
+  rawErr = std::cerr.rdbuf();
   int code = 0;
   {
     phongcheck::CleaningStreambuf cleanOut(rawOut), cleanErr(rawErr);
@@ -270,4 +283,16 @@ int main(int argc, char** argv) {
     std::cerr.rdbuf(rawErr);
   }
   return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Keep large buffers (images, rasters) in the heap instead of fresh mmaps
+  // that fault in again on every allocation: measured here, the second
+  // reference render of a run fell from ~11.7 ms to ~1.6 ms.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  if (const auto served = phongcheck::runThroughServer(argc, argv)) return *served;
+  return runCommandLine(argc, argv);
 }

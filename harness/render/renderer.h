@@ -69,4 +69,8 @@ struct RendererOrError {
 
 [[nodiscard]] RendererOrError makeRenderer(const RendererOptions& options);
 
+// Loads what makeRenderer() needs without making a context (`serve` does
+// it once, before it forks a child per command); empty, or why it cannot.
+[[nodiscard]] std::string preloadRenderer();
+
 }  // namespace phongcheck

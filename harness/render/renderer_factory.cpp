@@ -5,4 +5,6 @@ namespace phongcheck {
 
 RendererOrError makeRenderer(const RendererOptions& options) { return makeOsmesaRenderer(options); }
 
+std::string preloadRenderer() { return {}; }  // linked in: nothing to load
+
 }  // namespace phongcheck

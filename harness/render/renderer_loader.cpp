@@ -27,6 +27,8 @@ const std::pair<Make, std::string>& plugin() {
 
 }  // namespace
 
+std::string preloadRenderer() { return plugin().second; }
+
 RendererOrError makeRenderer(const RendererOptions& options) {
   const auto& [make, error] = plugin();
   RendererOrError out;

@@ -1363,4 +1363,163 @@ TEST(Study, QuickSweepWritesTableJsonAndPlotAndPhongErrorFallsWithTessellation) 
   fs::remove_all(scratch);
 }
 
+
+// `phongcheck serve`: a command sent to it runs in a child of the server
+// (the renderer already loaded) and behaves as the command run directly.
+// Each test has a server of its own: its socket lives in the test's own
+// XDG_RUNTIME_DIR, where no other test's command looks.
+class Serve : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = fs::temp_directory_path() / ("phongcheck-serve-" + std::to_string(::getpid()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_ / "run");
+    fs::permissions(scratch_ / "run", fs::perms::owner_all);
+    server_ = startServer("30");
+  }
+  void TearDown() override {
+    if (server_ > 0) {
+      kill(server_, SIGTERM);
+      waitpid(server_, nullptr, 0);
+    }
+    fs::remove_all(scratch_);
+  }
+  // A server for this test's runtime folder, once it says it serves; its stderr in server.log.
+  pid_t startServer(const char* idleSeconds) {
+    const fs::path log = scratch_ / "server.log";
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setenv("XDG_RUNTIME_DIR", (scratch_ / "run").c_str(), 1);
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      dup2(fd, 2);
+      execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "serve", "--idle", idleSeconds, static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    for (int i = 0; i < 100 && slurp(log).find("serving at") == std::string::npos; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_NE(slurp(log).find("serving at"), std::string::npos) << slurp(log);
+    return pid;
+  }
+  // The command run in `folder`, through the server or (served = false) not.
+  Outcome command(const std::vector<std::string>& args, bool served, const fs::path& folder = PHONGCHECK_TESTS_DIR,
+                  const std::string& extraEnv = "") {
+    std::string line = "cd " + quoted(folder.string()) + " && env XDG_RUNTIME_DIR=" + quoted((scratch_ / "run").string()) +
+                       (served ? "" : " PHONGCHECK_NO_SERVER=1") + " " + extraEnv + " " + quoted(PHONGCHECK_BINARY);
+    for (const auto& a : args) line += " " + quoted(a);
+    line += " >" + quoted((scratch_ / "out").string()) + " 2>" + quoted((scratch_ / "err").string());
+    const int status = std::system(line.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(scratch_ / "out"), slurp(scratch_ / "err")};
+  }
+  // A report without what varies from run to run: its timings.
+  static nlohmann::json withoutTimings(nlohmann::json j) {
+    if (j.is_object()) {
+      j.erase("timings_ms");
+      for (auto& [k, v] : j.items()) v = withoutTimings(v);
+    } else if (j.is_array()) {
+      for (auto& v : j) v = withoutTimings(v);
+    }
+    return j;
+  }
+  // The pid the server last logged for a command it serves.
+  pid_t lastServedPid() {
+    const std::string log = slurp(scratch_ / "server.log");
+    const std::size_t at = log.rfind("(pid ");
+    return at == std::string::npos ? -1 : pid_t(std::stol(log.substr(at + 5)));
+  }
+  // Whether any live process is in this group (a served command and its workers; zombies are dead).
+  static bool groupAlive(pid_t group) {
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+      const std::string name = entry.path().filename().string();
+      if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
+      const std::string stat = slurp(entry.path() / "stat");
+      const std::size_t close = stat.rfind(')');
+      if (close == std::string::npos) continue;
+      std::istringstream fields(stat.substr(close + 2));
+      char state = 0;
+      long parent = 0, pgrp = 0;
+      fields >> state >> parent >> pgrp;
+      if (pgrp == group && state != 'Z' && state != 'X') return true;
+    }
+    return false;
+  }
+  int servedCount() {
+    const std::string log = slurp(scratch_ / "server.log");
+    int n = 0;
+    for (std::size_t at = 0; (at = log.find("serving `", at)) != std::string::npos; ++at) ++n;
+    return n;
+  }
+
+  fs::path scratch_;
+  pid_t server_ = -1;
+};
+
+TEST_F(Serve, ACommandItServesIsTheCommandRunDirectly) {
+  const std::string json = (scratch_ / "r.json").string();
+  for (const char* frag : {"../shaders/4-phong-specular.frag", "diagnose/cases/kd-in-specular/shader.frag"}) {
+    const std::vector<std::string> args = {"check", "--step", "4-phong-specular", "diagnose/cases/kd-in-specular/shader.vert", frag,
+                                           "--json", json};
+    const Outcome direct = command(args, false);
+    const auto directReport = withoutTimings(nlohmann::json::parse(slurp(json)));
+    const int before = servedCount();
+    const Outcome served = command(args, true);
+    EXPECT_EQ(servedCount(), before + 1) << "the command did not go through the server";
+    EXPECT_EQ(served.exit, direct.exit) << served.out << served.err;
+    EXPECT_EQ(withoutTimings(nlohmann::json::parse(slurp(json))), directReport) << frag;
+    EXPECT_EQ(served.out.substr(served.out.rfind('\n', served.out.size() - 2)), direct.out.substr(direct.out.rfind('\n', direct.out.size() - 2)));
+  }
+  // The caller's environment reaches the command, not the server's.
+  const Outcome annotated = command({"check", "--step", "4-phong-specular", "diagnose/cases/kd-in-specular/shader.vert",
+                                     "diagnose/cases/kd-in-specular/shader.frag"},
+                                    true, PHONGCHECK_TESTS_DIR, "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=");
+  EXPECT_NE(annotated.out.find("::error"), std::string::npos) << annotated.out;
+}
+
+TEST_F(Serve, CtrlCStopsTheCommandAndItsWorkersButNotTheServer) {
+  const fs::path submission = kCases / "run-endless-loop-times-out-and-run-goes-on" / "submission";
+  const fs::path forever = submission / "forever.frag";
+  for (int sig : {SIGINT, SIGKILL}) {
+    const pid_t client = fork();
+    if (client == 0) {
+      setenv("XDG_RUNTIME_DIR", (scratch_ / "run").c_str(), 1);
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1), dup2(null, 2);
+      execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "check", "--step", "1-normals", (submission / "1-normals.vert").c_str(), forever.c_str(),
+            "--timeout", "60", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const pid_t served = lastServedPid();  // the command's group: it and its workers
+    ASSERT_GT(served, 0) << slurp(scratch_ / "server.log");
+    EXPECT_TRUE(groupAlive(served)) << "the command should be spinning";
+    kill(client, sig);
+    int status = 0;
+    waitpid(client, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_FALSE(groupAlive(served)) << "the command or a worker outlived its caller (signal " << sig << ")";
+  }
+  const Outcome after = command({"check", "--step", "1-normals", (submission / "1-normals.vert").string(),
+                                 (submission / "1-normals.frag").string()},
+                                true);
+  EXPECT_EQ(after.exit, 0) << after.out << after.err;
+  EXPECT_EQ(servedCount(), 3);
+}
+
+TEST_F(Serve, OneServerPerBuildAndAnIdleOneStopsAndRemovesItsSocket) {
+  const Outcome second = command({"serve"}, true);
+  EXPECT_EQ(second.exit, 0);
+  EXPECT_NE(second.err.find("already runs"), std::string::npos) << second.err;
+  kill(server_, SIGTERM);
+  waitpid(server_, nullptr, 0);
+  EXPECT_TRUE(fs::is_empty(scratch_ / "run" / "phongcheck")) << "the socket was left behind";
+  server_ = startServer("0.3");
+  int status = -1;
+  for (int i = 0; i < 100 && waitpid(server_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "an idle server should stop by itself";
+  server_ = -1;
+  EXPECT_TRUE(fs::is_empty(scratch_ / "run" / "phongcheck"));
+  // With no server, the command runs here as always.
+  EXPECT_EQ(command({"--version"}, true).exit, 0);
+}
+
 }  // namespace
