@@ -302,8 +302,22 @@ std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const st
 // The divergence probe for a failed step, in one failing scene: preferably
 // one whose sphere is moved (on the unit sphere at the origin P = N in model
 // space, and a probe could not tell them apart).
+// A second pixel to probe where the worst one showed nothing: the brightest
+// failing pixel as drawn. The worst often lies in shadow, where diffuse,
+// specular and every cosine are 0 and a 0 proves nothing.
+std::optional<std::pair<int, int>> brightestFailing(const Comparison& c, const FloatImage& drawn) {
+  std::optional<std::pair<int, int>> best;
+  float brightest = -1.0f;
+  for (std::size_t i = 0; i < c.verdicts.size() && i * 4 + 2 < drawn.rgba.size(); ++i) {
+    if (c.verdicts[i] != PixelVerdict::Fails) continue;
+    const float sum = drawn.rgba[i * 4] + drawn.rgba[i * 4 + 1] + drawn.rgba[i * 4 + 2];
+    if (sum > brightest) brightest = sum, best = std::pair{int(i % std::size_t(drawn.width)), int(i / std::size_t(drawn.width))};
+  }
+  return best;
+}
+
 void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan& plan,
-                     SceneContext& context, Renderer& renderer) {
+                     SceneContext& context, Renderer& renderer, const std::vector<const FloatImage*>& drawnImages) {
   const auto moved = [](const SceneSpec& s) {
     const auto& m = s.scene.model;
     return m.translateWorld != glm::dvec3(0.0) || m.scale != glm::dvec3(1.0) || m.rotationDegrees != 0.0;
@@ -321,6 +335,15 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
   auto& probes = result.scenes[chosen].probes;
   probes = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, worst.x, worst.y,
                           context.validator, renderer);
+  const FloatImage* drawn = chosen < drawnImages.size() ? drawnImages[chosen] : nullptr;
+  if ((!probes || !probes->firstDiverging()) && drawn && drawn->width > 0) {
+    const auto second = brightestFailing(*result.scenes[chosen].comparison, *drawn);
+    if (second && *second != std::pair{worst.x, worst.y}) {
+      auto again = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, second->first,
+                                  second->second, context.validator, renderer);
+      if (again && again->firstDiverging()) probes = std::move(again);
+    }
+  }
   // A value lost to a second declaration of its name (GlslHiddenLocal):
   // the AST proves why the variable kept its old value.
   if (!probes || !probes->firstDiverging()) return;
@@ -724,7 +747,11 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   for (std::size_t i = 0; i < judged.size(); ++i)
     if (judged[i]) explainScene(*judged[i], step, plan, options, renderer, result, context, result.scenes[i]);
   result.status = worstOf(result.scenes);  // uploads that did not arrive make a scene `error`
-  if (result.status == Status::Fail && options.diagnose) probeDivergence(result, step, plan, context, renderer);
+  if (result.status == Status::Fail && options.diagnose) {
+    std::vector<const FloatImage*> drawnImages;
+    for (const auto& j : judged) drawnImages.push_back(j ? &j->drawn : nullptr);
+    probeDivergence(result, step, plan, context, renderer, drawnImages);
+  }
   std::erase_if(context.explanations, [&](const Finding& f) { return refutedByProbes(f, result.scenes); });
   if (auto best = bestExplanation(context.explanations, context.sceneShares)) addFinding(result, std::move(*best));
   // An input one scene saw change nothing but another saw change the image does reach the colour.
