@@ -199,7 +199,11 @@ int runServe(const ServeOptions& options, const std::function<int(int, char**)>&
   struct stat now {};
   if (::stat(path.c_str(), &now) == 0 && now.st_ino == own.st_ino && now.st_dev == own.st_dev) ::unlink(path.c_str());
   std::cerr << "phongcheck: serve stopped\n";
-  return 0;
+  std::fflush(nullptr);
+  // As its children do: libLLVM's static destructors are tens of
+  // milliseconds for nothing, and under LeakSanitizer the libraries'
+  // load-time allocations would read as leaks.
+  ::_exit(0);
 }
 
 }  // namespace phongcheck

@@ -22,6 +22,7 @@ struct ServeOptions {
 };
 
 // `command` runs in each child: the whole command line, as main() runs it.
+// Returns only when it cannot start; a server that ran ends the process.
 [[nodiscard]] int runServe(const ServeOptions& options, const std::function<int(int, char**)>& command);
 
 }  // namespace phongcheck

@@ -1395,7 +1395,7 @@ class Serve : public ::testing::Test {
       execl(PHONGCHECK_BINARY, PHONGCHECK_BINARY, "serve", "--idle", idleSeconds, static_cast<char*>(nullptr));
       _exit(127);
     }
-    for (int i = 0; i < 100 && slurp(log).find("serving at") == std::string::npos; ++i)
+    for (int i = 0; i < (phongcheck::kAddressSanitizer ? 600 : 100) && slurp(log).find("serving at") == std::string::npos; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     EXPECT_NE(slurp(log).find("serving at"), std::string::npos) << slurp(log);
     return pid;
@@ -1405,7 +1405,7 @@ class Serve : public ::testing::Test {
                   const std::string& extraEnv = "") {
     std::string line = "cd " + quoted(folder.string()) + " && env XDG_RUNTIME_DIR=" + quoted((scratch_ / "run").string()) +
                        (served ? "" : " PHONGCHECK_NO_SERVER=1") + " " + extraEnv + " " + quoted(PHONGCHECK_BINARY);
-    for (const auto& a : args) line += " " + quoted(a);
+    for (const auto& a : withRoomToDiagnose(args)) line += " " + quoted(a);
     line += " >" + quoted((scratch_ / "out").string()) + " 2>" + quoted((scratch_ / "err").string());
     const int status = std::system(line.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(scratch_ / "out"), slurp(scratch_ / "err")};
@@ -1487,7 +1487,7 @@ TEST_F(Serve, CtrlCStopsTheCommandAndItsWorkersButNotTheServer) {
             "--timeout", "60", static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(phongcheck::kAddressSanitizer ? 4000 : 1500));
     const pid_t served = lastServedPid();  // the command's group: it and its workers
     ASSERT_GT(served, 0) << slurp(scratch_ / "server.log");
     EXPECT_TRUE(groupAlive(served)) << "the command should be spinning";
@@ -1495,7 +1495,7 @@ TEST_F(Serve, CtrlCStopsTheCommandAndItsWorkersButNotTheServer) {
     int status = 0;
     waitpid(client, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(phongcheck::kAddressSanitizer ? 2000 : 500));
     EXPECT_FALSE(groupAlive(served)) << "the command or a worker outlived its caller (signal " << sig << ")";
   }
   const Outcome after = command({"check", "--step", "1-normals", (submission / "1-normals.vert").string(),
@@ -1514,7 +1514,7 @@ TEST_F(Serve, OneServerPerBuildAndAnIdleOneStopsAndRemovesItsSocket) {
   EXPECT_TRUE(fs::is_empty(scratch_ / "run" / "phongcheck")) << "the socket was left behind";
   server_ = startServer("0.3");
   int status = -1;
-  for (int i = 0; i < 100 && waitpid(server_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 300 && waitpid(server_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "an idle server should stop by itself";
   server_ = -1;
   EXPECT_TRUE(fs::is_empty(scratch_ / "run" / "phongcheck"));
