@@ -12,6 +12,7 @@ add_library(phongcheck_core STATIC
   diagnose/undefined_ops.cpp
   images/artifacts.cpp
   core/clean_text.cpp
+  core/descriptor_io.cpp
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/plugin_path.cpp

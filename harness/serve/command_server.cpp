@@ -12,7 +12,6 @@
 #include <sys/signalfd.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,26 +72,6 @@ std::string commandLine(const std::vector<std::string>& arguments) {
   ::_exit(code);
 }
 
-int listenAt(const std::string& path) {
-  sockaddr_un address{};
-  if (path.size() >= sizeof address.sun_path) return -1;
-  address.sun_family = AF_UNIX;
-  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return -1;
-  if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0) {
-    ::close(fd);
-    errno = EADDRINUSE;  // another server answers there
-    return -1;
-  }
-  ::unlink(path.c_str());  // a socket left by a server that died
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 || ::listen(fd, 16) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 }  // namespace
 
 int runServe(const ServeOptions& options, const std::function<int(int, char**)>& command) {
@@ -111,7 +90,7 @@ int runServe(const ServeOptions& options, const std::function<int(int, char**)>&
   for (int sig : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&handled, sig);
   ::sigprocmask(SIG_BLOCK, &handled, nullptr);
   const int signals = ::signalfd(-1, &handled, SFD_CLOEXEC);
-  const int listening = listenAt(path.string());
+  const int listening = listenAsServer(path);
   if (listening < 0 || signals < 0) {
     const bool taken = errno == EADDRINUSE;
     std::cerr << "phongcheck: " << (taken ? "serve: a server for this build already runs at " + path.string()

@@ -6,7 +6,6 @@
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,20 +27,6 @@ extern "C" void forwardSignal(int sig) {
   if (servedChild > 0) ::kill(-pid_t(servedChild), sig);
 }
 
-int connectTo(const std::string& path) {
-  sockaddr_un address{};
-  if (path.size() >= sizeof address.sun_path) return -1;
-  address.sun_family = AF_UNIX;
-  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return -1;
-  if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 }  // namespace
 
 std::optional<int> runThroughServer(int argc, char** argv) {
@@ -51,7 +36,7 @@ std::optional<int> runThroughServer(int argc, char** argv) {
   if (command == "serve" || command == "watch") return std::nullopt;  // watch keeps warm workers of its own
   const auto path = serverSocketPath(false);
   if (path.empty()) return std::nullopt;
-  const int server = connectTo(path.string());
+  const int server = connectToServer(path);
   if (server < 0) return std::nullopt;
 
   ServedRequest request;

@@ -1,9 +1,11 @@
 #include "harness/serve/server_wire.h"
 
+#include "harness/core/descriptor_io.h"
 #include "harness/core/sha256.h"
 
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,29 +20,30 @@ namespace fs = std::filesystem;
 
 constexpr std::uint32_t kMaxRequestBytes = 4u << 20;  // argv and environment together
 
-bool writeAll(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
+std::optional<sockaddr_un> unixAddress(const fs::path& path) {
+  sockaddr_un address{};
+  const std::string text = path.string();
+  if (text.size() >= sizeof address.sun_path) return std::nullopt;
+  address.sun_family = AF_UNIX;
+  std::memcpy(address.sun_path, text.c_str(), text.size() + 1);
+  return address;
 }
 
-bool readAll(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::read(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
+// The one message that carries descriptors: the request's length, with
+// room for three of them.
+struct WithDescriptors {
+  std::uint32_t size = 0;
+  iovec part{&size, sizeof size};
+  alignas(cmsghdr) char control[CMSG_SPACE(3 * sizeof(int))] = {};
+  msghdr message{};
+  WithDescriptors() {
+    message.msg_iov = &part;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof control;
   }
-  return true;
-}
+  WithDescriptors(const WithDescriptors&) = delete;
+};
 
 void put(std::string& out, const std::string& s) {
   const auto n = std::uint32_t(s.size());
@@ -88,6 +91,36 @@ fs::path serverSocketPath(bool create) {
   return folder / (sha256Hex(identity).substr(0, 16) + ".sock");
 }
 
+int connectToServer(const fs::path& path) {
+  const auto address = unixAddress(path);
+  if (!address) return -1;
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&*address), sizeof *address) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+int listenAsServer(const fs::path& path) {
+  const auto address = unixAddress(path);
+  if (!address) return errno = ENAMETOOLONG, -1;
+  if (const int other = connectToServer(path); other >= 0) {
+    ::close(other);
+    return errno = EADDRINUSE, -1;
+  }
+  ::unlink(path.c_str());  // a socket left by a server that died
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&*address), sizeof *address) != 0 || ::listen(fd, 16) != 0) {
+    const int error = errno;
+    ::close(fd);
+    return errno = error, -1;
+  }
+  return fd;
+}
+
 bool sendRequest(int socket, const ServedRequest& request) {
   std::string body;
   put(body, request.workingFolder);
@@ -98,40 +131,28 @@ bool sendRequest(int socket, const ServedRequest& request) {
   for (const auto& e : request.environment) put(body, e);
   if (body.size() > kMaxRequestBytes) return false;
   // The length, with descriptors 0, 1 and 2 riding along; then the body.
-  auto size = std::uint32_t(body.size());
-  iovec part{&size, sizeof size};
-  alignas(cmsghdr) char control[CMSG_SPACE(3 * sizeof(int))] = {};
-  msghdr message{};
-  message.msg_iov = &part;
-  message.msg_iovlen = 1;
-  message.msg_control = control;
-  message.msg_controllen = sizeof control;
-  cmsghdr* c = CMSG_FIRSTHDR(&message);
+  WithDescriptors m;
+  m.size = std::uint32_t(body.size());
+  cmsghdr* c = CMSG_FIRSTHDR(&m.message);
   c->cmsg_level = SOL_SOCKET;
   c->cmsg_type = SCM_RIGHTS;
   c->cmsg_len = CMSG_LEN(3 * sizeof(int));
   const int fds[3] = {0, 1, 2};
   std::memcpy(CMSG_DATA(c), fds, sizeof fds);
   ssize_t sent;
-  do sent = ::sendmsg(socket, &message, MSG_NOSIGNAL);
+  do sent = ::sendmsg(socket, &m.message, MSG_NOSIGNAL);
   while (sent < 0 && errno == EINTR);
-  return sent == ssize_t(sizeof size) && writeAll(socket, body.data(), body.size());
+  return sent == ssize_t(sizeof m.size) && writeAll(socket, body.data(), body.size());
 }
 
 std::optional<ServedRequest> receiveRequest(int socket) {
-  std::uint32_t size = 0;
-  iovec part{&size, sizeof size};
-  alignas(cmsghdr) char control[CMSG_SPACE(3 * sizeof(int))] = {};
-  msghdr message{};
-  message.msg_iov = &part;
-  message.msg_iovlen = 1;
-  message.msg_control = control;
-  message.msg_controllen = sizeof control;
+  WithDescriptors m;
   ssize_t got;
-  do got = ::recvmsg(socket, &message, MSG_CMSG_CLOEXEC);
+  do got = ::recvmsg(socket, &m.message, MSG_CMSG_CLOEXEC);
   while (got < 0 && errno == EINTR);
+  const std::uint32_t size = m.size;
   ServedRequest request;
-  for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c))
+  for (cmsghdr* c = CMSG_FIRSTHDR(&m.message); c; c = CMSG_NXTHDR(&m.message, c))
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_RIGHTS && c->cmsg_len == CMSG_LEN(3 * sizeof(int)))
       std::memcpy(request.descriptors, CMSG_DATA(c), 3 * sizeof(int));
   const auto closeAll = [&] {

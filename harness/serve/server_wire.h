@@ -29,6 +29,11 @@ struct ServedRequest {
 // private folder to keep it in (one owned by someone else, or not made).
 [[nodiscard]] std::filesystem::path serverSocketPath(bool create);
 
+// A socket connected to the server at `path`, or -1 (none answers there).
+[[nodiscard]] int connectToServer(const std::filesystem::path& path);
+// A socket listening at `path`, or -1 with errno set (EADDRINUSE: a server answers there).
+[[nodiscard]] int listenAsServer(const std::filesystem::path& path);
+
 // Sends the request with this process's descriptors 0, 1 and 2. False: the connection failed.
 [[nodiscard]] bool sendRequest(int socket, const ServedRequest& request);
 [[nodiscard]] std::optional<ServedRequest> receiveRequest(int socket);

@@ -1,5 +1,6 @@
 #include "harness/worker/worker_pool.h"
 
+#include "harness/core/descriptor_io.h"
 #include "harness/core/sanitizers.h"
 
 #include <fmt/format.h>
@@ -31,30 +32,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kOutOfMemoryExit = 86;
-
-bool writeAll(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
-}
-
-bool readAll(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::read(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
-}
 
 [[noreturn]] void workerLoop(int jobsIn, int resultsOut, const WorkerJob& job, std::size_t memoryLimitMiB) {
   if (memoryLimitMiB > 0 && !kAddressSanitizer) {  // ASan's shadow memory needs the address space
