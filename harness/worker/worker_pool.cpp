@@ -148,24 +148,6 @@ void injectFaultFor(const FaultInjection& fault, const std::string& stepId) {
   }
 }
 
-// Workers told to exit are not waited for: a worker's exit is the kernel
-// taking down its address space (libLLVM's among it), ~10 ms here, and a
-// command would spend them after its last result. Each pool reaps those
-// that have exited since; the rest end with the process (PR_SET_PDEATHSIG).
-namespace {
-std::vector<pid_t>& exitingWorkers() {
-  static std::vector<pid_t> pids;
-  return pids;
-}
-
-void reapExitedWorkers() {
-  std::erase_if(exitingWorkers(), [](pid_t pid) {
-    int wstatus = 0;
-    return waitpid(pid, &wstatus, WNOHANG) != 0;  // reaped, or not ours to wait for any more
-  });
-}
-}  // namespace
-
 struct WorkerPool::Impl {
   WorkerJob job;
   std::function<std::string(std::size_t)> fallbackId;
@@ -175,7 +157,6 @@ struct WorkerPool::Impl {
 
 WorkerPool::WorkerPool(WorkerJob job, std::function<std::string(std::size_t)> fallbackId, PoolOptions options)
     : impl_(std::make_unique<Impl>()) {
-  reapExitedWorkers();
   impl_->job = std::move(job);
   impl_->fallbackId = std::move(fallbackId);
   impl_->options = options;
@@ -183,13 +164,15 @@ WorkerPool::WorkerPool(WorkerJob job, std::function<std::string(std::size_t)> fa
 }
 
 WorkerPool::~WorkerPool() {
+  // Each worker is waited for: a command that has ended leaves none behind
+  // (one still exiting held an unmounted folder busy).
   for (auto& w : impl_->workers) {
     if (w.pid < 0) continue;
     close(w.jobsOut);  // EOF: the worker exits by itself
+    int wstatus = 0;
+    waitpid(w.pid, &wstatus, 0);
     close(w.resultsIn);
-    exitingWorkers().push_back(w.pid);
   }
-  reapExitedWorkers();
 }
 
 std::vector<JobResult> WorkerPool::run(const std::vector<std::size_t>& jobs, const JobDone& onDone) {
