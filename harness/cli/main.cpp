@@ -204,7 +204,7 @@ int dispatch(int argc, char** argv) {
       ->check(CLI::Range(std::size_t(0), kMaxMemoryLimitMiB));
 
   double serveIdle = 1800.0;
-  auto* serveApp = app.add_subcommand("serve", "stay resident with the renderer loaded: check, run and the rest start ~70 ms sooner while it runs");
+  auto* serveApp = app.add_subcommand("serve", "stay resident with the renderer loaded, so that check, run and the rest need not load it while it runs");
   serveApp->add_option("--idle", serveIdle, "seconds without a command before it stops (default 1800)")->check(secondsIn(0.1, 86400.0));
 
   try {

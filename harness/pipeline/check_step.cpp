@@ -299,9 +299,6 @@ std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const st
   return best;
 }
 
-// The divergence probe for a failed step, in one failing scene: preferably
-// one whose sphere is moved (on the unit sphere at the origin P = N in model
-// space, and a probe could not tell them apart).
 // A second pixel to probe where the worst one showed nothing: the brightest
 // failing pixel as drawn. The worst often lies in shadow, where diffuse,
 // specular and every cosine are 0 and a 0 proves nothing.
@@ -316,6 +313,9 @@ std::optional<std::pair<int, int>> brightestFailing(const Comparison& c, const F
   return best;
 }
 
+// The divergence probe for a failed step, in one failing scene: preferably
+// one whose sphere is moved (on the unit sphere at the origin P = N in model
+// space, and a probe could not tell them apart).
 void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan& plan,
                      SceneContext& context, Renderer& renderer, const std::vector<const FloatImage*>& drawnImages) {
   const auto moved = [](const SceneSpec& s) {
@@ -333,14 +333,14 @@ void probeDivergence(StepResult& result, const StepSpec& step, const BindingPlan
   const auto& worst = *result.scenes[chosen].comparison->worst;
   const reference::Mesh mesh = meshFor(spec);
   auto& probes = result.scenes[chosen].probes;
-  probes = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, worst.x, worst.y,
-                          context.validator, renderer);
+  const reference::Scene delivered = sceneAsDelivered(plan, spec.scene);
+  probes = findDivergence(spec, delivered, step, context.shaders, plan, mesh, worst.x, worst.y, context.validator, renderer);
   const FloatImage* drawn = chosen < drawnImages.size() ? drawnImages[chosen] : nullptr;
   if ((!probes || !probes->firstDiverging()) && drawn && drawn->width > 0) {
     const auto second = brightestFailing(*result.scenes[chosen].comparison, *drawn);
     if (second && *second != std::pair{worst.x, worst.y}) {
-      auto again = findDivergence(spec, sceneAsDelivered(plan, spec.scene), step, context.shaders, plan, mesh, second->first,
-                                  second->second, context.validator, renderer);
+      auto again = findDivergence(spec, delivered, step, context.shaders, plan, mesh, second->first, second->second,
+                                  context.validator, renderer);
       if (again && again->firstDiverging()) probes = std::move(again);
     }
   }

@@ -180,11 +180,10 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     for (double& c : negated) c = -c;
     // A point (w = 1) is named as P first where other quantities hold the
     // same numbers (on the unit sphere at the origin P is N).
+    const bool point = homogeneous && std::abs(v.value[3]) > kProbeAgreement;
     std::vector<const reference::NamedValue*> order;
-    for (const auto& q : ref.values)
-      if (w == " with w = 1" && q.name == "P") order.push_back(&q);
-    for (const auto& q : ref.values)
-      if (!(w == " with w = 1" && q.name == "P")) order.push_back(&q);
+    for (const auto& q : ref.values) order.push_back(&q);
+    if (point) std::stable_partition(order.begin(), order.end(), [](const reference::NamedValue* q) { return q->name == "P"; });
     for (const auto* quantity : order) {
       const auto& q = *quantity;
       if (q.value.size() != xyz.size()) continue;

@@ -119,10 +119,7 @@ int runServe(const ServeOptions& options, const std::function<int(int, char**)>&
 
     if (fds[1].revents & POLLIN) {
       signalfd_siginfo info{};
-      while (::read(signals, &info, sizeof info) == ssize_t(sizeof info)) {
-        if (info.ssi_signo != SIGCHLD) stopping = true;
-        break;
-      }
+      if (::read(signals, &info, sizeof info) == ssize_t(sizeof info) && info.ssi_signo != SIGCHLD) stopping = true;
       int status = 0;
       for (pid_t pid; (pid = ::waitpid(-1, &status, WNOHANG)) > 0;) {
         const auto it = std::find_if(running.begin(), running.end(), [&](const Running& r) { return r.pid == pid; });

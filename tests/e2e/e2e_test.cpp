@@ -1402,13 +1402,10 @@ class Serve : public ::testing::Test {
   }
   // The command run in `folder`, through the server or (served = false) not.
   Outcome command(const std::vector<std::string>& args, bool served, const fs::path& folder = PHONGCHECK_TESTS_DIR,
-                  const std::string& extraEnv = "") {
-    std::string line = "cd " + quoted(folder.string()) + " && env XDG_RUNTIME_DIR=" + quoted((scratch_ / "run").string()) +
-                       (served ? "" : " PHONGCHECK_NO_SERVER=1") + " " + extraEnv + " " + quoted(PHONGCHECK_BINARY);
-    for (const auto& a : withRoomToDiagnose(args)) line += " " + quoted(a);
-    line += " >" + quoted((scratch_ / "out").string()) + " 2>" + quoted((scratch_ / "err").string());
-    const int status = std::system(line.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(scratch_ / "out"), slurp(scratch_ / "err")};
+                  toml::table env = {}) {
+    env.insert_or_assign("XDG_RUNTIME_DIR", (scratch_ / "run").string());
+    if (!served) env.insert_or_assign("PHONGCHECK_NO_SERVER", "1");
+    return runInFolder(folder, args, scratch_, &env);
   }
   // A report without what varies from run to run: its timings.
   static nlohmann::json withoutTimings(nlohmann::json j) {
@@ -1470,7 +1467,7 @@ TEST_F(Serve, ACommandItServesIsTheCommandRunDirectly) {
   // The caller's environment reaches the command, not the server's.
   const Outcome annotated = command({"check", "--step", "4-phong-specular", "diagnose/cases/kd-in-specular/shader.vert",
                                      "diagnose/cases/kd-in-specular/shader.frag"},
-                                    true, PHONGCHECK_TESTS_DIR, "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=");
+                                    true, PHONGCHECK_TESTS_DIR, toml::table{{"GITHUB_ACTIONS", "true"}, {"GITHUB_STEP_SUMMARY", ""}});
   EXPECT_NE(annotated.out.find("::error"), std::string::npos) << annotated.out;
 }
 
