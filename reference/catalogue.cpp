@@ -63,7 +63,7 @@ constexpr std::array kWrongModels{
     ModelChange{"attenuation-distance-to-eye", "attenuation by the distance to the eye, not to the light",
                 [](const ShadingModel& m, const StepTraits& t) { return lit(m) && t.attenuated; },
                 [](ShadingModel& m) { m.lighting.attenuationDistance = AttenuationDistance::ToEye; }},
-    ModelChange{"attenuation-of-unit-vector", "attenuation by the length of the normalised L (always 1)",
+    ModelChange{"attenuation-of-unit-vector", "no attenuation: Att is 1 everywhere (as when d is the length of the normalised L)",
                 [](const ShadingModel& m, const StepTraits& t) { return lit(m) && t.attenuated; },
                 [](ShadingModel& m) { m.lighting.attenuationDistance = AttenuationDistance::OfUnitVector; }},
     ModelChange{"ambient-attenuated", "the ambient term attenuated too",

@@ -72,6 +72,22 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"diffuse" + of, "", v3(t.diffuse)});
     values.push_back({"specular" + of, "", v3(t.specular)});
   }
+  // Last, the scene's own inputs as delivered: a copy of one (`vec3 k =
+  // u_Lamp.falloff;`) holds what was sent, which is no mistake.
+  const Material& material = context.scene->material;
+  values.push_back({"Ke", "", v3(material.emissive)});
+  values.push_back({"Ka", "", v3(material.ambient)});
+  values.push_back({"Kd", "", v3(material.diffuse)});
+  values.push_back({"Ks", "", v3(material.specular)});
+  values.push_back({"Se", "", {material.shininess}});
+  for (std::size_t k = 0; k < context.lights.size(); ++k) {
+    const std::string of = k == 0 ? "" : " of light " + std::to_string(k);
+    const Light& light = context.lights[k].light;
+    values.push_back({"Ia" + of, "", v3(light.ambient)});
+    values.push_back({"Id" + of, "", v3(light.diffuse)});
+    values.push_back({"Is" + of, "", v3(light.specular)});
+    values.push_back({"c1, c2, c3" + of, "", v3(light.attenuationCoefficients)});
+  }
   return values;
 }
 

@@ -180,7 +180,7 @@ int dispatch(int argc, char** argv) {
   probeApp->add_option("VERT", probe.check.vertexFile, "vertex shader (file or ProjC.js:NAME)")->required();
   probeApp->add_option("FRAG", probe.check.fragmentFile, "fragment shader")->required();
   probeApp->add_option("--expr", probe.expression, "a variable, varying, uniform or expression, e.g. 'dot(N, L)'")->required();
-  probeApp->add_option("--at", probe.afterLine, "probe just after this line of main() (default: at its end)");
+  probeApp->add_option("--at", probe.afterLine, "probe just after this line of main() or of a helper function (default: at the end of main)");
   probeApp->add_option("--stage", probe.stage, "vertex or fragment (default: fragment if valid there)");
   probeApp->add_option("--pixel", probe.pixel, "X,Y in image coordinates (default: the centre)");
   probeApp->add_option("--region", probe.region, "X,Y,W,H: every pixel of a region; writes an EXR value image and a heat map");

@@ -31,6 +31,21 @@ reference::Scene alone(reference::Scene scene, Term term, int light) {
   return scene;
 }
 
+// What a term the image lacks is said as. Where the term's own inputs
+// change the image (the arrival check nudged them), the term is computed
+// and only adds nothing where the lecture's does (a highlight turned
+// elsewhere): the image is said, not a claim that the code leaves it out.
+std::string missingClaim(const std::string& term, const std::map<std::string, std::vector<std::string>>& read, const std::string& id) {
+  const auto found = read.find(id);
+  if (found == read.end() || found->second.empty())
+    return term + " is missing from the colour: the image is the lecture's sum without it";
+  std::string inputs;
+  for (std::size_t i = 0; i < found->second.size(); ++i)
+    inputs += (i == 0 ? "" : i + 1 == found->second.size() ? " and " : ", ") + ("`" + found->second[i] + "`");
+  return term + " adds nothing to the colour: the image is the lecture's sum without it, though " + inputs +
+         ", which only that term uses, change the image";
+}
+
 bool nonZero(const Colours& c) {
   return std::any_of(c.begin(), c.end(), [](const glm::dvec3& v) { return std::abs(v.r) + std::abs(v.g) + std::abs(v.b) > 1e-6; });
 }
@@ -123,8 +138,7 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     const std::string name = std::string("the ") + kTermNames[std::size_t(part.term)] + " term" +
                              (part.light >= 0 ? lightSuffix(part.light, lights) : "");
     const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
-    hypotheses.push_back({"missing:" + id, name + " is missing from the colour: the image is the lecture's sum without it",
-                          combine(full, part.colours, -1.0)});
+    hypotheses.push_back({"missing:" + id, missingClaim(name, in.termInputsRead, id), combine(full, part.colours, -1.0)});
     const double k = std::round(fit.scaleOf(part.colours) * 20.0) / 20.0;
     if (k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
       hypotheses.push_back({"scaled:" + id, name + " is " + simpleNumber(k) + "× the lecture's", combine(full, part.colours, k - 1.0)});

@@ -33,6 +33,11 @@ struct TermFitInput {
   CompareSettings settings;
   int failingPixels = 0;  // against `expected`
   std::string sceneName;
+  // By term ("emissive", "specular[0]"): the shader inputs holding a
+  // quantity only that term uses (`u_Ks` for Ks) that were seen to change
+  // the image. A term the image lacks is then not simply left out of the
+  // code: the claim says what the image shows, and that they change it.
+  std::map<std::string, std::vector<std::string>> termInputsRead;
 };
 
 // The best explaining change as a finding (kind term-fit), or nothing; every

@@ -302,6 +302,32 @@ std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const st
 // A second pixel to probe where the worst one showed nothing: the brightest
 // failing pixel as drawn. The worst often lies in shadow, where diffuse,
 // specular and every cosine are 0 and a 0 proves nothing.
+// The shader inputs that hold a quantity only one term of the sum uses and
+// that the arrival check saw change the image (`arrived`), by term as the
+// term fit names them ("specular[0]"). A material's coefficient speaks for
+// a light's term only where there is one light.
+std::map<std::string, std::vector<std::string>> termInputsRead(const BindingPlan& plan, std::size_t lights,
+                                                               const std::vector<std::string>& arrived) {
+  std::map<std::string, std::vector<std::string>> read;
+  for (const auto& b : plan.inputs) {
+    if (!b.quantity || std::find(arrived.begin(), arrived.end(), b.variable) == arrived.end()) continue;
+    const std::string at = fmt::format("[{}]", b.quantity->light);
+    switch (b.quantity->kind) {
+      case QuantityKind::MaterialEmissive: read["emissive"].push_back(b.variable); break;
+      case QuantityKind::LightAmbient: case QuantityKind::LightAmbientProduct: read["ambient" + at].push_back(b.variable); break;
+      case QuantityKind::LightDiffuse: case QuantityKind::LightDiffuseProduct: read["diffuse" + at].push_back(b.variable); break;
+      case QuantityKind::LightSpecular: case QuantityKind::LightSpecularProduct: read["specular" + at].push_back(b.variable); break;
+      case QuantityKind::MaterialAmbient: if (lights == 1) read["ambient[0]"].push_back(b.variable); break;
+      case QuantityKind::MaterialDiffuse: if (lights == 1) read["diffuse[0]"].push_back(b.variable); break;
+      case QuantityKind::MaterialSpecular: case QuantityKind::MaterialShininess:
+        if (lights == 1) read["specular[0]"].push_back(b.variable);
+        break;
+      default: break;
+    }
+  }
+  return read;
+}
+
 std::optional<std::pair<int, int>> brightestFailing(const Comparison& c, const FloatImage& drawn) {
   std::optional<std::pair<int, int>> best;
   float brightest = -1.0f;
@@ -621,13 +647,14 @@ void explainScene(const JudgedScene& judged, const StepSpec& step, const Binding
   // Fitted on the closest accepted variant and, when that is another, on
   // the lecture's model too: a mistake is a change of what the student
   // meant to write, and the closest variant may only be closest by chance.
+  const auto inputsRead = termInputsRead(plan, delivered.lights.size(), context.arrived);
   std::vector<Finding> fitted = fitTerms({&judged.drawn, &delivered, &mesh, &judged.matchedModel, &expected, spec.edgeBandPixels, settings,
-                                          comparison.failingPixels, spec.name},
+                                          comparison.failingPixels, spec.name, inputsRead},
                                          &termShares);
   if (judged.closestIsAVariant && judged.lecture.first) {
     std::map<std::string, double> lectureShares;
     auto onLecture = fitTerms({&judged.drawn, &delivered, &mesh, &step.model, judged.lecture.first.get(), spec.edgeBandPixels, settings,
-                               judged.lecture.second, spec.name},
+                               judged.lecture.second, spec.name, inputsRead},
                               &lectureShares);
     const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };
     if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);

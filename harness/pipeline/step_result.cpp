@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace phongcheck {
 
 std::string formatValues(const std::vector<double>& v, int decimals) {
@@ -9,6 +11,17 @@ std::string formatValues(const std::vector<double>& v, int decimals) {
   for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.{}f}", i ? ", " : "", v[i], decimals);
   return s + (v.size() > 1 ? ")" : "");
 }
+
+namespace {
+
+// The reference's names for a direction before it is made unit (reference/intermediates.cpp).
+bool isBeforeNormalising(const std::string& equals) {
+  for (const char* name : {"L + V", "light − P", "eye − P"})
+    if (equals.rfind(name, 0) == 0) return true;
+  return false;
+}
+
+}  // namespace
 
 std::string Divergence::sentence() const {
   std::string s = fmt::format("probed at ({}, {}):", x, y);
@@ -28,6 +41,14 @@ std::string Divergence::sentence() const {
         const auto flipped = earlier.equals.find(kOppositeSign);
         if (flipped == std::string::npos) continue;
         s += fmt::format("; {} holds {}: check whether line {} needs that sign", earlier.name, earlier.equals.substr(0, flipped), v.line);
+        break;
+      }
+      // Likewise a vector held before normalising (H = L + V) that this
+      // line reads: right as a step towards the unit one, wrong where it is
+      // used as that.
+      for (const auto& earlier : variables) {
+        if (!isBeforeNormalising(earlier.equals) || std::find(v.reads.begin(), v.reads.end(), earlier.name) == v.reads.end()) continue;
+        s += fmt::format("; {} holds {}, not yet normalised: check whether line {} needs it unit", earlier.name, earlier.equals, v.line);
         break;
       }
       if (v.lostToLine > 0)

@@ -34,6 +34,7 @@ struct ProbedVariable {
   // The first diverging variable's value lost to a second declaration of its
   // name inside a block (GlslHiddenLocal): that declaration's line; 0: none.
   int lostToLine = 0;
+  std::vector<std::string> reads;  // the variables probed before it that its line names
 };
 
 struct Divergence {

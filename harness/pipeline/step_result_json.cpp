@@ -123,6 +123,7 @@ ojson sceneJson(const SceneResult& s) {
       if (!v.sameAs.empty()) pv["same_as"] = v.sameAs;
       if (!v.closest.empty()) pv["nearest"] = {{"name", v.closest}, {"value", numbers(v.closestValue)}};
       if (v.lostToLine > 0) pv["lost_to_line"] = v.lostToLine;
+      if (!v.reads.empty()) pv["reads"] = v.reads;
       variables.push_back(std::move(pv));
     }
     const auto* first = s.probes->firstDiverging();
@@ -174,6 +175,7 @@ SceneResult sceneFrom(const json& j) {
       ProbedVariable pv{v.at("name"), v.at("file"), v.at("line"), numbersFrom(v.at("value")), v.at("equals"), v.value("same_as", ""), {}, {}};
       if (v.contains("nearest")) pv.closest = v["nearest"]["name"], pv.closestValue = numbersFrom(v["nearest"]["value"]);
       pv.lostToLine = v.value("lost_to_line", 0);
+      if (v.contains("reads")) pv.reads = v.at("reads").get<std::vector<std::string>>();
       d.variables.push_back(std::move(pv));
     }
     s.probes = std::move(d);

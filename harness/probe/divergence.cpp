@@ -11,8 +11,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <regex>
 #include <set>
 
@@ -72,6 +74,19 @@ bool names(const std::string& code, const std::set<std::string>& names) {
   return false;
 }
 
+// Whether a line of code calls the function `name`: the name as an
+// identifier, then an opening parenthesis.
+bool calls(const std::string& code, const std::string& name) {
+  for (std::size_t at = code.find(name); at != std::string::npos; at = code.find(name, at + 1)) {
+    if (at > 0 && glsl_text::identifierChar(code[at - 1])) continue;
+    std::size_t after = at + name.size();
+    if (after < code.size() && glsl_text::identifierChar(code[after])) continue;
+    while (after < code.size() && std::isspace(static_cast<unsigned char>(code[after]))) ++after;
+    if (after < code.size() && code[after] == '(') return true;
+  }
+  return false;
+}
+
 // Whether a declaration gives its variable a constant (`float shine = 0.0;`,
 // `vec3 sum = vec3(0.0);`): a start value, which a later line replaces.
 // Probed where it is declared it matches no quantity, and that proves nothing.
@@ -98,6 +113,35 @@ bool constantInitialiser(const std::string& code) {
   return any;
 }
 
+// A reference quantity's values at a pixel near the one probed.
+struct Nearby {
+  int x = 0, y = 0;
+  std::vector<reference::NamedValue> values;  // in the order of the probed pixel's
+};
+constexpr int kReach = 4;
+
+bool isOne(const std::vector<double>& v) { return v.size() == 1 && std::abs(v[0] - 1.0) <= kProbeAgreement; }
+
+// A probed 1 is the value of many quantities at one pixel: R·V at the
+// highlight's centre, length(N) of every unit normal, Att where the
+// lecture's min(1, ·) clamps it. So a 1 equals Att only where Att is 1, and
+// any other quantity only where it agrees at the pixels around as well and
+// changes there: a constant makes no "same as" claim (a factor that is 1
+// everywhere is not R·V, whatever R·V is at one pixel). Where no pixel
+// around is on the surface, nothing can be checked: said as "1".
+enum class OneMatch { Yes, No, Unchecked };
+OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::vector<Nearby>& nearby, const FloatImage& drawn) {
+  if (q.name.rfind("Att", 0) == 0) return OneMatch::Yes;
+  if (nearby.empty()) return OneMatch::Unchecked;
+  double lowest = INFINITY, highest = -INFINITY;
+  for (const auto& n : nearby) {
+    const double there = n.values[index].value[0];
+    if (!(std::abs(drawn.at(n.x, n.y)[0] - there) <= kProbeAgreement)) return OneMatch::No;
+    lowest = std::min(lowest, there), highest = std::max(highest, there);
+  }
+  return highest - lowest > kProbeAgreement ? OneMatch::Yes : OneMatch::No;
+}
+
 }  // namespace
 
 std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
@@ -111,19 +155,35 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   const ShaderSource& source = perVertex ? shaders.vertex : shaders.fragment;
   // The quantities of every accepted variant: a value the student's accepted
   // reading computes (N before renormalising, a gated highlight) is right.
+  // Around it, the same at a few pixels `kReach` away: where a probed
+  // value is 1, it is checked there too (sameOne).
   reference::PixelIntermediates ref;
-  for (const auto& accepted : reference::acceptedModels(step.model, step.variants)) {
-    auto values = reference::intermediatesAt(scene, mesh, accepted.model, x, y, spec.edgeBandPixels, perVertex);
-    if (!values.error.empty() || !values.covered) return std::nullopt;
-    ref.covered = true;
-    for (auto& v : values.values) ref.values.push_back(std::move(v));
+  std::vector<Nearby> nearby;
+  {
+    const int x0 = std::max(0, x - kReach), y0 = std::max(0, y - kReach);
+    const int width = std::min(spec.scene.width - 1, x + kReach) - x0 + 1, height = std::min(spec.scene.height - 1, y + kReach) - y0 + 1;
+    const std::array<std::pair<int, int>, 4> offsets{{{-kReach, 0}, {kReach, 0}, {0, -kReach}, {0, kReach}}};
+    for (auto [dx, dy] : offsets)
+      if (x + dx >= x0 && x + dx < x0 + width && y + dy >= y0 && y + dy < y0 + height) nearby.push_back({x + dx, y + dy, {}});
+    for (const auto& accepted : reference::acceptedModels(step.model, step.variants)) {
+      auto region = reference::intermediatesIn(scene, mesh, accepted.model, x0, y0, width, height, spec.edgeBandPixels, perVertex);
+      auto at = [&](int px, int py) -> reference::PixelIntermediates& { return region[std::size_t((py - y0) * width + (px - x0))]; };
+      if (region.size() != std::size_t(width) * height || !at(x, y).covered) return std::nullopt;
+      ref.covered = true;
+      for (auto& n : nearby) {
+        if (n.x >= 0 && !at(n.x, n.y).covered) n.x = -1;  // off the surface: not a pixel to check at
+        for (const auto& v : at(n.x < 0 ? x : n.x, n.x < 0 ? y : n.y).values) n.values.push_back(v);
+      }
+      for (auto& v : at(x, y).values) ref.values.push_back(std::move(v));
+    }
+    std::erase_if(nearby, [](const Nearby& n) { return n.x < 0; });
   }
   static const std::regex declaration(R"(\b(float|vec2|vec3|vec4)\s+([A-Za-z_]\w*)\s*=)");
   const Delivery inputs = deliver(plan, spec.scene, mesh);
   const DrawRequest request{spec.scene.width, spec.scene.height, {0.0f, 0.0f, 0.0f}, &inputs, &mesh.indices};
   struct Candidate {
     int line;
-    std::string type, name;
+    std::string type, name, code;
   };
   std::vector<Candidate> candidates;
   const ValidationResult validated = validator.validate(shaders);  // cheap beside a draw: the facts below
@@ -139,22 +199,34 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   // Variables made from lights the scene lacks, and from those: not probed.
   std::set<std::string> ofAbsentLights = inputsOfAbsentLights(plan, scene.lights.size());
   const std::set<std::string> absentElements = elementsOfAbsentLights(plan, scene.lights.size());
-  for (const auto& [line, code] : linesOfMain(source)) {
-    std::smatch m;
-    if (!std::regex_search(code, m, declaration)) continue;
-    const std::string& text = code;  // clang 14 does not capture a structured binding
-    if (std::any_of(absentElements.begin(), absentElements.end(), [&](const std::string& e) { return text.find(e) != std::string::npos; })) {
-      ofAbsentLights.insert(m[2]);
-      continue;
+  // A helper's lines are probed where main first calls it, before the
+  // value of the line that calls it: in the order they run.
+  const std::vector<HelperLines> helpers = linesOfHelpers(source);
+  std::set<std::string> expanded;
+  std::function<void(const std::vector<MainLine>&)> scan = [&](const std::vector<MainLine>& lines) {
+    for (const auto& [line, code] : lines) {
+      for (const auto& helper : helpers)
+        if (!expanded.count(helper.name) && calls(code, helper.name)) {
+          expanded.insert(helper.name);
+          scan(helper.lines);
+        }
+      std::smatch m;
+      if (!std::regex_search(code, m, declaration)) continue;
+      const std::string& text = code;  // clang 14 does not capture a structured binding
+      if (std::any_of(absentElements.begin(), absentElements.end(), [&](const std::string& e) { return text.find(e) != std::string::npos; })) {
+        ofAbsentLights.insert(m[2]);
+        continue;
+      }
+      if (constantInitialiser(code) && !keptByAHidingOne.count({m[2], line})) continue;
+      if (dead.count({m[2], line})) continue;
+      if (!ofAbsentLights.empty() && names(code, ofAbsentLights)) {
+        ofAbsentLights.insert(m[2]);
+        continue;
+      }
+      candidates.push_back({line, m[1], m[2], code});
     }
-    if (constantInitialiser(code) && !keptByAHidingOne.count({m[2], line})) continue;
-    if (dead.count({m[2], line})) continue;
-    if (!ofAbsentLights.empty() && names(code, ofAbsentLights)) {
-      ofAbsentLights.insert(m[2]);
-      continue;
-    }
-    candidates.push_back({line, m[1], m[2]});
-  }
+  };
+  scan(linesOfMain(source));
   if (candidates.empty()) return std::nullopt;
   // After the last line probed: a pixel it reaches, every earlier line in
   // straight code reaches too. A declaration in a branch, a loop or after a
@@ -164,13 +236,15 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   std::set<std::pair<std::string, int>> conditional;
   for (const auto& [name, line] : facts.conditionalLocals) conditional.insert({name, prepared.map(line).line});
   Divergence out{x, y, {}};
-  for (const auto& [line, type, name] : candidates) {
+  for (const auto& [line, type, name, code] : candidates) {
     if (conditional.count({name, line}) && !probeReaches(shaders, {stage, "", line}, request, x, y, validator, renderer)) continue;
     const auto drawn = drawProbed(shaders, {stage, name, line}, type, request, validator, renderer);
     if (!drawn) continue;
     ProbedVariable v{name, source.file, line, {}, {}, {}, {}, {}};
     const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
     for (int i = 0; i < n; ++i) v.value.push_back(drawn->at(x, y)[std::size_t(i)]);
+    // A helper's line that never ran at this pixel (the helper not called there): no value to judge.
+    if (std::any_of(v.value.begin(), v.value.end(), [](double c) { return c <= kProbeNotReached / 2; })) continue;
     double nearest = INFINITY;
     // A vec4 with w = 1 is the point its xyz names, with w = 0 the direction (the course keeps P as a vec4).
     const bool homogeneous = n == 4 && (std::abs(v.value[3] - 1.0) <= kProbeAgreement || std::abs(v.value[3]) <= kProbeAgreement);
@@ -184,10 +258,17 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     std::vector<const reference::NamedValue*> order;
     for (const auto& q : ref.values) order.push_back(&q);
     if (point) std::stable_partition(order.begin(), order.end(), [](const reference::NamedValue* q) { return q->name == "P"; });
+    const bool one = isOne(v.value);
+    bool oneUnchecked = false;
     for (const auto* quantity : order) {
       const auto& q = *quantity;
       if (q.value.size() != xyz.size()) continue;
       const double d = largestComponentDifference(xyz, q.value);
+      if (one && d <= kProbeAgreement) {
+        const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn);
+        if (match == OneMatch::Unchecked) oneUnchecked = true;
+        if (match != OneMatch::Yes) continue;  // not this one, nor the nearest
+      }
       // A zero equals every quantity that is zero at this pixel (diffuse and
       // specular in shadow alike): it is said as 0, naming none of them.
       if (d <= kProbeAgreement && v.equals.empty()) v.equals = isZero(xyz) && isZero(q.value) ? "0" + w : label(q) + w;
@@ -197,6 +278,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
         v.equals = "−" + label(q) + w + std::string(kOppositeSign);
       if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
+    if (one && oneUnchecked && v.equals.empty()) v.equals = "1";
     if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
     // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
     // the earlier one was only a step towards it (a copy renormalised later).
@@ -207,6 +289,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       if (!v.equals.empty() && !isZero(v.value) && v.equals.find(" (") != std::string::npos && earlier.equals == v.equals &&
           agrees(earlier.value, v.value))
         v.sameAs = earlier.name;
+    for (const auto& earlier : out.variables)
+      if (names(code, {earlier.name})) v.reads.push_back(earlier.name);
     out.variables.push_back(std::move(v));
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }

@@ -1,7 +1,8 @@
 // Instrumenting a copy of the student's shaders so that an expression is
 // written out as floats instead of the colour: at the end of main(), or
-// just after a given line (the user's own line number). Nothing inserted
-// starts a new line, so any error still points at the student's line.
+// just after a given line of main or of a helper (the user's own line
+// number). Nothing inserted starts a new line, so any error still points
+// at the student's line.
 // A vertex-shader value travels to the fragment shader in a varying.
 #pragma once
 
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace phongcheck {
+
+// What a probe in a helper function writes where its line never ran (the
+// helper not called at that pixel): a value no quantity has.
+inline constexpr float kProbeNotReached = -10000.0f;
 
 struct ProbeSite {
   Stage stage = Stage::Fragment;
@@ -33,6 +38,14 @@ struct MainLine {
   std::string code;
 };
 [[nodiscard]] std::vector<MainLine> linesOfMain(const ShaderSource& source);
+
+// Each function other than main with the lines of its body, the same way:
+// where a probe may also go (it keeps the line's first pass).
+struct HelperLines {
+  std::string name;
+  std::vector<MainLine> lines;
+};
+[[nodiscard]] std::vector<HelperLines> linesOfHelpers(const ShaderSource& source);
 
 // The same place with only `TYPE pc_probe_type = (EXPR);`, to learn the
 // expression's type from the validator.

@@ -1147,6 +1147,30 @@ TEST_F(Probe, AVertexValueTravelsThroughAVarying) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(j["probe"]["value"][i].get<double>(), (*want)[i].get<double>(), 1e-4);
 }
 
+TEST_F(Probe, ALineOfAHelperFunctionIsProbedWhereMainCallsIt) {
+  // The course's struct style keeps the lighting in a helper: a probe there
+  // cannot return from main, and keeps the line's first pass instead.
+  std::ofstream(scratch / "helper.frag") << "precision highp float;\n"
+                                            "uniform vec3 u_Lamp0Pos;\n"
+                                            "varying vec3 v_Position;\n"
+                                            "varying vec3 v_Normal;\n"
+                                            "float lit(vec3 normal, vec3 towardsLight) {\n"
+                                            "  float nDotL = max(dot(normal, towardsLight), 0.0);\n"
+                                            "  return nDotL;\n"
+                                            "}\n"
+                                            "void main() {\n"
+                                            "  vec3 N = normalize(v_Normal);\n"
+                                            "  gl_FragColor = vec4(vec3(lit(N, normalize(u_Lamp0Pos - v_Position))), 1.0);\n"
+                                            "}\n";
+  Outcome o;
+  const auto j = probeJson({(scratch / "helper.frag").string(), "--expr", "normal", "--at", "6", "--pixel", "96,80"}, scratch, o);
+  ASSERT_EQ(o.exit, 0) << o.out << o.err;
+  const auto* want = referenceValue(j, "N", "world");
+  ASSERT_NE(want, nullptr);
+  ASSERT_EQ(j["probe"]["value"].size(), 3u) << j.dump();
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(j["probe"]["value"][i].get<double>(), (*want)[i].get<double>(), 1e-4);
+}
+
 TEST_F(Probe, AForgottenRenormalisationShowsInLengthN) {
   // Between vertices the interpolated unit normals are shorter than 1.
   std::string frag = slurp(bundledFrag);
