@@ -71,6 +71,7 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"ambient" + of, "", v3(t.ambient)});
     values.push_back({"diffuse" + of, "", v3(t.diffuse)});
     values.push_back({"specular" + of, "", v3(t.specular)});
+    values.push_back({"ambient + diffuse + specular" + of, "", v3(t.ambient + t.diffuse + t.specular)});  // one lamp's sum
   }
   // Last, the scene's own inputs as delivered: a copy of one (`vec3 k =
   // u_Lamp.falloff;`) holds what was sent, which is no mistake.

@@ -87,6 +87,7 @@ void addPageOptions(CLI::App& app, phongcheck::WebglTarget& webgl, std::vector<s
       ->check(CLI::IsMember({1, 2}));
   app.add_option("--extension", webgl.extensions, "an extension the page enables (OES_standard_derivatives, …)" + only)
       ->take_all()
+      ->allow_extra_args(false)
       ->check(CLI::IsMember(phongcheck::shaderExtensionNames()));
   app.add_option("--limit", limits, "KEY=N: a device limit the course's machines have (max_fragment_uniform_vectors=64, …)" + only)
       ->allow_extra_args(false);  // one value each time (it repeats), so the shaders after it stay positional
@@ -102,8 +103,11 @@ int dispatch(int argc, char** argv) {
   checkApp->add_option("--step", check.step, "step id (see `phongcheck steps`)")->required();
   checkApp->add_option("VERT", check.vertexFile, "vertex shader file")->required();
   checkApp->add_option("FRAG", check.fragmentFile, "fragment shader file")->required();
-  checkApp->add_option("--bind", check.binds, "NAME=QUANTITY: what the shader's input NAME receives")->take_all();
-  checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all();
+  // Each of these takes one value each time (they repeat), so the shaders after them stay positional.
+  checkApp->add_option("--bind", check.binds, "NAME=QUANTITY: what the shader's input NAME receives")
+      ->take_all()
+      ->allow_extra_args(false);
+  checkApp->add_option("--set", check.sets, "NAME=VALUE[,VALUE…]: a constant uniform")->take_all()->allow_extra_args(false);
   addPageOptions(*checkApp, check.webgl, check.limits, "");
   checkApp->add_option("--points", check.common.pointsFile, "a course file: [points] per step for --gradescope (default 1), partial_credit");
   addCommon(*checkApp, check.common);
@@ -137,8 +141,8 @@ int dispatch(int argc, char** argv) {
   auto* watchApp = app.add_subcommand("watch", "check again on every save: a submission, or --step ID VERT FRAG; Ctrl-C stops");
   watchApp->add_option("TARGET", watchTargets, "a submission folder (or its manifest), or with --step the vertex and fragment files");
   watchApp->add_option("--step", watch.step, "watch one shader pair against this step");
-  watchApp->add_option("--bind", watch.binds, "NAME=QUANTITY (with --step)")->take_all();
-  watchApp->add_option("--set", watch.sets, "NAME=VALUE[,VALUE…] (with --step)")->take_all();
+  watchApp->add_option("--bind", watch.binds, "NAME=QUANTITY (with --step)")->take_all()->allow_extra_args(false);
+  watchApp->add_option("--set", watch.sets, "NAME=VALUE[,VALUE…] (with --step)")->take_all()->allow_extra_args(false);
   addPageOptions(*watchApp, watch.webgl, watch.limits, " (with --step)");
   addCommon(*watchApp, watch.common);
   watchApp->remove_option(watchApp->get_option("--junit"));
@@ -187,8 +191,8 @@ int dispatch(int argc, char** argv) {
   probeApp->add_flag("--all", probe.all, "every pixel of the image; writes an EXR value image and a heat map");
   probeApp->add_option("--artifacts", probe.check.common.artifactsDirectory, "where --region/--all write their images (default: .)");
   probeApp->add_option("--scene", probe.scene, "the step's scene (default: its first)");
-  probeApp->add_option("--bind", probe.check.binds, "NAME=QUANTITY")->take_all();
-  probeApp->add_option("--set", probe.check.sets, "NAME=VALUE[,VALUE…]")->take_all();
+  probeApp->add_option("--bind", probe.check.binds, "NAME=QUANTITY")->take_all()->allow_extra_args(false);
+  probeApp->add_option("--set", probe.check.sets, "NAME=VALUE[,VALUE…]")->take_all()->allow_extra_args(false);
   probeApp->add_option("--suite", probe.check.common.suiteFile, "the ladder");
   probeApp->add_option("--json", probe.check.common.jsonFile, "write the values and the reference's as JSON");
   probeApp->add_option("--timeout", probe.check.common.timeoutSeconds, "seconds the probe may take")->check(secondsIn(0.1, 3600.0));

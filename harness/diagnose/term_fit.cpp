@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace phongcheck {
 namespace {
@@ -176,23 +177,31 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
                                   : "output ≈ colour^2.2: the colour squared-ish (a gamma undone), which the lecture's sum does not ask for",
                           std::move(powered)});
   }
-  // Ambient only where N·L > 0: the diffuse terms mark where that holds.
-  {
+  // Ambient or emissive only where N·L > 0: the diffuse terms mark where
+  // that holds (for emissive, which has no light, where any light's does).
+  const auto gatedBy = [&](std::initializer_list<Term> terms) {
     Colours gated = full;
     bool any = false;
     for (const auto& a : parts) {
-      if (a.term != Term::Ambient) continue;
+      if (std::find(terms.begin(), terms.end(), a.term) == terms.end()) continue;
       for (std::size_t p = 0; p < full.size(); ++p) {
         double lit = 0.0;
         for (const auto& d : parts)
-          if (d.term == Term::Diffuse && d.light == a.light) lit += d.colours[p].r + d.colours[p].g + d.colours[p].b;
+          if (d.term == Term::Diffuse && (a.light < 0 || d.light == a.light)) lit += d.colours[p].r + d.colours[p].g + d.colours[p].b;
         if (!(lit > 0.0)) gated[p] -= a.colours[p], any = true;
       }
     }
-    if (any)
-      hypotheses.push_back({"ambient-gated", "the ambient term is added only where N·L > 0, so the side away from the light gets none: ambient belongs outside that test",
-                            std::move(gated)});
-  }
+    return any ? std::optional<Colours>(std::move(gated)) : std::nullopt;
+  };
+  if (auto gated = gatedBy({Term::Ambient}))
+    hypotheses.push_back({"ambient-gated", "the ambient term is added only where N·L > 0, so the side away from the light gets none: ambient belongs outside that test",
+                          std::move(*gated)});
+  if (auto gated = gatedBy({Term::Emissive}))
+    hypotheses.push_back({"emissive-gated", "the emissive term is added only where N·L > 0, so the side away from the light does not glow: emissive belongs outside that test",
+                          std::move(*gated)});
+  if (auto gated = gatedBy({Term::Ambient, Term::Emissive}))
+    hypotheses.push_back({"ambient-emissive-gated", "the ambient and emissive terms are added only where N·L > 0, so the side away from the light gets neither: both belong outside that test",
+                          std::move(*gated)});
   // Specular variants: Kd where Ks belongs, Is left out, another exponent; diffuse per vertex.
   for (int i = 0; i < lights; ++i) {
     const auto specular = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == Term::Specular && p.light == i; });

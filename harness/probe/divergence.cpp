@@ -248,8 +248,15 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     double nearest = INFINITY;
     // A vec4 with w = 1 is the point its xyz names, with w = 0 the direction (the course keeps P as a vec4).
     const bool homogeneous = n == 4 && (std::abs(v.value[3] - 1.0) <= kProbeAgreement || std::abs(v.value[3]) <= kProbeAgreement);
-    const std::vector<double> xyz = homogeneous ? std::vector<double>(v.value.begin(), v.value.begin() + 3) : v.value;
-    const std::string w = !homogeneous ? "" : std::abs(v.value[3]) <= kProbeAgreement ? " with w = 0" : " with w = 1";
+    // A vec4 with another w is a colour whose fourth channel is set apart
+    // (Angel's `Kd * diffuseProduct`, its alpha made 1 at the end): its rgb
+    // is compared with the colours and terms, which have no space.
+    const bool colourWithAlpha = n == 4 && !homogeneous;
+    const std::vector<double> xyz = n == 4 ? std::vector<double>(v.value.begin(), v.value.begin() + 3) : v.value;
+    const std::string w = colourWithAlpha                          ? fmt::format(", its w {:.4f} aside", v.value[3])
+                          : !homogeneous                           ? ""
+                          : std::abs(v.value[3]) <= kProbeAgreement ? " with w = 0"
+                                                                    : " with w = 1";
     std::vector<double> negated = xyz;
     for (double& c : negated) c = -c;
     // A point (w = 1) is named as P first where other quantities hold the
@@ -260,9 +267,10 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (point) std::stable_partition(order.begin(), order.end(), [](const reference::NamedValue* q) { return q->name == "P"; });
     const bool one = isOne(v.value);
     bool oneUnchecked = false;
+    std::vector<std::string> alsoEquals;  // every quantity it equals, in order
     for (const auto* quantity : order) {
       const auto& q = *quantity;
-      if (q.value.size() != xyz.size()) continue;
+      if (q.value.size() != xyz.size() || (colourWithAlpha && !q.space.empty())) continue;
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
         const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn);
@@ -272,6 +280,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       // A zero equals every quantity that is zero at this pixel (diffuse and
       // specular in shadow alike): it is said as 0, naming none of them.
       if (d <= kProbeAgreement && v.equals.empty()) v.equals = isZero(xyz) && isZero(q.value) ? "0" + w : label(q) + w;
+      if (d <= kProbeAgreement) alsoEquals.push_back(label(q) + w);
       // A vector equal to −Q is Q under the other sign convention (L from the light): consistent, not wrong.
       // Only L and V have such a convention; a negated R is reflect(L, N), a mistake.
       if ((q.name == "L" || q.name == "V") && !isZero(q.value) && v.equals.empty() && agrees(negated, q.value))
@@ -285,6 +294,17 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     // Zeros and colours prove nothing: two accumulators still at 0, or a sum
     // that is only its ambient part on the dark side, are no mix-up. Only
     // geometric vectors (N, L, V, R, H, P: they have a space) make the claim.
+    // Where the scene makes two quantities one (a headlight's L is V), the
+    // value is the one no earlier variable holds yet.
+    const auto heldEarlier = [&](const std::string& label) {
+      return std::any_of(out.variables.begin(), out.variables.end(), [&](const ProbedVariable& e) { return e.equals == label; });
+    };
+    if (!v.equals.empty() && heldEarlier(v.equals))
+      for (const auto& other : alsoEquals)
+        if (other.find(" (") != std::string::npos && !heldEarlier(other)) {
+          v.equals = other;
+          break;
+        }
     for (const auto& earlier : out.variables)
       if (!v.equals.empty() && !isZero(v.value) && v.equals.find(" (") != std::string::npos && earlier.equals == v.equals &&
           agrees(earlier.value, v.value))

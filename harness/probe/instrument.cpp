@@ -109,6 +109,8 @@ std::string colourOutput(const std::string& fragment) {
 
 // Inserts `statement` at the probe site of `source` (no new line), and
 // `declaration` where main begins.
+std::optional<std::size_t> siteAfter(const ShaderSource& source, int line);
+
 bool insertAt(ShaderSource& source, std::optional<int> afterLine, const std::string& statement,
               const std::string& declaration, std::string& error) {
   const auto shape = findMain(source.text);
@@ -119,30 +121,50 @@ bool insertAt(ShaderSource& source, std::optional<int> afterLine, const std::str
   std::size_t site = shape->close;
   if (afterLine) {
     const auto eol = endOfUserLine(source, *afterLine);
-    if (!eol || *eol <= shape->start || *eol >= shape->close) {
+    const auto after = siteAfter(source, *afterLine);
+    if (!eol || !after || *eol <= shape->start || *eol >= shape->close || *after >= shape->close) {
       error = source.file + ":" + std::to_string(*afterLine) + ": not a line inside main(); give a line of main's body";
       return false;
     }
-    site = *eol;
-    // Before a // comment on that line, or the probe would be commented out.
-    const std::size_t lineStart = source.text.rfind('\n', site == 0 ? 0 : site - 1);
-    const std::size_t from = lineStart == std::string::npos ? 0 : lineStart + 1;
-    if (const auto comment = source.text.find("//", from); comment != std::string::npos && comment < site) site = comment;
+    site = *after;
   }
   source.text.insert(site, " " + statement + " ");
   source.text.insert(shape->start, declaration);
   return true;
 }
 
-// Where a probe goes after the user's line `line`: the end of that line,
-// before a // comment on it (or the probe would be commented out).
+// Where a probe goes after the user's line `line`: just after the ';' that
+// ends the statement the line begins, where it goes on over more lines
+// (`vec3 c = u_Ke` then `+ …;`), or else the end of that line, before a //
+// comment on it (or the probe would be commented out). A '{' or '}' met
+// first (`if (…) {`) keeps the line's end.
 std::optional<std::size_t> siteAfter(const ShaderSource& source, int line) {
   const auto eol = endOfUserLine(source, line);
   if (!eol) return std::nullopt;
-  std::size_t site = *eol;
-  const std::size_t lineStart = source.text.rfind('\n', site == 0 ? 0 : site - 1);
+  const std::string& text = source.text;
+  const std::size_t lineStart = text.rfind('\n', *eol == 0 ? 0 : *eol - 1);
   const std::size_t from = lineStart == std::string::npos ? 0 : lineStart + 1;
-  if (const auto comment = source.text.find("//", from); comment != std::string::npos && comment < site) site = comment;
+  std::size_t site = *eol;
+  if (const auto comment = text.find("//", from); comment != std::string::npos && comment < site) site = comment;
+  int depth = 0;
+  for (std::size_t i = from; i < text.size(); ++i) {
+    if (text.compare(i, 2, "//") == 0) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    if (text.compare(i, 2, "/*") == 0) {
+      i = text.find("*/", i + 2);
+      if (i == std::string::npos) break;
+      ++i;
+      continue;
+    }
+    const char c = text[i];
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && (c == '{' || c == '}')) break;
+    if (depth == 0 && c == ';') return i < *eol ? site : i + 1;
+  }
   return site;
 }
 
