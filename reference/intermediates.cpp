@@ -3,7 +3,9 @@
 #include "reference/reference_image.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <utility>
 
 namespace reference {
 namespace {
@@ -58,12 +60,16 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"d" + of, "", {glm::length(toLight)}});
     values.push_back({"Att" + of, "", {attenuation(light.light, glm::length(toLight))}});
   }
+  // The sum's terms: emissive, then each light's (one light: the plain names).
+  std::vector<std::pair<std::string, glm::dvec3>> terms;
   if (!context.lights.empty()) {
     const LightingTerms t = lightPoint(positionEye, N, context.lights, context.scene->material, model.lighting);
     values.push_back({"emissive", "", v3(t.emissive)});
     values.push_back({"ambient", "", v3(t.ambient)});
     values.push_back({"diffuse", "", v3(t.diffuse)});
     values.push_back({"specular", "", v3(t.specular)});
+    terms = {{"emissive", t.emissive}};
+    if (context.lights.size() == 1) terms.insert(terms.end(), {{"ambient", t.ambient}, {"diffuse", t.diffuse}, {"specular", t.specular}});
   }
   for (std::size_t k = 0; context.lights.size() > 1 && k < context.lights.size(); ++k) {
     const LightingTerms t = lightPoint(positionEye, N, {context.lights[k]}, context.scene->material, model.lighting);
@@ -72,7 +78,20 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"diffuse" + of, "", v3(t.diffuse)});
     values.push_back({"specular" + of, "", v3(t.specular)});
     values.push_back({"ambient + diffuse + specular" + of, "", v3(t.ambient + t.diffuse + t.specular)});  // one lamp's sum
+    terms.insert(terms.end(), {{"ambient" + of, t.ambient}, {"diffuse" + of, t.diffuse}, {"specular" + of, t.specular}});
   }
+  // Every partial sum of them (`vec3 c = Ke + Ia·Ka;` before the lamps are
+  // added): a sum still being built is right so far, and a walk that took
+  // it for a wrong value would stop a line early. Up to 7 terms (two lights).
+  if (terms.size() <= 7)
+    for (unsigned mask = 1; mask < (1u << terms.size()); ++mask) {
+      if (std::popcount(mask) < 2) continue;
+      std::string name;
+      glm::dvec3 sum(0.0);
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        if (mask & (1u << i)) name += (name.empty() ? "" : " + ") + terms[i].first, sum += terms[i].second;
+      values.push_back({name, "", v3(sum)});
+    }
   // Last, the scene's own inputs as delivered: a copy of one (`vec3 k =
   // u_Lamp.falloff;`) holds what was sent, which is no mistake.
   const Material& material = context.scene->material;

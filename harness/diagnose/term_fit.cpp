@@ -142,8 +142,32 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     hypotheses.push_back({"missing:" + id, missingClaim(name, in.termInputsRead, id), combine(full, part.colours, -1.0)});
     const double k = std::round(fit.scaleOf(part.colours) * 20.0) / 20.0;
     if (k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
-      hypotheses.push_back({"scaled:" + id, name + " is " + simpleNumber(k) + "× the lecture's", combine(full, part.colours, k - 1.0)});
+      // The factor is part of the reading: 1.5× here and 2× in another scene are two readings, not one.
+      hypotheses.push_back({"scaled:" + id + ":" + simpleNumber(k), name + " is " + simpleNumber(k) + "× the lecture's",
+                            combine(full, part.colours, k - 1.0)});
   }
+  // One light's term made with another light's colour (a copied line that
+  // kept u_Lamp0Diff): that light's Ia, Id or Is in the other's place.
+  for (int from = 0; from < lights; ++from)
+    for (int taken = 0; taken < lights; ++taken)
+      for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+        if (taken == from) continue;
+        const auto colourOf = [&](const reference::Light& l) { return t == Term::Ambient ? l.ambient : t == Term::Diffuse ? l.diffuse : l.specular; };
+        const glm::dvec3 fromColour = colourOf(scene.lights[std::size_t(from)]);
+        if (fromColour == colourOf(scene.lights[std::size_t(taken)]) || fromColour == glm::dvec3(0.0)) continue;
+        reference::Scene swapped = alone(scene, t, taken);
+        auto& light = swapped.lights[std::size_t(taken)];
+        (t == Term::Ambient ? light.ambient : t == Term::Diffuse ? light.diffuse : light.specular) = fromColour;
+        const auto with = fit.render(swapped, *in.model);
+        if (!with) continue;
+        const auto own = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == t && p.light == taken; });
+        const char* term = kTermNames[std::size_t(t)];
+        const char* input = t == Term::Ambient ? "Ia" : t == Term::Diffuse ? "Id" : "Is";
+        hypotheses.push_back({fmt::format("copied:{}[{}]<-[{}]", term, taken, from),
+                              fmt::format("the {} term of light {} takes light {}'s {}: light {}'s {} is in its place", term, taken, from,
+                                          input, from, input),
+                              combine(own == parts.end() ? full : combine(full, own->colours, -1.0), *with, 1.0)});
+      }
   // A light missing altogether.
   if (lights > 1) {
     for (int i = 0; i < lights; ++i) {
