@@ -51,6 +51,10 @@ std::string Divergence::sentence() const {
         s += fmt::format("; {} holds {}, not yet normalised: check whether line {} needs it unit", earlier.name, earlier.equals, v.line);
         break;
       }
+      if (v.suspectLine > 0)
+        s += fmt::format("; it reads {} = {}, which equals none of the reference's quantities as the vertex shader hands them on: check "
+                         "{}:{}, where it is written",
+                         v.suspectVarying, formatValues(v.suspectValue), v.suspectFile, v.suspectLine);
       if (v.lostToLine > 0)
         s += fmt::format("; line {} declares another `{}` inside a block, and what that one is given never reaches this one", v.lostToLine,
                          v.name);

@@ -35,6 +35,11 @@ struct ProbedVariable {
   // name inside a block (GlslHiddenLocal): that declaration's line; 0: none.
   int lostToLine = 0;
   std::vector<std::string> reads;  // the variables probed before it that its line names
+  // A varying its line reads that equals none of the reference's quantities
+  // as the vertex shader hands them on, and where the vertex shader writes it.
+  std::string suspectVarying, suspectFile;
+  int suspectLine = 0;
+  std::vector<double> suspectValue;
 };
 
 struct Divergence {

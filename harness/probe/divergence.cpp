@@ -142,6 +142,80 @@ OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::v
   return highest - lowest > kProbeAgreement ? OneMatch::Yes : OneMatch::No;
 }
 
+// Whether `text` normalises the variable `name` (`normalize(v_Normal)`,
+// `normalize(v_Position.xyz)`): then only its direction is what it is for.
+bool normalisedIn(const std::string& text, const std::string& name) {
+  for (std::size_t at = text.find("normalize"); at != std::string::npos; at = text.find("normalize", at + 1)) {
+    std::size_t i = at + 9;
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i >= text.size() || text[i] != '(') continue;
+    ++i;
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (text.compare(i, name.size(), name) == 0 && (i + name.size() >= text.size() || !glsl_text::identifierChar(text[i + name.size()])))
+      return true;
+  }
+  return false;
+}
+
+std::vector<double> unit(std::vector<double> v) {
+  double length = 0.0;
+  for (double c : v) length += c * c;
+  length = std::sqrt(length);
+  if (length > 0.0)
+    for (double& c : v) c /= length;
+  return v;
+}
+
+// Where the first diverging line of a per-pixel step reads a varying, the
+// varying is probed too and set beside the reference's quantities evaluated
+// at the vertices and interpolated, which is what a varying is. One that
+// equals none of them (its direction, where the fragment shader normalises
+// it) names the vertex shader's line that writes it as the suspect.
+void suspectVaryings(ProbedVariable& first, const std::string& code, const SceneSpec& spec, const reference::Scene& scene,
+                     const StepSpec& step, const ShaderPair& shaders, const ValidationResult& validated, const reference::Mesh& mesh,
+                     const DrawRequest& request, int x, int y, Validator& validator, Renderer& renderer) {
+  std::vector<reference::NamedValue> atVertices;
+  bool evaluated = false;
+  for (const auto& variable : validated.fragmentFacts.variables) {
+    if (variable.storage != VariableStorage::Varying || !names(code, {variable.name})) continue;
+    const int n = variable.type == "vec4" ? 4 : variable.type == "vec3" ? 3 : variable.type == "vec2" ? 2 : variable.type == "float" ? 1 : 0;
+    if (n == 0) continue;
+    const auto drawn = drawProbed(shaders, {Stage::Fragment, variable.name, first.line}, variable.type, request, validator, renderer);
+    if (!drawn) continue;
+    std::vector<double> value;
+    for (int i = 0; i < n; ++i) value.push_back(drawn->at(x, y)[std::size_t(i)]);
+    if (!evaluated) {
+      evaluated = true;
+      for (const auto& accepted : reference::acceptedModels(step.model, step.variants)) {
+        auto values = reference::intermediatesAt(scene, mesh, accepted.model, x, y, spec.edgeBandPixels, true);
+        if (!values.error.empty() || !values.covered) return;
+        for (auto& v : values.values) atVertices.push_back(std::move(v));
+      }
+    }
+    const bool point = n == 4 && std::abs(value[3] - 1.0) <= kProbeAgreement;
+    const bool direction = n == 4 && std::abs(value[3]) <= kProbeAgreement;
+    const std::vector<double> xyz = point || direction ? std::vector<double>(value.begin(), value.begin() + 3) : value;
+    const bool onlyItsDirection = normalisedIn(shaders.fragment.text, variable.name);
+    const bool matches = std::any_of(atVertices.begin(), atVertices.end(), [&](const reference::NamedValue& q) {
+      if (q.value.size() != xyz.size()) return false;
+      if (onlyItsDirection && !q.space.empty()) {
+        std::vector<double> negated = unit(q.value);
+        for (double& c : negated) c = -c;
+        return agrees(unit(xyz), unit(q.value)) || ((q.name == "L" || q.name == "V") && agrees(unit(xyz), negated));
+      }
+      return agrees(xyz, q.value);
+    });
+    if (matches) continue;
+    // Where the vertex shader writes it: its last assignment there.
+    for (const auto& assignment : validated.vertexFacts.assignments)
+      if (assignment.target == variable.name) {
+        const SourceLine at = validated.vertex.map(assignment.line);
+        first.suspectVarying = variable.name, first.suspectFile = at.file, first.suspectLine = at.line, first.suspectValue = value;
+      }
+    if (first.suspectLine > 0) return;
+  }
+}
+
 }  // namespace
 
 std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference::Scene& scene, const StepSpec& step,
@@ -315,6 +389,11 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }
   if (out.variables.empty()) return std::nullopt;
+  if (ProbedVariable* first = out.firstDiverging() ? &out.variables.back() : nullptr; first && !perVertex && first->sameAs.empty()) {
+    const auto diverging = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.line == first->line && c.name == first->name; });
+    if (diverging != candidates.end())
+      suspectVaryings(*first, diverging->code, spec, scene, step, shaders, validated, mesh, request, x, y, validator, renderer);
+  }
   return out;
 }
 

@@ -1,0 +1,16 @@
+// Per-pixel lighting: hand on the world-space position and normal. The
+// position is made with the MVP matrix, not the model matrix, so the
+// fragment shader gets clip coordinates.
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+attribute vec4 a_Position;
+attribute vec4 a_Normal;
+varying vec4 v_Position;
+varying vec3 v_Normal;
+
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_Position = u_MvpMatrix * a_Position;
+  v_Normal = normalize(vec3(u_NormalMatrix * a_Normal));
+}
