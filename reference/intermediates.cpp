@@ -58,6 +58,7 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"max(0, R·V)^Se" + of, "", {std::pow(std::max(0.0, glm::dot(R, V)), se)}});
     values.push_back({"max(0, N·H)^Se" + of, "", {std::pow(std::max(0.0, glm::dot(N, H)), se)}});
     values.push_back({"d" + of, "", {glm::length(toLight)}});
+    values.push_back({"d²" + of, "", {glm::dot(toLight, toLight)}});  // the inverse square's, as dot(toLight, toLight)
     values.push_back({"Att" + of, "", {attenuation(light.light, glm::length(toLight))}});
   }
   // The sum's terms: emissive, then each light's (one light: the plain names).

@@ -53,7 +53,7 @@ VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionMo
                          const ShadingContext& context) {
   VertexOutput out;
   if (model.kind == ModelKind::NormalsAsColour) {
-    out.colour = (normalModel + glm::dvec3(1.0)) * 0.5;  // the lecture's step-1 test colour
+    out.colour = model.normalsUnmapped ? normalModel : (normalModel + glm::dvec3(1.0)) * 0.5;  // the lecture's step-1 test colour
     return out;
   }
   const SceneTransforms& t = context.transforms;
@@ -73,7 +73,8 @@ glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolate
 }
 
 glm::dvec3 shadeExact(const ShadingModel& model, const glm::dvec3& pointModel, const ShadingContext& context) {
-  if (model.kind == ModelKind::NormalsAsColour) return (pointModel + glm::dvec3(1.0)) * 0.5;  // normal = point on a unit sphere
+  if (model.kind == ModelKind::NormalsAsColour)  // normal = point on a unit sphere
+    return model.normalsUnmapped ? pointModel : (pointModel + glm::dvec3(1.0)) * 0.5;
   const glm::dvec3 positionEye(context.transforms.eyeFromModel * glm::dvec4(pointModel, 1.0));
   const glm::dvec3 normalEye = glm::normalize(context.transforms.normalEyeFromModel * pointModel);
   return colourAt(model, positionEye, normalEye, context);

@@ -226,16 +226,30 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
   if (auto gated = gatedBy({Term::Ambient, Term::Emissive}))
     hypotheses.push_back({"ambient-emissive-gated", "the ambient and emissive terms are added only where N·L > 0, so the side away from the light gets neither: both belong outside that test",
                           std::move(*gated)});
-  // Specular variants: Kd where Ks belongs, Is left out, another exponent; diffuse per vertex.
+  // A term made with another term's material colour: Kd where Ks belongs,
+  // Ka where Kd does, Kd where Ka does (a copied line that kept the wrong K).
+  for (const auto& part : parts) {
+    if (part.light < 0) continue;
+    const auto coefficient = [](reference::Material& m, Term t) -> glm::dvec3& { return t == Term::Ambient ? m.ambient : t == Term::Diffuse ? m.diffuse : m.specular; };
+    for (Term other : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+      if (other == part.term) continue;
+      auto swapped = alone(scene, part.term, part.light);
+      if (coefficient(swapped.material, part.term) == coefficient(swapped.material, other)) continue;
+      coefficient(swapped.material, part.term) = coefficient(swapped.material, other);
+      const char* names[] = {"Ke", "Ka", "Kd", "Ks"};
+      if (auto c = fit.render(swapped, *in.model))
+        hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], names[std::size_t(other)], part.light),
+                              fmt::format("the {} term{} uses {} where {} belongs", kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights),
+                                          names[std::size_t(other)], names[std::size_t(part.term)]),
+                              combine(combine(full, part.colours, -1.0), *c, 1.0)});
+    }
+  }
+  // Specular variants: Is or Ks left out, another exponent; diffuse per vertex.
   for (int i = 0; i < lights; ++i) {
     const auto specular = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == Term::Specular && p.light == i; });
     if (specular != parts.end()) {
       const Colours base = combine(full, specular->colours, -1.0);
       const std::string of = lightSuffix(i, lights);
-      auto kdScene = alone(scene, Term::Specular, i);
-      kdScene.material.specular = scene.material.diffuse;
-      if (auto c = fit.render(kdScene, *in.model))
-        hypotheses.push_back({fmt::format("specular-kd[{}]", i), "the specular term" + of + " uses Kd where Ks belongs", combine(base, *c, 1.0)});
       auto noKs = alone(scene, Term::Specular, i);
       noKs.material.specular = glm::dvec3(1.0);
       if (auto c = fit.render(noKs, *in.model))
