@@ -15,6 +15,15 @@ using Colours = std::vector<glm::dvec3>;
 
 enum class Term { Emissive, Ambient, Diffuse, Specular };
 constexpr std::array<const char*, 4> kTermNames{"emissive", "ambient", "diffuse", "specular"};
+constexpr std::array<const char*, 4> kCoefficientNames{"Ke", "Ka", "Kd", "Ks"};  // the material's colour of each term
+constexpr std::array<const char*, 4> kLightColourNames{"", "Ia", "Id", "Is"};    // a light's colour of each term
+
+// A light's colour for a term (Ia, Id or Is), and the material's (Ka, Kd or Ks).
+glm::dvec3& lightColour(reference::Light& l, Term t) { return t == Term::Ambient ? l.ambient : t == Term::Diffuse ? l.diffuse : l.specular; }
+const glm::dvec3& lightColour(const reference::Light& l, Term t) { return lightColour(const_cast<reference::Light&>(l), t); }
+glm::dvec3& materialColour(reference::Material& m, Term t) {
+  return t == Term::Emissive ? m.emissive : t == Term::Ambient ? m.ambient : t == Term::Diffuse ? m.diffuse : m.specular;
+}
 
 // The scene with every term but one switched off: Ke, Ia·Ka, Id·Kd or Is·Ks
 // of light `light` (-1: every light). The neutral values do it: a zero
@@ -152,17 +161,15 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     for (int taken = 0; taken < lights; ++taken)
       for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular}) {
         if (taken == from) continue;
-        const auto colourOf = [&](const reference::Light& l) { return t == Term::Ambient ? l.ambient : t == Term::Diffuse ? l.diffuse : l.specular; };
-        const glm::dvec3 fromColour = colourOf(scene.lights[std::size_t(from)]);
-        if (fromColour == colourOf(scene.lights[std::size_t(taken)]) || fromColour == glm::dvec3(0.0)) continue;
         reference::Scene swapped = alone(scene, t, taken);
-        auto& light = swapped.lights[std::size_t(taken)];
-        (t == Term::Ambient ? light.ambient : t == Term::Diffuse ? light.diffuse : light.specular) = fromColour;
+        const glm::dvec3& fromColour = lightColour(scene.lights[std::size_t(from)], t);
+        if (fromColour == lightColour(scene.lights[std::size_t(taken)], t) || fromColour == glm::dvec3(0.0)) continue;
+        lightColour(swapped.lights[std::size_t(taken)], t) = fromColour;
         const auto with = fit.render(swapped, *in.model);
         if (!with) continue;
         const auto own = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == t && p.light == taken; });
         const char* term = kTermNames[std::size_t(t)];
-        const char* input = t == Term::Ambient ? "Ia" : t == Term::Diffuse ? "Id" : "Is";
+        const char* input = kLightColourNames[std::size_t(t)];
         hypotheses.push_back({fmt::format("copied:{}[{}]<-[{}]", term, taken, from),
                               fmt::format("the {} term of light {} takes light {}'s {}: light {}'s {} is in its place", term, taken, from,
                                           input, from, input),
@@ -230,17 +237,15 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
   // Ka where Kd does, Kd where Ka does (a copied line that kept the wrong K).
   for (const auto& part : parts) {
     if (part.light < 0) continue;
-    const auto coefficient = [](reference::Material& m, Term t) -> glm::dvec3& { return t == Term::Ambient ? m.ambient : t == Term::Diffuse ? m.diffuse : m.specular; };
     for (Term other : {Term::Ambient, Term::Diffuse, Term::Specular}) {
       if (other == part.term) continue;
       auto swapped = alone(scene, part.term, part.light);
-      if (coefficient(swapped.material, part.term) == coefficient(swapped.material, other)) continue;
-      coefficient(swapped.material, part.term) = coefficient(swapped.material, other);
-      const char* names[] = {"Ke", "Ka", "Kd", "Ks"};
+      if (materialColour(swapped.material, part.term) == materialColour(swapped.material, other)) continue;
+      materialColour(swapped.material, part.term) = materialColour(swapped.material, other);
       if (auto c = fit.render(swapped, *in.model))
-        hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], names[std::size_t(other)], part.light),
+        hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], kCoefficientNames[std::size_t(other)], part.light),
                               fmt::format("the {} term{} uses {} where {} belongs", kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights),
-                                          names[std::size_t(other)], names[std::size_t(part.term)]),
+                                          kCoefficientNames[std::size_t(other)], kCoefficientNames[std::size_t(part.term)]),
                               combine(combine(full, part.colours, -1.0), *c, 1.0)});
     }
   }

@@ -17,6 +17,7 @@
 #include <functional>
 #include <regex>
 #include <set>
+#include <string_view>
 
 namespace phongcheck {
 namespace {
@@ -142,19 +143,21 @@ OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::v
   return highest - lowest > kProbeAgreement ? OneMatch::Yes : OneMatch::No;
 }
 
-// Whether `text` normalises the variable `name` (`normalize(v_Normal)`,
-// `normalize(v_Position.xyz)`): then only its direction is what it is for.
-bool normalisedIn(const std::string& text, const std::string& name) {
-  for (std::size_t at = text.find("normalize"); at != std::string::npos; at = text.find("normalize", at + 1)) {
-    std::size_t i = at + 9;
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    if (i >= text.size() || text[i] != '(') continue;
-    ++i;
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    if (text.compare(i, name.size(), name) == 0 && (i + name.size() >= text.size() || !glsl_text::identifierChar(text[i + name.size()])))
-      return true;
-  }
-  return false;
+// Whether the shader normalises the variable `name` (`normalize(v_Normal)`,
+// `normalize(v_Position.xyz)`), from the AST's operations: then only its
+// direction is what it is for.
+bool normalisedIn(const GlslFacts& facts, const PreparedSource& prepared, const std::string& name) {
+  return std::any_of(facts.operations.begin(), facts.operations.end(), [&](const GlslOperation& op) {
+    if (op.kind != UndefinedOpKind::Normalize || !op.operands.found() || op.operands.end > prepared.text.size()) return false;
+    std::string_view operand(prepared.text.data() + op.operands.begin, op.operands.end - op.operands.begin);
+    while (!operand.empty() && std::isspace(static_cast<unsigned char>(operand.front()))) operand.remove_prefix(1);
+    return operand.substr(0, name.size()) == name && (operand.size() == name.size() || !glsl_text::identifierChar(operand[name.size()]));
+  });
+}
+
+// The components of a probed GLSL type: 4 for vec4 … 1 for float; 0 for others.
+int componentsOf(const std::string& type) {
+  return type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : type == "float" ? 1 : 0;
 }
 
 std::vector<double> unit(std::vector<double> v) {
@@ -178,7 +181,7 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
   bool evaluated = false;
   for (const auto& variable : validated.fragmentFacts.variables) {
     if (variable.storage != VariableStorage::Varying || !names(code, {variable.name})) continue;
-    const int n = variable.type == "vec4" ? 4 : variable.type == "vec3" ? 3 : variable.type == "vec2" ? 2 : variable.type == "float" ? 1 : 0;
+    const int n = componentsOf(variable.type);
     if (n == 0) continue;
     const auto drawn = drawProbed(shaders, {Stage::Fragment, variable.name, first.line}, variable.type, request, validator, renderer);
     if (!drawn) continue;
@@ -195,7 +198,7 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
     const bool point = n == 4 && std::abs(value[3] - 1.0) <= kProbeAgreement;
     const bool direction = n == 4 && std::abs(value[3]) <= kProbeAgreement;
     const std::vector<double> xyz = point || direction ? std::vector<double>(value.begin(), value.begin() + 3) : value;
-    const bool onlyItsDirection = normalisedIn(shaders.fragment.text, variable.name);
+    const bool onlyItsDirection = normalisedIn(validated.fragmentFacts, validated.fragment, variable.name);
     const bool matches = std::any_of(atVertices.begin(), atVertices.end(), [&](const reference::NamedValue& q) {
       if (q.value.size() != xyz.size()) return false;
       if (onlyItsDirection && !q.space.empty()) {
@@ -315,7 +318,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     const auto drawn = drawProbed(shaders, {stage, name, line}, type, request, validator, renderer);
     if (!drawn) continue;
     ProbedVariable v{name, source.file, line, {}, {}, {}, {}, {}};
-    const int n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
+    const int n = std::max(1, componentsOf(type));  // the declaration's types: float, vec2, vec3, vec4
     for (int i = 0; i < n; ++i) v.value.push_back(drawn->at(x, y)[std::size_t(i)]);
     // A helper's line that never ran at this pixel (the helper not called there): no value to judge.
     if (std::any_of(v.value.begin(), v.value.end(), [](double c) { return c <= kProbeNotReached / 2; })) continue;
