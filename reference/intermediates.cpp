@@ -18,9 +18,10 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
   std::vector<NamedValue> values;
   const glm::dmat4 worldFromEye = glm::inverse(context.transforms.eyeFromWorld);
   const glm::dmat3 worldFromEyeDirections(worldFromEye);
-  auto both = [&](const std::string& name, const glm::dvec3& eyeDirection, bool point) {
-    values.push_back({name, "eye", v3(eyeDirection)});
-    values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection)});
+  auto both = [&](const std::string& name, const glm::dvec3& eyeDirection, bool point, const std::string& mistake = {}) {
+    values.push_back({name, "eye", v3(eyeDirection), mistake});
+    values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection),
+                      mistake});
   };
   values.push_back({"length(N)", "", {glm::length(normalEye)}});
   const glm::dvec3 N = glm::normalize(normalEye);
@@ -47,6 +48,10 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     both("L + V" + of, L + V, false);        // H before normalising
     both("R" + of, R, false);
     both("H" + of, H, false);
+    // A sign flipped inside H or R: the first diverging value is named as that form.
+    both("normalize(L − V)" + of, glm::normalize(L - V), false, "H made with −V");
+    both("normalize(V − L)" + of, glm::normalize(V - L), false, "H made with −L");
+    both("reflect(L, N)" + of, glm::reflect(L, N), false, "R made with L where the lecture reflects −L");
     values.push_back({"N·L" + of, "", {glm::dot(N, L)}});
     values.push_back({"max(0, N·L)" + of, "", {std::max(0.0, glm::dot(N, L))}});
     values.push_back({"R·V" + of, "", {glm::dot(R, V)}});

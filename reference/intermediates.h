@@ -18,6 +18,10 @@ struct NamedValue {
   std::string name;   // "N", "L", "N·L", "diffuse", …
   std::string space;  // "eye", "world", "model" or "" for scalars and colours
   std::vector<double> value;
+  // Non-empty: a known wrong form (normalize(L − V)) and what it is ("H
+  // made with −V"): said of a value that equals none of the quantities,
+  // never taken for a right one.
+  std::string mistake;
 };
 
 struct PixelIntermediates {

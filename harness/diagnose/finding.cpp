@@ -13,6 +13,9 @@ void orderFindings(std::vector<Finding>& findings) {
     if (a.certainty != b.certainty) return a.certainty == Certainty::Proven;
     return share(a) > share(b);
   });
+  const auto image = std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.describesImage; });
+  const auto suspect = std::find_if(image, findings.end(), [](const Finding& f) { return f.namesSuspect; });
+  if (suspect != findings.end()) std::rotate(image, suspect, suspect + 1);
 }
 
 std::string findingLine(const Finding& f) {

@@ -39,9 +39,19 @@ struct Finding {
   int pixelsExplained = 0;  // of the scene's failing pixels, the ones this accounts for
   int pixelsFailing = 0;
   std::vector<std::pair<std::string, std::vector<double>>> values;  // what was measured, by name
+  // A reading that says what the image is (a term that adds nothing, a term
+  // N× the lecture's) but not which code makes it so.
+  bool describesImage = false;
+  // A statement named with the input of its line that is the first suspect
+  // (held with the other sign, not yet normalised, a varying that is wrong
+  // as handed on): it says where the code goes wrong, so it is said before
+  // a reading that only describes the image.
+  bool namesSuspect = false;
 };
 
-// Proven before likely; then the larger share of failing pixels explained; stable otherwise.
+// Proven before likely; then the larger share of failing pixels explained;
+// stable otherwise. Then a finding that namesSuspect goes before the first
+// that only describesImage.
 void orderFindings(std::vector<Finding>& findings);
 
 // As the terminal and JUnit say it: "finding (proven, scene front): …".

@@ -24,6 +24,7 @@ const glm::dvec3& lightColour(const reference::Light& l, Term t) { return lightC
 glm::dvec3& materialColour(reference::Material& m, Term t) {
   return t == Term::Emissive ? m.emissive : t == Term::Ambient ? m.ambient : t == Term::Diffuse ? m.diffuse : m.specular;
 }
+const glm::dvec3& materialColour(const reference::Material& m, Term t) { return materialColour(const_cast<reference::Material&>(m), t); }
 
 // The scene with every term but one switched off: Ke, Ia·Ka, Id·Kd or Is·Ks
 // of light `light` (-1: every light). The neutral values do it: a zero
@@ -64,6 +65,7 @@ struct Hypothesis {
   std::string subject;  // "missing:specular[0]"
   std::string claim;    // without the share it explains
   Colours colours;
+  bool describesImage = false;  // says what the image is, not which code makes it (Finding::describesImage)
 };
 
 class Fitter {
@@ -148,12 +150,54 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     const std::string name = std::string("the ") + kTermNames[std::size_t(part.term)] + " term" +
                              (part.light >= 0 ? lightSuffix(part.light, lights) : "");
     const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
-    hypotheses.push_back({"missing:" + id, missingClaim(name, in.termInputsRead, id), combine(full, part.colours, -1.0)});
+    const auto read = in.termInputsRead.find(id);
+    const bool inputsRead = read != in.termInputsRead.end() && !read->second.empty();
+    hypotheses.push_back({"missing:" + id, missingClaim(name, in.termInputsRead, id), combine(full, part.colours, -1.0), inputsRead});
     const double k = std::round(fit.scaleOf(part.colours) * 20.0) / 20.0;
     if (k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
       // The factor is part of the reading: 1.5× here and 2× in another scene are two readings, not one.
       hypotheses.push_back({"scaled:" + id + ":" + simpleNumber(k), name + " is " + simpleNumber(k) + "× the lecture's",
-                            combine(full, part.colours, k - 1.0)});
+                            combine(full, part.colours, k - 1.0), true});
+  }
+  // A term multiplied by a colour of the scene it does not carry (Ke·Ia,
+  // Ia·Ka·Kd): a product copied from the next line. A colour is constant
+  // over the surface, so no render is needed.
+  for (const auto& part : parts) {
+    const auto multiply = [&](const glm::dvec3& by, const std::string& what, const std::string& subject) {
+      if (glm::all(glm::lessThan(glm::abs(by - glm::dvec3(1.0)), glm::dvec3(1e-9)))) return;  // no change
+      Colours times = full;
+      for (std::size_t p = 0; p < full.size(); ++p) times[p] += part.colours[p] * (by - glm::dvec3(1.0));
+      const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
+      hypotheses.push_back({"times:" + id + ":" + subject,
+                            fmt::format("the {} term{} is multiplied by {}, which the lecture's does not have", kTermNames[std::size_t(part.term)],
+                                        part.light >= 0 ? lightSuffix(part.light, lights) : "", what),
+                            std::move(times)});
+    };
+    for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular})
+      if (t != part.term) multiply(materialColour(scene.material, t), kCoefficientNames[std::size_t(t)], kCoefficientNames[std::size_t(t)]);
+    for (int i = 0; i < lights; ++i) {
+      if (part.light >= 0 && part.light != i) continue;
+      for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+        if (t == part.term) continue;
+        const std::string input = kLightColourNames[std::size_t(t)];
+        multiply(lightColour(scene.lights[std::size_t(i)], t), lights > 1 ? fmt::format("light {}'s {}", i, input) : input,
+                 fmt::format("{}[{}]", input, i));
+      }
+    }
+  }
+  // An attenuated light's diffuse or specular term without its Att (the
+  // factor applied to one term of the sum only).
+  for (const auto& part : parts) {
+    if (part.light < 0 || (part.term != Term::Diffuse && part.term != Term::Specular) ||
+        scene.lights[std::size_t(part.light)].attenuation == reference::Attenuation::None)
+      continue;
+    auto whole = alone(scene, part.term, part.light);
+    whole.lights[std::size_t(part.light)].attenuation = reference::Attenuation::None;
+    if (auto c = fit.render(whole, *in.model))
+      hypotheses.push_back({fmt::format("unattenuated:{}[{}]", kTermNames[std::size_t(part.term)], part.light),
+                            fmt::format("the {} term{} is not attenuated: the image has it without the Att the lecture multiplies it by",
+                                        kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights)),
+                            combine(combine(full, part.colours, -1.0), *c, 1.0)});
   }
   // One light's term made with another light's colour (a copied line that
   // kept u_Lamp0Diff): that light's Ia, Id or Is in the other's place.
@@ -307,6 +351,7 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
                                                                     : fmt::format(" (explains {} of the {} failing pixels)",
                                                                                   in.failingPixels - remaining, in.failingPixels)),
               h.subject, certainty, in.sceneName};
+    f.describesImage = h.describesImage;
     f.pixelsExplained = in.failingPixels - remaining;
     f.pixelsFailing = in.failingPixels;
     return f;

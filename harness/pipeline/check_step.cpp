@@ -794,7 +794,9 @@ StepResult checkStep(const StepSpec& step, const ShaderPair& shaders, const Chec
   for (const auto& scene : result.scenes) {
     const auto* first = scene.probes ? scene.probes->firstDiverging() : nullptr;
     if (!first || geometryWrong) continue;
-    addFinding(result, {finding_kind::kDivergence, scene.probes->sentence(), first->name, Certainty::Likely, scene.name, first->file, first->line});
+    Finding f{finding_kind::kDivergence, scene.probes->sentence(), first->name, Certainty::Likely, scene.name, first->file, first->line};
+    f.namesSuspect = scene.probes->namesSuspect();
+    addFinding(result, std::move(f));
   }
   concludeFindings(result);
   return result;

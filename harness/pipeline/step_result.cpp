@@ -21,6 +21,10 @@ bool isBeforeNormalising(const std::string& equals) {
   return false;
 }
 
+bool reads(const ProbedVariable& v, const ProbedVariable& earlier) {
+  return std::find(v.reads.begin(), v.reads.end(), earlier.name) != v.reads.end();
+}
+
 }  // namespace
 
 std::string Divergence::sentence() const {
@@ -32,25 +36,20 @@ std::string Divergence::sentence() const {
       s += fmt::format(" {} = {};", v.name, v.equals);
     } else {
       s += fmt::format(" {} (line {}) = {} equals none of the reference's quantities", v.name, v.line, formatValues(v.value));
-      if (!v.closest.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, formatValues(v.closestValue));
+      if (!v.closest.empty() && v.mistakenAs.empty()) s += fmt::format(" (nearest: {} = {})", v.closest, formatValues(v.closestValue));
       s += " — the first value that diverges";
+      if (!v.mistakenAs.empty()) s += fmt::format("; it equals {}", v.mistakenAs);
       // A value held with the opposite sign passes for right (L from the
       // light, used consistently); where this line's result still diverges,
       // that sign is the first suspect.
-      for (const auto& earlier : variables) {
-        const auto flipped = earlier.equals.find(kOppositeSign);
-        if (flipped == std::string::npos) continue;
-        s += fmt::format("; {} holds {}: check whether line {} needs that sign", earlier.name, earlier.equals.substr(0, flipped), v.line);
-        break;
-      }
+      if (const auto* flipped = oppositeSignRead(v))
+        s += fmt::format("; {} holds {}: check whether line {} needs that sign", flipped->name,
+                         flipped->equals.substr(0, flipped->equals.find(kOppositeSign)), v.line);
       // Likewise a vector held before normalising (H = L + V) that this
       // line reads: right as a step towards the unit one, wrong where it is
       // used as that.
-      for (const auto& earlier : variables) {
-        if (!isBeforeNormalising(earlier.equals) || std::find(v.reads.begin(), v.reads.end(), earlier.name) == v.reads.end()) continue;
-        s += fmt::format("; {} holds {}, not yet normalised: check whether line {} needs it unit", earlier.name, earlier.equals, v.line);
-        break;
-      }
+      if (const auto* unnormalised = unnormalisedRead(v))
+        s += fmt::format("; {} holds {}, not yet normalised: check whether line {} needs it unit", unnormalised->name, unnormalised->equals, v.line);
       if (v.suspectLine > 0)
         s += fmt::format("; it reads {} = {}, which equals none of the reference's quantities as the vertex shader hands them on: check "
                          "{}:{}, where it is written",
@@ -63,6 +62,24 @@ std::string Divergence::sentence() const {
   return s;
 }
 
+const ProbedVariable* Divergence::oppositeSignRead(const ProbedVariable& v) const {
+  for (const auto& earlier : variables)
+    if (&earlier != &v && earlier.equals.find(kOppositeSign) != std::string::npos && reads(v, earlier)) return &earlier;
+  return nullptr;
+}
+
+const ProbedVariable* Divergence::unnormalisedRead(const ProbedVariable& v) const {
+  for (const auto& earlier : variables)
+    if (&earlier != &v && isBeforeNormalising(earlier.equals) && reads(v, earlier) &&
+        std::find(v.measures.begin(), v.measures.end(), earlier.name) == v.measures.end())
+      return &earlier;
+  return nullptr;
+}
+
+bool Divergence::namesSuspect() const {
+  const ProbedVariable* first = firstDiverging();
+  return first && first->sameAs.empty() && (oppositeSignRead(*first) || unnormalisedRead(*first) || first->suspectLine > 0 || !first->mistakenAs.empty());
+}
 
 Status worstOf(const std::vector<SceneResult>& scenes) {
   Status s = Status::Skipped;

@@ -40,6 +40,8 @@ struct ProbedVariable {
   std::string suspectVarying, suspectFile;
   int suspectLine = 0;
   std::vector<double> suspectValue;
+  std::vector<std::string> measures;  // of `reads`, the ones its line reads only as their length (length(v), dot(v, v))
+  std::string mistakenAs;  // when it equals none: a known wrong form it equals ("normalize(L − V) (world), H made with −V")
 };
 
 struct Divergence {
@@ -49,6 +51,13 @@ struct Divergence {
     return !variables.empty() && (variables.back().equals.empty() || !variables.back().sameAs.empty()) ? &variables.back() : nullptr;
   }
   [[nodiscard]] std::string sentence() const;
+  // The earlier variable the first diverging line reads that is the first
+  // suspect: one held with the other sign, or one not yet normalised that it
+  // reads as more than its length; null: none.
+  [[nodiscard]] const ProbedVariable* oppositeSignRead(const ProbedVariable& v) const;
+  [[nodiscard]] const ProbedVariable* unnormalisedRead(const ProbedVariable& v) const;
+  // The sentence names such a suspect, or a varying wrong as handed on.
+  [[nodiscard]] bool namesSuspect() const;
 };
 
 // A failing scene's three images as PNG bytes, read in by the parent for

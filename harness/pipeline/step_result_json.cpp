@@ -124,6 +124,8 @@ ojson sceneJson(const SceneResult& s) {
       if (!v.closest.empty()) pv["nearest"] = {{"name", v.closest}, {"value", numbers(v.closestValue)}};
       if (v.lostToLine > 0) pv["lost_to_line"] = v.lostToLine;
       if (!v.reads.empty()) pv["reads"] = v.reads;
+      if (!v.measures.empty()) pv["measures"] = v.measures;
+      if (!v.mistakenAs.empty()) pv["mistaken_as"] = v.mistakenAs;
       if (v.suspectLine > 0)
         pv["suspect_varying"] = {{"name", v.suspectVarying}, {"file", v.suspectFile}, {"line", v.suspectLine}, {"value", numbers(v.suspectValue)}};
       variables.push_back(std::move(pv));
@@ -178,6 +180,8 @@ SceneResult sceneFrom(const json& j) {
       if (v.contains("nearest")) pv.closest = v["nearest"]["name"], pv.closestValue = numbersFrom(v["nearest"]["value"]);
       pv.lostToLine = v.value("lost_to_line", 0);
       if (v.contains("reads")) pv.reads = v.at("reads").get<std::vector<std::string>>();
+      if (v.contains("measures")) pv.measures = v.at("measures").get<std::vector<std::string>>();
+      if (v.contains("mistaken_as")) pv.mistakenAs = v.at("mistaken_as").get<std::string>();
       if (v.contains("suspect_varying")) {
         const auto& suspect = v.at("suspect_varying");
         pv.suspectVarying = suspect.at("name"), pv.suspectFile = suspect.at("file"), pv.suspectLine = suspect.at("line");

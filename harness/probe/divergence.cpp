@@ -75,6 +75,18 @@ bool names(const std::string& code, const std::set<std::string>& names) {
   return false;
 }
 
+// Whether a line reads `name` only as its length: length(v), dot(v, v) (a
+// squared length). Such a line wants the vector before it is normalised.
+bool readsOnlyAsLength(const std::string& code, const std::string& name) {
+  std::string compact;
+  for (const char c : code)
+    if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
+  for (const std::string& use : {"length(" + name + ")", "dot(" + name + "," + name + ")"})
+    for (auto at = compact.find(use); at != std::string::npos; at = compact.find(use, at))
+      compact.replace(at, use.size(), "0.0");
+  return names(code, {name}) && !names(compact, {name});
+}
+
 // Whether a line of code calls the function `name`: the name as an
 // identifier, then an opening parenthesis.
 bool calls(const std::string& code, const std::string& name) {
@@ -345,9 +357,15 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     const bool one = isOne(v.value);
     bool oneUnchecked = false;
     std::vector<std::string> alsoEquals;  // every quantity it equals, in order
+    std::string mistakenAs;
     for (const auto* quantity : order) {
       const auto& q = *quantity;
       if (q.value.size() != xyz.size() || (colourWithAlpha && !q.space.empty())) continue;
+      if (!q.mistake.empty()) {
+        if (mistakenAs.empty() && !isZero(q.value) && largestComponentDifference(xyz, q.value) <= kProbeAgreement)
+          mistakenAs = label(q) + ", " + q.mistake;
+        continue;
+      }
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
         const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn);
@@ -366,6 +384,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     }
     if (one && oneUnchecked && v.equals.empty()) v.equals = "1";
     if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
+    else v.mistakenAs = mistakenAs;
     // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
     // the earlier one was only a step towards it (a copy renormalised later).
     // Zeros and colours prove nothing: two accumulators still at 0, or a sum
@@ -387,7 +406,10 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
           agrees(earlier.value, v.value))
         v.sameAs = earlier.name;
     for (const auto& earlier : out.variables)
-      if (names(code, {earlier.name})) v.reads.push_back(earlier.name);
+      if (names(code, {earlier.name})) {
+        v.reads.push_back(earlier.name);
+        if (readsOnlyAsLength(code, earlier.name)) v.measures.push_back(earlier.name);
+      }
     out.variables.push_back(std::move(v));
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }

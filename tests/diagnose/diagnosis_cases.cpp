@@ -4,7 +4,9 @@
 // Diagnosed right: the first finding (the best, diagnose/finding.h) is of
 // the cause's kind and says each of its words. A false claim: any finding
 // that is neither the cause nor listed as also true, and any verdict
-// against a correct case. Prints
+// against a correct case, and any finding that says a case's `never_says`
+// (a hint known to be untrue of that code, inside an otherwise true
+// finding). Prints
 //   diagnosed right: D of K; false claims: F in N cases
 // and fails when D < 0.9·K or F > 0. `--verbose` lists every finding.
 #include "harness/pipeline/check_step.h"
@@ -123,9 +125,11 @@ int main(int argc, char** argv) {
         for (const auto& t : *a) alsoTrue.push_back(patternFrom(*t.as_table()));
       if (result.status != Status::Pass && !result.findings.empty() && isCause(result.findings.front())) ++right;
       else verdict = result.status == Status::Pass ? " [passes: not detected]" : " [not named first]";
+      const auto neverSays = strings(spec.get("never_says"));
       for (const auto& f : result.findings) {
+        const bool untrueHint = std::any_of(neverSays.begin(), neverSays.end(), [&](const std::string& s) { return lower(f.claim).find(lower(s)) != std::string::npos; });
         const bool truthful = isCause(f) || std::any_of(alsoTrue.begin(), alsoTrue.end(), [&](const Pattern& p) { return matches(f, p); });
-        falseHere += !truthful;
+        falseHere += !truthful || untrueHint;
       }
     }
     falseClaims += falseHere;
