@@ -230,6 +230,20 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
         hypotheses.push_back({fmt::format("missing:light[{}]", i), fmt::format("light {} is missing: its ambient, diffuse and specular terms are all absent", i),
                               std::move(without)});
     }
+    // One light's terms alone, the emissive and every other light's lost
+    // (a sum started again for the last light). Without an emissive term
+    // this is a light missing, said above.
+    const bool glows = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.term == Term::Emissive; });
+    for (int i = 0; glows && i < lights; ++i) {
+      Colours only(full.size(), glm::dvec3(0.0));
+      for (std::size_t p = 0; p < full.size(); ++p)
+        if (!fit.surface(p)) only[p] = full[p];
+      for (const auto& part : parts)
+        if (part.light == i) only = combine(only, part.colours, 1.0);
+      hypotheses.push_back({fmt::format("only:light[{}]", i),
+                            fmt::format("the colour is light {}'s terms alone: the emissive term and every other light's terms are all absent", i),
+                            std::move(only)});
+    }
   }
   // The channels in another order.
   constexpr std::array<std::array<int, 3>, 5> kOrders{{{0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};

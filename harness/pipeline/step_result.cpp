@@ -50,7 +50,11 @@ std::string Divergence::sentence() const {
       // used as that.
       if (const auto* unnormalised = unnormalisedRead(v))
         s += fmt::format("; {} holds {}, not yet normalised: check whether line {} needs it unit", unnormalised->name, unnormalised->equals, v.line);
-      if (v.suspectLine > 0)
+      if (v.suspectLine > 0 && !v.suspectEquals.empty())
+        s += fmt::format("; it reads {} = {}, which equals {}, in the model's own space before the model matrix, and none of the "
+                         "lighting's quantities as the vertex shader hands them on: check {}:{}, where it is written",
+                         v.suspectVarying, formatValues(v.suspectValue), v.suspectEquals, v.suspectFile, v.suspectLine);
+      else if (v.suspectLine > 0)
         s += fmt::format("; it reads {} = {}, which equals none of the reference's quantities as the vertex shader hands them on: check "
                          "{}:{}, where it is written",
                          v.suspectVarying, formatValues(v.suspectValue), v.suspectFile, v.suspectLine);

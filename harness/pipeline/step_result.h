@@ -40,6 +40,7 @@ struct ProbedVariable {
   std::string suspectVarying, suspectFile;
   int suspectLine = 0;
   std::vector<double> suspectValue;
+  std::string suspectEquals;  // the one quantity it equals, in the model's own space ("N (model)"); empty: none
   std::vector<std::string> measures;  // of `reads`, the ones its line reads only as their length (length(v), dot(v, v))
   std::string mistakenAs;  // when it equals none: a known wrong form it equals ("normalize(L − V) (world), H made with −V")
 };

@@ -127,7 +127,8 @@ ojson sceneJson(const SceneResult& s) {
       if (!v.measures.empty()) pv["measures"] = v.measures;
       if (!v.mistakenAs.empty()) pv["mistaken_as"] = v.mistakenAs;
       if (v.suspectLine > 0)
-        pv["suspect_varying"] = {{"name", v.suspectVarying}, {"file", v.suspectFile}, {"line", v.suspectLine}, {"value", numbers(v.suspectValue)}};
+        pv["suspect_varying"] = {{"name", v.suspectVarying}, {"file", v.suspectFile}, {"line", v.suspectLine}, {"value", numbers(v.suspectValue)},
+                                 {"equals", v.suspectEquals.empty() ? ojson(nullptr) : ojson(v.suspectEquals)}};
       variables.push_back(std::move(pv));
     }
     const auto* first = s.probes->firstDiverging();
@@ -186,6 +187,7 @@ SceneResult sceneFrom(const json& j) {
         const auto& suspect = v.at("suspect_varying");
         pv.suspectVarying = suspect.at("name"), pv.suspectFile = suspect.at("file"), pv.suspectLine = suspect.at("line");
         pv.suspectValue = numbersFrom(suspect.at("value"));
+        if (suspect.contains("equals") && suspect.at("equals").is_string()) pv.suspectEquals = suspect.at("equals").get<std::string>();
       }
       d.variables.push_back(std::move(pv));
     }

@@ -211,16 +211,28 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
     const bool direction = n == 4 && std::abs(value[3]) <= kProbeAgreement;
     const std::vector<double> xyz = point || direction ? std::vector<double>(value.begin(), value.begin() + 3) : value;
     const bool onlyItsDirection = normalisedIn(validated.fragmentFacts, validated.fragment, variable.name);
-    const bool matches = std::any_of(atVertices.begin(), atVertices.end(), [&](const reference::NamedValue& q) {
-      if (q.value.size() != xyz.size()) return false;
+    // A model-space quantity is right only where the model matrix is the
+    // identity, and then equals its world twin: it proves nothing, but it
+    // says what the varying holds (a normal never transformed).
+    std::string onlyInModelSpace;
+    const auto equalsOne = [&](const reference::NamedValue& q) {
+      if (q.value.size() != xyz.size() || !q.mistake.empty()) return false;
       if (onlyItsDirection && !q.space.empty()) {
         std::vector<double> negated = unit(q.value);
         for (double& c : negated) c = -c;
         return agrees(unit(xyz), unit(q.value)) || ((q.name == "L" || q.name == "V") && agrees(unit(xyz), negated));
       }
       return agrees(xyz, q.value);
+    };
+    const bool matches = std::any_of(atVertices.begin(), atVertices.end(), [&](const reference::NamedValue& q) {
+      if (q.space == "model") {
+        if (onlyInModelSpace.empty() && equalsOne(q)) onlyInModelSpace = q.name + " (model)";
+        return false;
+      }
+      return equalsOne(q);
     });
     if (matches) continue;
+    first.suspectEquals = onlyInModelSpace;
     // Where the vertex shader writes it: its last assignment there.
     for (const auto& assignment : validated.vertexFacts.assignments)
       if (assignment.target == variable.name) {
