@@ -90,7 +90,7 @@ RegionSummary summariseRegion(const std::vector<float>& values, int components, 
     if (!ref[i].covered) continue;
     ++best.covered;
     for (const auto& v : ref[i].values)
-      if (agrees(yours, v.value)) ++agreeing[{v.name, v.space}];
+      if (v.mistake.empty() && agrees(yours, v.value)) ++agreeing[{v.name, v.space}];
   }
   for (const auto& [key, n] : agreeing)
     if (n > best.agreeing) best.agreeing = n, best.name = key.first, best.space = key.second;
@@ -233,12 +233,20 @@ int runProbe(const ProbeCommand& command) {
   std::cout << "  reference at this pixel:\n";
   std::vector<std::string> matches;
   auto report = nlohmann::ordered_json::array();
-  for (const auto& v : ref.values) {
-    const bool match = agrees(value, v.value);
-    const std::string label = v.name + (v.space.empty() ? "" : " (" + v.space + ")");
-    if (match) matches.push_back(label);
-    std::cout << fmt::format("    {:<18} {}{}\n", label, formatValues(v.value, 5), match ? "   = yours" : "");
-    report.push_back(nlohmann::ordered_json{{"name", v.name}, {"space", v.space}, {"value", numbers(v.value)}});
+  // The known wrong forms (normalize(L − V)) are listed apart: equal to one is no match.
+  for (const bool wrongForms : {false, true}) {
+    if (wrongForms) std::cout << "  known wrong forms at this pixel:\n";
+    for (const auto& v : ref.values) {
+      if (v.mistake.empty() == wrongForms) continue;
+      const bool match = agrees(value, v.value);
+      const std::string label = v.name + (v.space.empty() ? "" : " (" + v.space + ")");
+      if (match && !wrongForms) matches.push_back(label);
+      std::cout << fmt::format("    {:<18} {}{}\n", label, formatValues(v.value, 5),
+                               !match ? "" : wrongForms ? "   = yours: " + v.mistake : "   = yours");
+      auto entry = nlohmann::ordered_json{{"name", v.name}, {"space", v.space}, {"value", numbers(v.value)}};
+      if (wrongForms) entry["mistake"] = v.mistake;
+      report.push_back(std::move(entry));
+    }
   }
   std::cout << (matches.empty() ? "  matches none of the reference's quantities here\n" : "");
   if (!c.common.jsonFile.empty()) {
