@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -235,7 +236,8 @@ int runProbe(const ProbeCommand& command) {
   auto report = nlohmann::ordered_json::array();
   // The known wrong forms (normalize(L − V)) are listed apart: equal to one is no match.
   for (const bool wrongForms : {false, true}) {
-    if (wrongForms) std::cout << "  known wrong forms at this pixel:\n";
+    const bool any = std::any_of(ref.values.begin(), ref.values.end(), [&](const auto& v) { return v.mistake.empty() != wrongForms; });
+    if (wrongForms && any) std::cout << "  known wrong forms at this pixel:\n";
     for (const auto& v : ref.values) {
       if (v.mistake.empty() == wrongForms) continue;
       const bool match = agrees(value, v.value);

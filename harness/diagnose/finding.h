@@ -44,8 +44,9 @@ struct Finding {
   bool describesImage = false;
   // A statement named with the input of its line that is the first suspect
   // (held with the other sign, not yet normalised, a varying that is wrong
-  // as handed on): it says where the code goes wrong, so it is said before
-  // a reading that only describes the image.
+  // as handed on) or a known wrong form its value equals (normalize(L − V)):
+  // it says where the code goes wrong, so it is said before a reading that
+  // only describes the image.
   bool namesSuspect = false;
 };
 

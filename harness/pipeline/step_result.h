@@ -57,7 +57,8 @@ struct Divergence {
   // reads as more than its length; null: none.
   [[nodiscard]] const ProbedVariable* oppositeSignRead(const ProbedVariable& v) const;
   [[nodiscard]] const ProbedVariable* unnormalisedRead(const ProbedVariable& v) const;
-  // The sentence names such a suspect, or a varying wrong as handed on.
+  // The sentence names such a suspect, a varying wrong as handed on, or a
+  // known wrong form the first diverging value equals (Finding::namesSuspect).
   [[nodiscard]] bool namesSuspect() const;
 };
 

@@ -232,12 +232,12 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
       return equalsOne(q);
     });
     if (matches) continue;
-    first.suspectEquals = onlyInModelSpace;
     // Where the vertex shader writes it: its last assignment there.
     for (const auto& assignment : validated.vertexFacts.assignments)
       if (assignment.target == variable.name) {
         const SourceLine at = validated.vertex.map(assignment.line);
         first.suspectVarying = variable.name, first.suspectFile = at.file, first.suspectLine = at.line, first.suspectValue = value;
+        first.suspectEquals = onlyInModelSpace;
       }
     if (first.suspectLine > 0) return;
   }
