@@ -291,6 +291,46 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
   if (auto gated = gatedBy({Term::Ambient, Term::Emissive}))
     hypotheses.push_back({"ambient-emissive-gated", "the ambient and emissive terms are added only where N·L > 0, so the side away from the light gets neither: both belong outside that test",
                           std::move(*gated)});
+  // A term made with another of its light's colours: Ia where Id belongs
+  // (a copied line that kept u_Lamp0Amb). A colour is constant over the
+  // surface, so the term is rescaled per channel; where the own colour has
+  // a zero channel the other does not, nothing can be said.
+  for (const auto& part : parts) {
+    if (part.light < 0 || part.term == Term::Emissive) continue;
+    const auto& light = scene.lights[std::size_t(part.light)];
+    const glm::dvec3& own = lightColour(light, part.term);
+    for (Term other : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+      const glm::dvec3& taken = lightColour(light, other);
+      if (other == part.term || taken == own) continue;
+      glm::dvec3 ratio(0.0);
+      bool derivable = true;
+      for (int c = 0; c < 3; ++c) {
+        if (own[c] != 0.0) ratio[c] = taken[c] / own[c];
+        else derivable = derivable && taken[c] == 0.0;
+      }
+      if (!derivable) continue;
+      Colours with = full;
+      for (std::size_t p = 0; p < full.size(); ++p) with[p] += part.colours[p] * (ratio - glm::dvec3(1.0));
+      hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], kLightColourNames[std::size_t(other)], part.light),
+                            fmt::format("the {} term{} uses {} where {} belongs", kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights),
+                                        kLightColourNames[std::size_t(other)], kLightColourNames[std::size_t(part.term)]),
+                            std::move(with)});
+    }
+  }
+  // Every light's terms together k× the lecture's, the emissive term not (a
+  // lamps' sum averaged, or halved once it is made).
+  {
+    Colours lit(full.size(), glm::dvec3(0.0));
+    int litParts = 0;
+    for (const auto& part : parts)
+      if (part.light >= 0) lit = combine(lit, part.colours, 1.0), ++litParts;
+    const double k = std::round(fit.scaleOf(lit) * 20.0) / 20.0;
+    if (litParts > 1 && k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
+      hypotheses.push_back({"scaled:lights:" + simpleNumber(k),
+                            (lights > 1 ? "every light's terms together are " : "the light's terms together (ambient, diffuse and specular) are ") +
+                                simpleNumber(k) + "× the lecture's, the emissive term aside",
+                            combine(full, lit, k - 1.0), true});
+  }
   // A term made with another term's material colour: Kd where Ks belongs,
   // Ka where Kd does, Kd where Ka does (a copied line that kept the wrong K).
   for (const auto& part : parts) {
