@@ -362,15 +362,19 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
       if (auto c = fit.render(noIs, *in.model))
         hypotheses.push_back({fmt::format("specular-no-is[{}]", i), "the specular term" + of + " leaves out Is, the light's specular colour", combine(base, *c, 1.0)});
       const double se = scene.material.shininess;
-      for (const double other : {2.0 * se, se / 2.0, 1.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0, 128.0}) {
-        if (std::abs(other - se) < 1e-6) continue;
+      for (const double other : {2.0 * se, se / 2.0, se * se, 1.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0, 128.0}) {
+        if (std::abs(other - se) < 1e-6 || (other == se * se && se <= 2.0)) continue;
         auto exponent = alone(scene, Term::Specular, i);
         exponent.material.shininess = other;
         if (auto c = fit.render(exponent, *in.model)) {
           const std::string how = std::abs(other - 2.0 * se) < 1e-9 ? fmt::format("2× Se ({:g} where Se = {:g})", other, se)
                                   : std::abs(other - se / 2.0) < 1e-9 ? fmt::format("Se / 2 ({:g} where Se = {:g})", other, se)
+                                  : std::abs(other - se * se) < 1e-9  ? fmt::format("Se² ({:g} where Se = {:g})", other, se)
                                                                       : fmt::format("{:g} where the material's Se is {:g}", other, se);
-          hypotheses.push_back({fmt::format("exponent:{:g}", other), "the specular exponent" + of + " is " + how, combine(base, *c, 1.0)});
+          // Named relative to Se where it is one (the scenes' Se differ: one reading for all of them).
+          const std::string subject = std::abs(other - 2.0 * se) < 1e-9 ? "2×Se" : std::abs(other - se / 2.0) < 1e-9 ? "Se/2"
+                                      : std::abs(other - se * se) < 1e-9  ? "Se²" : fmt::format("{:g}", other);
+          hypotheses.push_back({"exponent:" + subject, "the specular exponent" + of + " is " + how, combine(base, *c, 1.0)});
         }
       }
     }

@@ -287,6 +287,10 @@ std::optional<Finding> bestExplanation(const std::vector<Finding>& all, const st
     if (std::abs(score[key(f)] - top) < 1e-9 && std::none_of(tied.begin(), tied.end(), [&](const Finding* g) { return key(*g) == key(f); }))
       tied.push_back(&f);
   if (tied.empty()) return std::nullopt;
+  // Of readings the scenes cannot tell apart, one of what the code does
+  // (the exponent is Se²) is said before one of what the image is (the
+  // term adds nothing).
+  std::stable_partition(tied.begin(), tied.end(), [](const Finding* f) { return !f->describesImage; });
   Finding best = *tied.front();
   for (std::size_t i = 1; i < tied.size(); ++i) {
     best.claim += "; or " + tied[i]->claim;

@@ -54,6 +54,10 @@ std::string Divergence::sentence() const {
         s += fmt::format("; it reads {} = {}, which equals {}, in the model's own space before the model matrix, and none of the "
                          "lighting's quantities as the vertex shader hands them on: check {}:{}, where it is written",
                          v.suspectVarying, formatValues(v.suspectValue), v.suspectEquals, v.suspectFile, v.suspectLine);
+      else if (v.suspectLine > 0 && !v.suspectPerVertex.empty())
+        s += fmt::format("; it reads {} = {}, which equals {} worked out at the vertices and interpolated (as Gouraud shading does), "
+                         "where this step asks for it per pixel: check {}:{}, where it is written",
+                         v.suspectVarying, formatValues(v.suspectValue), v.suspectPerVertex, v.suspectFile, v.suspectLine);
       else if (v.suspectLine > 0)
         s += fmt::format("; it reads {} = {}, which equals none of the reference's quantities as the vertex shader hands them on: check "
                          "{}:{}, where it is written",

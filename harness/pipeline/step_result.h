@@ -41,6 +41,9 @@ struct ProbedVariable {
   int suspectLine = 0;
   std::vector<double> suspectValue;
   std::string suspectEquals;  // the one quantity it equals, in the model's own space ("N (model)"); empty: none
+  // Or the lighting quantity it equals as worked out at the vertices and
+  // interpolated ("specular"), in a step that asks for it per pixel; empty: none.
+  std::string suspectPerVertex;
   std::vector<std::string> measures;  // of `reads`, the ones its line reads only as their length (length(v), dot(v, v))
   std::string mistakenAs;  // when it equals none: a known wrong form it equals ("normalize(L − V) (world), H made with −V")
 };

@@ -129,6 +129,7 @@ ojson sceneJson(const SceneResult& s) {
       if (v.suspectLine > 0)
         pv["suspect_varying"] = {{"name", v.suspectVarying}, {"file", v.suspectFile}, {"line", v.suspectLine}, {"value", numbers(v.suspectValue)},
                                  {"equals", v.suspectEquals.empty() ? ojson(nullptr) : ojson(v.suspectEquals)}};
+      if (v.suspectLine > 0 && !v.suspectPerVertex.empty()) pv["suspect_varying"]["per_vertex"] = v.suspectPerVertex;
       variables.push_back(std::move(pv));
     }
     const auto* first = s.probes->firstDiverging();
@@ -188,6 +189,7 @@ SceneResult sceneFrom(const json& j) {
         pv.suspectVarying = suspect.at("name"), pv.suspectFile = suspect.at("file"), pv.suspectLine = suspect.at("line");
         pv.suspectValue = numbersFrom(suspect.at("value"));
         if (suspect.contains("equals") && suspect.at("equals").is_string()) pv.suspectEquals = suspect.at("equals").get<std::string>();
+        pv.suspectPerVertex = suspect.value("per_vertex", "");
       }
       d.variables.push_back(std::move(pv));
     }

@@ -30,6 +30,28 @@ bool isZero(const std::vector<double>& v) {
   return true;
 }
 
+// A quantity the scene gives as it is (Ke, Ia of light 1, c1, c2, c3; the
+// emissive term is Ke): a colour made from the lighting's vectors that is 0
+// where only such an input is 0 (Ke at a step without emissive) is no term
+// the lecture's sum has at 0 there.
+bool sceneInput(const std::string& name) {
+  static const std::array<std::string_view, 10> inputs{"Ke", "Ka", "Kd", "Ks", "Se", "Ia", "Id", "Is", "c1, c2, c3", "emissive"};
+  return std::any_of(inputs.begin(), inputs.end(), [&](std::string_view input) {
+    return name.rfind(input, 0) == 0 && (name.size() == input.size() || name.compare(input.size(), 4, " of ") == 0);
+  });
+}
+
+// A per-pixel quantity of the lighting that varies over a triangle (a dot
+// product, a term with N·L or a highlight in it, a sum of them, Att): worked
+// out at the vertices and interpolated, it is Gouraud's, not this step's.
+// Ambient and emissive do not vary, and a direction interpolated is an
+// accepted variant.
+bool variesOverATriangle(const reference::NamedValue& q) {
+  if (!q.space.empty() || sceneInput(q.name)) return false;
+  return q.name.find("diffuse") != std::string::npos || q.name.find("specular") != std::string::npos ||
+         q.name.find("·") != std::string::npos || q.name.rfind("Att", 0) == 0;
+}
+
 // The name a line of code uses for an input: u_LampSet for u_LampSet[1].pos.
 std::string baseName(const std::string& variable) { return variable.substr(0, variable.find_first_of("[.")); }
 
@@ -214,7 +236,7 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
     // A model-space quantity is right only where the model matrix is the
     // identity, and then equals its world twin: it proves nothing, but it
     // says what the varying holds (a normal never transformed).
-    std::string onlyInModelSpace;
+    std::string onlyInModelSpace, perVertexTerm;
     const auto equalsOne = [&](const reference::NamedValue& q) {
       if (q.value.size() != xyz.size() || !q.mistake.empty()) return false;
       if (onlyItsDirection && !q.space.empty()) {
@@ -229,6 +251,10 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
         if (onlyInModelSpace.empty() && equalsOne(q)) onlyInModelSpace = q.name + " (model)";
         return false;
       }
+      if (variesOverATriangle(q)) {
+        if (perVertexTerm.empty() && !isZero(q.value) && equalsOne(q)) perVertexTerm = q.name;
+        return false;
+      }
       return equalsOne(q);
     });
     if (matches) continue;
@@ -238,6 +264,7 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
         const SourceLine at = validated.vertex.map(assignment.line);
         first.suspectVarying = variable.name, first.suspectFile = at.file, first.suspectLine = at.line, first.suspectValue = value;
         first.suspectEquals = onlyInModelSpace;
+        first.suspectPerVertex = onlyInModelSpace.empty() ? perVertexTerm : "";
       }
     if (first.suspectLine > 0) return;
   }
@@ -368,6 +395,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (point) std::stable_partition(order.begin(), order.end(), [](const reference::NamedValue* q) { return q->name == "P"; });
     const bool one = isOne(v.value);
     bool oneUnchecked = false;
+    const bool readsEarlier = std::any_of(out.variables.begin(), out.variables.end(), [&](const ProbedVariable& e) { return names(code, {e.name}); });
+    const bool madeColourZero = n == 3 && readsEarlier && isZero(xyz);
     std::vector<std::string> alsoEquals;  // every quantity it equals, in order
     std::string mistakenAs;
     for (const auto* quantity : order) {
@@ -378,6 +407,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
           mistakenAs = label(q) + ", " + q.mistake;
         continue;
       }
+      if (madeColourZero && sceneInput(q.name)) continue;
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
         const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn);
@@ -395,7 +425,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
     if (one && oneUnchecked && v.equals.empty()) v.equals = "1";
-    if (!v.equals.empty()) v.closest.clear(), v.closestValue.clear();
+    // The quantity nearest a zero is only the smallest one there: no lead.
+    if (!v.equals.empty() || madeColourZero) v.closest.clear(), v.closestValue.clear();
     else v.mistakenAs = mistakenAs;
     // Two variables holding one quantity is a mix-up (eyeDirection = L), unless
     // the earlier one was only a step towards it (a copy renormalised later).
