@@ -66,6 +66,7 @@ struct Hypothesis {
   std::string claim;    // without the share it explains
   Colours colours;
   bool describesImage = false;  // says what the image is, not which code makes it (Finding::describesImage)
+  std::vector<std::string> reads;  // the scene's colours its product reads ("Ka", "Is[0]"), where it names them
 };
 
 class Fitter {
@@ -145,6 +146,11 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular})
       if (auto c = fit.render(alone(scene, t, i), *in.model); c && nonZero(*c)) parts.push_back({t, i, std::move(*c)});
 
+  // The scene's colours a part's product reads: Ke; or K and I of its term.
+  const auto ownColours = [](const Part& part) -> std::vector<std::string> {
+    if (part.term == Term::Emissive) return {"Ke"};
+    return {kCoefficientNames[std::size_t(part.term)], fmt::format("{}[{}]", kLightColourNames[std::size_t(part.term)], part.light)};
+  };
   // A term missing or scaled.
   for (const auto& part : parts) {
     const std::string name = std::string("the ") + kTermNames[std::size_t(part.term)] + " term" +
@@ -157,13 +163,15 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     if (k > 0.04 && k < 20.0 && std::abs(k - 1.0) > 0.04)
       // The factor is part of the reading: 1.5× here and 2× in another scene are two readings, not one.
       hypotheses.push_back({"scaled:" + id + ":" + simpleNumber(k), name + " is " + simpleNumber(k) + "× the lecture's",
-                            combine(full, part.colours, k - 1.0), true});
+                            combine(full, part.colours, k - 1.0), true, ownColours(part)});
   }
   // A term multiplied by a colour of the scene it does not carry (Ke·Ia,
   // Ia·Ka·Kd): a product copied from the next line. A colour is constant
   // over the surface, so no render is needed.
   for (const auto& part : parts) {
     const auto multiply = [&](const glm::dvec3& by, const std::string& what, const std::string& subject) {
+      std::vector<std::string> reads = ownColours(part);
+      reads.push_back(subject);
       if (glm::all(glm::lessThan(glm::abs(by - glm::dvec3(1.0)), glm::dvec3(1e-9)))) return;  // no change
       Colours times = full;
       for (std::size_t p = 0; p < full.size(); ++p) times[p] += part.colours[p] * (by - glm::dvec3(1.0));
@@ -171,7 +179,7 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
       hypotheses.push_back({"times:" + id + ":" + subject,
                             fmt::format("the {} term{} is multiplied by {}, which the lecture's does not have", kTermNames[std::size_t(part.term)],
                                         part.light >= 0 ? lightSuffix(part.light, lights) : "", what),
-                            std::move(times)});
+                            std::move(times), false, std::move(reads)});
     };
     for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular})
       if (t != part.term) multiply(materialColour(scene.material, t), kCoefficientNames[std::size_t(t)], kCoefficientNames[std::size_t(t)]);
@@ -217,7 +225,8 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
         hypotheses.push_back({fmt::format("copied:{}[{}]<-[{}]", term, taken, from),
                               fmt::format("the {} term of light {} takes light {}'s {}: light {}'s {} is in its place", term, taken, from,
                                           input, from, input),
-                              combine(own == parts.end() ? full : combine(full, own->colours, -1.0), *with, 1.0)});
+                              combine(own == parts.end() ? full : combine(full, own->colours, -1.0), *with, 1.0), false,
+                              {kCoefficientNames[std::size_t(t)], fmt::format("{}[{}]", input, from)}});
       }
   // A light missing altogether.
   if (lights > 1) {
@@ -314,7 +323,8 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
       hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], kLightColourNames[std::size_t(other)], part.light),
                             fmt::format("the {} term{} uses {} where {} belongs", kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights),
                                         kLightColourNames[std::size_t(other)], kLightColourNames[std::size_t(part.term)]),
-                            std::move(with)});
+                            std::move(with), false,
+                            {kCoefficientNames[std::size_t(part.term)], fmt::format("{}[{}]", kLightColourNames[std::size_t(other)], part.light)}});
     }
   }
   // Every light's terms together k× the lecture's, the emissive term not (a
@@ -344,7 +354,8 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
         hypotheses.push_back({fmt::format("{}-{}[{}]", kTermNames[std::size_t(part.term)], kCoefficientNames[std::size_t(other)], part.light),
                               fmt::format("the {} term{} uses {} where {} belongs", kTermNames[std::size_t(part.term)], lightSuffix(part.light, lights),
                                           kCoefficientNames[std::size_t(other)], kCoefficientNames[std::size_t(part.term)]),
-                              combine(combine(full, part.colours, -1.0), *c, 1.0)});
+                              combine(combine(full, part.colours, -1.0), *c, 1.0), false,
+                              {fmt::format("{}[{}]", kLightColourNames[std::size_t(part.term)], part.light), kCoefficientNames[std::size_t(other)]}});
     }
   }
   // Specular variants: Is or Ks left out, another exponent; diffuse per vertex.
@@ -390,6 +401,10 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     }
   }
 
+  // A reading that multiplies by a colour no input carries is no code's.
+  std::erase_if(hypotheses, [&](const Hypothesis& h) {
+    return std::any_of(h.reads.begin(), h.reads.end(), [&](const std::string& c) { return in.notCarried.count(c) > 0; });
+  });
   // The best; every one that explains the image outright.
   std::vector<int> failing(hypotheses.size());
   for (std::size_t i = 0; i < hypotheses.size(); ++i) {

@@ -18,6 +18,7 @@
 #include "reference/scene.h"
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct TermFitInput {
   // the image. A term the image lacks is then not simply left out of the
   // code: the claim says what the image shows, and that they change it.
   std::map<std::string, std::vector<std::string>> termInputsRead;
+  // The light and material colours no input carries ("Ka", "Is[0]";
+  // coefficientsNotCarried): a reading that multiplies by one is dropped.
+  std::set<std::string> notCarried;
 };
 
 // The best explaining change as a finding (kind term-fit), or nothing; every

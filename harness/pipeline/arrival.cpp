@@ -4,6 +4,8 @@
 #include "harness/compare/compare.h"
 #include "reference/reference_image.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <optional>
 
@@ -111,6 +113,17 @@ bool mattersHere(const reference::Scene& scene, const Quantity& q, const referen
 }
 
 }  // namespace
+
+std::set<std::string> coefficientsNotCarried(const BindingPlan& plan, int lights) {
+  std::set<std::string> out;
+  for (int light = 0; light < lights; ++light)
+    for (const auto& c : carriersFor(light)) {
+      const bool perLight = infoOf(c.nudged.kind).perLight;
+      if ((!perLight && light > 0) || (c.lecture[0] != 'K' && c.lecture[0] != 'I') || carried(plan, c)) continue;
+      out.insert(perLight ? fmt::format("{}[{}]", c.lecture, light) : std::string(c.lecture));
+    }
+  return out;
+}
 
 std::vector<Finding> inputsThatDoNotArrive(const SceneSpec& spec, const reference::ShadingModel& model, const BindingPlan& plan,
                                            const reference::Mesh& mesh, const reference::ReferenceImage& expected,

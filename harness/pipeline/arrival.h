@@ -12,6 +12,7 @@
 #include "reference/mesh.h"
 #include "reference/reference_image.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,10 @@ namespace phongcheck {
                                                          const BindingPlan& plan, const reference::Mesh& mesh,
                                                          const reference::ReferenceImage& expected, const FloatImage& drawn,
                                                          Renderer& renderer, std::vector<std::string>* arrived = nullptr);
+
+// The lecture's light and material colours no input of the shaders carries
+// in any form ("Ka", "Is[0]": Ka alone, in Ia·Ka or as the vertex colour):
+// no code can read them, so no reading of the image may use them.
+[[nodiscard]] std::set<std::string> coefficientsNotCarried(const BindingPlan& plan, int lights);
 
 }  // namespace phongcheck

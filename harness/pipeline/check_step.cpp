@@ -652,13 +652,14 @@ void explainScene(const JudgedScene& judged, const StepSpec& step, const Binding
   // the lecture's model too: a mistake is a change of what the student
   // meant to write, and the closest variant may only be closest by chance.
   const auto inputsRead = termInputsRead(plan, delivered.lights.size(), context.arrived);
+  const auto notCarried = coefficientsNotCarried(plan, int(delivered.lights.size()));
   std::vector<Finding> fitted = fitTerms({&judged.drawn, &delivered, &mesh, &judged.matchedModel, &expected, spec.edgeBandPixels, settings,
-                                          comparison.failingPixels, spec.name, inputsRead},
+                                          comparison.failingPixels, spec.name, inputsRead, notCarried},
                                          &termShares);
   if (judged.closestIsAVariant && judged.lecture.first) {
     std::map<std::string, double> lectureShares;
     auto onLecture = fitTerms({&judged.drawn, &delivered, &mesh, &step.model, judged.lecture.first.get(), spec.edgeBandPixels, settings,
-                               judged.lecture.second, spec.name, inputsRead},
+                               judged.lecture.second, spec.name, inputsRead, notCarried},
                               &lectureShares);
     const auto explainedBy = [](const std::vector<Finding>& f) { return f.empty() ? -1.0 : double(f.front().pixelsExplained) / f.front().pixelsFailing; };
     if (explainedBy(onLecture) > explainedBy(fitted)) fitted = std::move(onLecture), termShares = std::move(lectureShares);

@@ -62,6 +62,9 @@ std::string Divergence::sentence() const {
         s += fmt::format("; it reads {} = {}, which equals none of the reference's quantities as the vertex shader hands them on: check "
                          "{}:{}, where it is written",
                          v.suspectVarying, formatValues(v.suspectValue), v.suspectFile, v.suspectLine);
+      if (v.helperReturnLine > 0)
+        s += fmt::format("; its value is made by {}(), in its return at line {}, from what line {} hands it: check that return",
+                         v.helperCalled, v.helperReturnLine, v.line);
       if (v.lostToLine > 0)
         s += fmt::format("; line {} declares another `{}` inside a block, and what that one is given never reaches this one", v.lostToLine,
                          v.name);

@@ -44,6 +44,10 @@ struct ProbedVariable {
   // Or the lighting quantity it equals as worked out at the vertices and
   // interpolated ("specular"), in a step that asks for it per pixel; empty: none.
   std::string suspectPerVertex;
+  // The helper its line calls, where that helper makes its value in one
+  // return statement, and that statement's line; 0: none.
+  std::string helperCalled;
+  int helperReturnLine = 0;
   std::vector<std::string> measures;  // of `reads`, the ones its line reads only as their length (length(v), dot(v, v))
   std::string mistakenAs;  // when it equals none: a known wrong form it equals ("normalize(L − V) (world), H made with −V")
 };

@@ -129,6 +129,7 @@ ojson sceneJson(const SceneResult& s) {
       if (v.suspectLine > 0)
         pv["suspect_varying"] = {{"name", v.suspectVarying}, {"file", v.suspectFile}, {"line", v.suspectLine}, {"value", numbers(v.suspectValue)},
                                  {"equals", v.suspectEquals.empty() ? ojson(nullptr) : ojson(v.suspectEquals)}};
+      if (v.helperReturnLine > 0) pv["helper_return"] = {{"name", v.helperCalled}, {"line", v.helperReturnLine}};
       if (v.suspectLine > 0 && !v.suspectPerVertex.empty()) pv["suspect_varying"]["per_vertex"] = v.suspectPerVertex;
       variables.push_back(std::move(pv));
     }
@@ -184,6 +185,7 @@ SceneResult sceneFrom(const json& j) {
       if (v.contains("reads")) pv.reads = v.at("reads").get<std::vector<std::string>>();
       if (v.contains("measures")) pv.measures = v.at("measures").get<std::vector<std::string>>();
       if (v.contains("mistaken_as")) pv.mistakenAs = v.at("mistaken_as").get<std::string>();
+      if (v.contains("helper_return")) pv.helperCalled = v["helper_return"].at("name"), pv.helperReturnLine = v["helper_return"].at("line");
       if (v.contains("suspect_varying")) {
         const auto& suspect = v.at("suspect_varying");
         pv.suspectVarying = suspect.at("name"), pv.suspectFile = suspect.at("file"), pv.suspectLine = suspect.at("line");
