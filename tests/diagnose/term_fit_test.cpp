@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace {
 
@@ -31,9 +33,10 @@ struct Scene {
       for (int c = 0; c < 3; ++c) image.rgba[p * 4 + std::size_t(c)] = float(colour[p][c]);
     return image;
   }
-  std::vector<Finding> fit(const FloatImage& image) const {
+  std::vector<Finding> fit(const FloatImage& image, std::set<std::string> notCarried = {}) const {
     const int failing = compareImages(image, expected, spec.compare).failingPixels;
-    return fitTerms({&image, &spec.scene, &mesh, &step.model, &expected, spec.edgeBandPixels, spec.compare, failing, spec.name});
+    return fitTerms({&image, &spec.scene, &mesh, &step.model, &expected, spec.edgeBandPixels, spec.compare, failing, spec.name, {},
+                     std::move(notCarried)});
   }
 };
 
@@ -64,6 +67,23 @@ TEST(TermFit, SwappedChannelsAndGammaAreNamed) {
   const auto powered = s.fit(Scene::drawn(gamma, s.expected.raster.width, s.expected.raster.height));
   ASSERT_FALSE(powered.empty());
   EXPECT_NE(powered[0].claim.find("gamma applied"), std::string::npos);
+}
+
+// A reading that reads a colour no input of the shaders carries is no
+// code's: the ambient term made with Ks is read as that while Ka is what
+// no input carries, and not while Ks is.
+TEST(TermFit, AReadingThatNeedsAColourNoInputCarriesIsDropped) {
+  const Scene s;
+  reference::Scene withKs = s.spec.scene;
+  withKs.material.ambient = withKs.material.specular;
+  const auto image = reference::renderReference(withKs, s.mesh, s.step.model, s.spec.edgeBandPixels);
+  const auto drawn = Scene::drawn(image.colour, image.raster.width, image.raster.height);
+  const auto names = [](const std::vector<Finding>& found, const std::string& subject) {
+    return std::any_of(found.begin(), found.end(), [&](const Finding& f) { return f.subject == subject; });
+  };
+  EXPECT_TRUE(names(s.fit(drawn), "ambient-Ks[0]"));
+  EXPECT_TRUE(names(s.fit(drawn, {"Ka"}), "ambient-Ks[0]"));
+  EXPECT_FALSE(names(s.fit(drawn, {"Ks"}), "ambient-Ks[0]"));
 }
 
 TEST(TermFit, TheLecturesOwnImageHasNothingToFit) {
