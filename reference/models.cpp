@@ -14,6 +14,13 @@ glm::dvec3 colourAt(const ShadingModel& model, const glm::dvec3& positionEye, co
   return lightPoint(positionEye, normalEye, context.lights, context.scene->material, model.lighting).sum();
 }
 
+// Step 1's colour of a normal: the lecture's (N + 1) / 2, or a wrong model's.
+glm::dvec3 normalAsColour(const ShadingModel& model, const glm::dvec3& normal) {
+  if (model.normalsUnmapped) return normal;
+  if (model.normalsAbsolute) return glm::abs(normal);
+  return (normal + glm::dvec3(1.0)) * 0.5;
+}
+
 }  // namespace
 
 std::optional<ModelKind> modelKindFromName(std::string_view name) {
@@ -53,7 +60,7 @@ VertexOutput shadeVertex(const ShadingModel& model, const glm::dvec3& positionMo
                          const ShadingContext& context) {
   VertexOutput out;
   if (model.kind == ModelKind::NormalsAsColour) {
-    out.colour = model.normalsUnmapped ? normalModel : (normalModel + glm::dvec3(1.0)) * 0.5;  // the lecture's step-1 test colour
+    out.colour = normalAsColour(model, normalModel);
     return out;
   }
   const SceneTransforms& t = context.transforms;
@@ -74,7 +81,7 @@ glm::dvec3 shadePixel(const ShadingModel& model, const VertexOutput& interpolate
 
 glm::dvec3 shadeExact(const ShadingModel& model, const glm::dvec3& pointModel, const ShadingContext& context) {
   if (model.kind == ModelKind::NormalsAsColour)  // normal = point on a unit sphere
-    return model.normalsUnmapped ? pointModel : (pointModel + glm::dvec3(1.0)) * 0.5;
+    return normalAsColour(model, pointModel);
   const glm::dvec3 positionEye(context.transforms.eyeFromModel * glm::dvec4(pointModel, 1.0));
   const glm::dvec3 normalEye = glm::normalize(context.transforms.normalEyeFromModel * pointModel);
   return colourAt(model, positionEye, normalEye, context);

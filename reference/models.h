@@ -35,6 +35,7 @@ struct ShadingModel {
   bool modelMatrixForNormals = false; // wrong model: N by the model-view matrix, not its inverse transpose
   bool directionsPerVertex = false;   // per pixel: L and V made unit at the vertices and interpolated (accepted)
   bool normalsUnmapped = false;       // step 1's wrong model: the normal itself as the colour, not (N + 1) / 2
+  bool normalsAbsolute = false;       // step 1's wrong model: |N| as the colour, not (N + 1) / 2
   bool operator==(const ShadingModel&) const = default;  // whole: the reference cache's key
 };
 

@@ -112,6 +112,11 @@ class Fitter {
   const TermFitInput& in_;
 };
 
+// Whether a term shows anywhere: some channel above the compare's tolerance.
+bool visible(const Colours& c, double tolerance) {
+  return std::any_of(c.begin(), c.end(), [&](const glm::dvec3& v) { return v.r > tolerance || v.g > tolerance || v.b > tolerance; });
+}
+
 Colours combine(const Colours& a, const Colours& b, double kb) {
   Colours out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + kb * b[i];
@@ -358,6 +363,21 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
                               {fmt::format("{}[{}]", kLightColourNames[std::size_t(part.term)], part.light), kCoefficientNames[std::size_t(other)]}});
     }
   }
+  // The emissive term made with another material colour (`vec3 emissive =
+  // u_Ka;`): a colour is constant over the surface, so no render is needed.
+  for (const auto& part : parts) {
+    if (part.term != Term::Emissive) continue;
+    for (Term other : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+      const glm::dvec3& taken = materialColour(scene.material, other);
+      if (taken == scene.material.emissive) continue;
+      Colours with = full;
+      for (std::size_t p = 0; p < full.size(); ++p)
+        if (fit.surface(p)) with[p] += taken - scene.material.emissive;
+      hypotheses.push_back({fmt::format("emissive-{}", kCoefficientNames[std::size_t(other)]),
+                            fmt::format("the emissive term uses {} where Ke belongs", kCoefficientNames[std::size_t(other)]), std::move(with),
+                            false, {kCoefficientNames[std::size_t(other)]}});
+    }
+  }
   // Specular variants: Is or Ks left out, another exponent; diffuse per vertex.
   for (int i = 0; i < lights; ++i) {
     const auto specular = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.term == Term::Specular && p.light == i; });
@@ -377,7 +397,8 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
         if (std::abs(other - se) < 1e-6 || (other == se * se && se <= 2.0)) continue;
         auto exponent = alone(scene, Term::Specular, i);
         exponent.material.shininess = other;
-        if (auto c = fit.render(exponent, *in.model)) {
+        // A highlight under the tolerance everywhere is the term missing, said again.
+        if (auto c = fit.render(exponent, *in.model); c && visible(*c, in.settings.tolerance)) {
           const std::string how = std::abs(other - 2.0 * se) < 1e-9 ? fmt::format("2× Se ({:g} where Se = {:g})", other, se)
                                   : std::abs(other - se / 2.0) < 1e-9 ? fmt::format("Se / 2 ({:g} where Se = {:g})", other, se)
                                   : std::abs(other - se * se) < 1e-9  ? fmt::format("Se² ({:g} where Se = {:g})", other, se)

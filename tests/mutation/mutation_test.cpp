@@ -45,6 +45,7 @@ const Mutant kMutants[] = {
     {"1-normals", "vertex", "a_Normal.xyz + vec3(1.0, 1.0, 1.0)", "vec3(1.0, 1.0, 1.0) - a_Normal.xyz", ""},
     {"1-normals", "vertex", "a_Normal.xyz", "a_Normal.xzy", ""},
     {"1-normals", "vertex", "0.5 * (", "0.6 * (", ""},
+    {"1-normals", "vertex", "0.5 * (a_Normal.xyz + vec3(1.0, 1.0, 1.0))", "abs(a_Normal.xyz)", "normals-as-absolute"},
     {"2-n-dot-l", "vertex", "normalize(u_NormalViewMatrix * a_Normal.xyz)", "normalize(mat3(u_ModelViewMatrix) * a_Normal.xyz)", "model-matrix-for-normals"},
     {"2-n-dot-l", "vertex", "u_LightPosEye - positionEye", "positionEye - u_LightPosEye", ""},
     {"2-n-dot-l", "vertex", "normalize(u_LightPosEye - positionEye)", "normalize(u_LightPosEye - normalize(positionEye))", "point-normalised"},

@@ -1,0 +1,5 @@
+precision mediump float;
+varying vec4 fColor;
+void main() {
+  gl_FragColor = fColor;
+}
