@@ -12,16 +12,23 @@ namespace {
 
 std::vector<double> v3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-// The named quantities at one evaluation point (colour aside).
-std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const glm::dvec3& normalModel,
-                                     const ShadingContext& context, const ShadingModel& model) {
-  std::vector<NamedValue> values;
+// The named quantities at one evaluation point (colour aside), and the
+// known wrong forms there.
+struct Quantities {
+  std::vector<NamedValue> values, wrongForms;
+};
+
+Quantities quantitiesAt(const glm::dvec3& positionEye, const glm::dvec3& normalEye, const glm::dvec3& normalModel,
+                        const ShadingContext& context, const ShadingModel& model) {
+  Quantities out;
+  std::vector<NamedValue>& values = out.values;
   const glm::dmat4 worldFromEye = glm::inverse(context.transforms.eyeFromWorld);
   const glm::dmat3 worldFromEyeDirections(worldFromEye);
   auto both = [&](const std::string& name, const glm::dvec3& eyeDirection, bool point, const std::string& mistake = {}) {
-    values.push_back({name, "eye", v3(eyeDirection), mistake});
-    values.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection),
-                      mistake});
+    auto& into = mistake.empty() ? out.values : out.wrongForms;
+    into.push_back({name, "eye", v3(eyeDirection), mistake});
+    into.push_back({name, "world", v3(point ? glm::dvec3(worldFromEye * glm::dvec4(eyeDirection, 1.0)) : worldFromEyeDirections * eyeDirection),
+                    mistake});
   };
   values.push_back({"length(N)", "", {glm::length(normalEye)}});
   const glm::dvec3 N = glm::normalize(normalEye);
@@ -114,7 +121,19 @@ std::vector<NamedValue> quantitiesAt(const glm::dvec3& positionEye, const glm::d
     values.push_back({"Is" + of, "", v3(light.specular)});
     values.push_back({"c1, c2, c3" + of, "", v3(light.attenuationCoefficients)});
   }
-  return values;
+  return out;
+}
+
+// Adds w × each value of `add` to `sum` (the same list, in the same order; empty: started).
+void addWeighted(std::vector<NamedValue>& sum, const std::vector<NamedValue>& add, double w) {
+  if (sum.empty()) {
+    sum = add;
+    for (auto& q : sum)
+      for (auto& c : q.value) c *= w;
+    return;
+  }
+  for (std::size_t i = 0; i < add.size(); ++i)
+    for (std::size_t c = 0; c < add[i].value.size(); ++c) sum[i].value[c] += w * add[i].value[c];
 }
 
 // One pixel of an image already rendered. `atVertices`: each quantity is
@@ -140,16 +159,14 @@ PixelIntermediates atPixel(const ReferenceImage& image, const ShadingContext& co
     normalModel += w * vertexNormalModel;
     if (!atVertices) continue;
     const auto atVertex = quantitiesAt(v.positionEye, v.normalEye, vertexNormalModel, context, model);
-    if (out.values.empty()) {
-      out.values = atVertex;
-      for (auto& q : out.values)
-        for (auto& c : q.value) c *= w;
-    } else {
-      for (std::size_t i = 0; i < atVertex.size(); ++i)
-        for (std::size_t c = 0; c < atVertex[i].value.size(); ++c) out.values[i].value[c] += w * atVertex[i].value[c];
-    }
+    addWeighted(out.values, atVertex.values, w);
+    addWeighted(out.wrongForms, atVertex.wrongForms, w);
   }
-  if (!atVertices) out.values = quantitiesAt(positionEye, normalEye, normalModel, context, model);
+  if (!atVertices) {
+    auto here = quantitiesAt(positionEye, normalEye, normalModel, context, model);
+    out.values = std::move(here.values);
+    out.wrongForms = std::move(here.wrongForms);
+  }
   out.values.push_back({"colour", "", v3(image.colourAt(x, y))});
   return out;
 }
@@ -161,7 +178,7 @@ std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& 
   std::vector<PixelIntermediates> out;
   const ReferenceImage image = renderReference(scene, mesh, model, band);
   if (!image.ok() || x0 < 0 || y0 < 0 || width < 1 || height < 1 || x0 + width > scene.width || y0 + height > scene.height) {
-    out.push_back({false, {}, image.ok() ? "region outside the image" : image.error});
+    out.push_back({false, {}, image.ok() ? "region outside the image" : image.error, {}});
     return out;
   }
   const ShadingContext context = makeShadingContext(scene);
@@ -173,7 +190,7 @@ std::vector<PixelIntermediates> intermediatesIn(const Scene& scene, const Mesh& 
 
 PixelIntermediates intermediatesAt(const Scene& scene, const Mesh& mesh, const ShadingModel& model, int x, int y, double band,
                                    bool atVertices) {
-  if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return {false, {}, "pixel outside the image"};
+  if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return {false, {}, "pixel outside the image", {}};
   return intermediatesIn(scene, mesh, model, x, y, 1, 1, band, atVertices).front();
 }
 

@@ -18,9 +18,7 @@ struct NamedValue {
   std::string name;   // "N", "L", "N·L", "diffuse", …
   std::string space;  // "eye", "world", "model" or "" for scalars and colours
   std::vector<double> value;
-  // Non-empty: a known wrong form (normalize(L − V)) and what it is ("H
-  // made with −V"): said of a value that equals none of the quantities,
-  // never taken for a right one.
+  // In `wrongForms` only: what the known wrong form is ("H made with −V").
   std::string mistake;
 };
 
@@ -28,6 +26,10 @@ struct PixelIntermediates {
   bool covered = false;
   std::vector<NamedValue> values;
   std::string error;
+  // Known wrong forms (normalize(L − V)), kept apart so that no reader can
+  // take one for a right quantity: said of a value that equals none of
+  // `values`.
+  std::vector<NamedValue> wrongForms;
 };
 
 // Every pixel of a region, row by row (one render); a single entry with

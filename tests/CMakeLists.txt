@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(reference_tests
   reference/analytic_sphere_test.cpp
   reference/conditioning_test.cpp
+  reference/intermediates_test.cpp
   reference/lighting_test.cpp
   reference/mesh_test.cpp
   reference/raster_test.cpp
@@ -89,7 +90,9 @@ target_compile_definitions(diagnosis_cases PRIVATE
 phongcheck_compile_options(diagnosis_cases)
 # Fails when D < 0.9·K or F > 0 (tests/diagnose/diagnosis_cases.cpp).
 add_test(NAME diagnosis COMMAND diagnosis_cases)
-set_tests_properties(diagnosis PROPERTIES TIMEOUT 1800)
+# Its time grows with the cases: ~5 min here, ~21 min under ASan + UBSan at
+# 78 mistakes (.ci/sanitize); the limit leaves room for the cases to come.
+set_tests_properties(diagnosis PROPERTIES TIMEOUT 2700)
 
 # init measured on the projects of tests/init/projects: `init_projects`
 # prints "programs found: X/Y; steps mapped right: A/B; steps offered: C/D;

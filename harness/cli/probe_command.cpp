@@ -91,7 +91,7 @@ RegionSummary summariseRegion(const std::vector<float>& values, int components, 
     if (!ref[i].covered) continue;
     ++best.covered;
     for (const auto& v : ref[i].values)
-      if (v.mistake.empty() && agrees(yours, v.value)) ++agreeing[{v.name, v.space}];
+      if (agrees(yours, v.value)) ++agreeing[{v.name, v.space}];
   }
   for (const auto& [key, n] : agreeing)
     if (n > best.agreeing) best.agreeing = n, best.name = key.first, best.space = key.second;
@@ -236,10 +236,9 @@ int runProbe(const ProbeCommand& command) {
   auto report = nlohmann::ordered_json::array();
   // The known wrong forms (normalize(L − V)) are listed apart: equal to one is no match.
   for (const bool wrongForms : {false, true}) {
-    const bool any = std::any_of(ref.values.begin(), ref.values.end(), [&](const auto& v) { return v.mistake.empty() != wrongForms; });
-    if (wrongForms && any) std::cout << "  known wrong forms at this pixel:\n";
-    for (const auto& v : ref.values) {
-      if (v.mistake.empty() == wrongForms) continue;
+    const auto& listed = wrongForms ? ref.wrongForms : ref.values;
+    if (wrongForms && !listed.empty()) std::cout << "  known wrong forms at this pixel:\n";
+    for (const auto& v : listed) {
       const bool match = agrees(value, v.value);
       const std::string label = v.name + (v.space.empty() ? "" : " (" + v.space + ")");
       if (match && !wrongForms) matches.push_back(label);

@@ -151,6 +151,10 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
     for (Term t : {Term::Ambient, Term::Diffuse, Term::Specular})
       if (auto c = fit.render(alone(scene, t, i), *in.model); c && nonZero(*c)) parts.push_back({t, i, std::move(*c)});
 
+  // A part as the readings' subjects name it: "emissive", "specular[0]".
+  const auto termId = [](const Part& part) {
+    return std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
+  };
   // The scene's colours a part's product reads: Ke; or K and I of its term.
   const auto ownColours = [](const Part& part) -> std::vector<std::string> {
     if (part.term == Term::Emissive) return {"Ke"};
@@ -160,7 +164,7 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
   for (const auto& part : parts) {
     const std::string name = std::string("the ") + kTermNames[std::size_t(part.term)] + " term" +
                              (part.light >= 0 ? lightSuffix(part.light, lights) : "");
-    const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
+    const std::string id = termId(part);
     const auto read = in.termInputsRead.find(id);
     const bool inputsRead = read != in.termInputsRead.end() && !read->second.empty();
     hypotheses.push_back({"missing:" + id, missingClaim(name, in.termInputsRead, id), combine(full, part.colours, -1.0), inputsRead});
@@ -180,7 +184,7 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
       if (glm::all(glm::lessThan(glm::abs(by - glm::dvec3(1.0)), glm::dvec3(1e-9)))) return;  // no change
       Colours times = full;
       for (std::size_t p = 0; p < full.size(); ++p) times[p] += part.colours[p] * (by - glm::dvec3(1.0));
-      const std::string id = std::string(kTermNames[std::size_t(part.term)]) + (part.light >= 0 ? fmt::format("[{}]", part.light) : "");
+      const std::string id = termId(part);
       hypotheses.push_back({"times:" + id + ":" + subject,
                             fmt::format("the {} term{} is multiplied by {}, which the lecture's does not have", kTermNames[std::size_t(part.term)],
                                         part.light >= 0 ? lightSuffix(part.light, lights) : "", what),
@@ -331,6 +335,31 @@ std::vector<Finding> fitTerms(const TermFitInput& in, std::map<std::string, doub
                             std::move(with), false,
                             {kCoefficientNames[std::size_t(part.term)], fmt::format("{}[{}]", kLightColourNames[std::size_t(other)], part.light)}});
     }
+  }
+  // A term with its light's and material's colours added, not multiplied
+  // (`(Id + Kd) * nDotL`): the term rescaled per channel by (I + K) / (I·K);
+  // where I·K has a zero channel that I + K does not, nothing can be said.
+  for (const auto& part : parts) {
+    if (part.light < 0) continue;
+    const glm::dvec3& light = lightColour(scene.lights[std::size_t(part.light)], part.term);
+    const glm::dvec3& material = materialColour(scene.material, part.term);
+    glm::dvec3 ratio(0.0);
+    bool derivable = true;
+    for (int c = 0; c < 3; ++c) {
+      const double product = light[c] * material[c], sum = light[c] + material[c];
+      if (product != 0.0) ratio[c] = sum / product;
+      else derivable = derivable && sum == 0.0;
+    }
+    if (!derivable) continue;
+    Colours with = full;
+    for (std::size_t p = 0; p < full.size(); ++p) with[p] += part.colours[p] * (ratio - glm::dvec3(1.0));
+    const char* term = kTermNames[std::size_t(part.term)];
+    const char* lightName = kLightColourNames[std::size_t(part.term)];
+    const char* materialName = kCoefficientNames[std::size_t(part.term)];
+    hypotheses.push_back({fmt::format("sum-for-product:{}[{}]", term, part.light),
+                          fmt::format("the {} term{} adds {} and {} where the lecture multiplies them ({}·{})", term, lightSuffix(part.light, lights),
+                                      lightName, materialName, lightName, materialName),
+                          std::move(with), false, {materialName, fmt::format("{}[{}]", lightName, part.light)}});
   }
   // Every light's terms together k× the lecture's, the emissive term not (a
   // lamps' sum averaged, or halved once it is made).

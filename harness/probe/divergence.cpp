@@ -238,7 +238,7 @@ void suspectVaryings(ProbedVariable& first, const std::string& code, const Scene
     // says what the varying holds (a normal never transformed).
     std::string onlyInModelSpace, perVertexTerm;
     const auto equalsOne = [&](const reference::NamedValue& q) {
-      if (q.value.size() != xyz.size() || !q.mistake.empty()) return false;
+      if (q.value.size() != xyz.size()) return false;
       if (onlyItsDirection && !q.space.empty()) {
         std::vector<double> negated = unit(q.value);
         for (double& c : negated) c = -c;
@@ -303,6 +303,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
         for (const auto& v : at(n.x < 0 ? x : n.x, n.x < 0 ? y : n.y).values) n.values.push_back(v);
       }
       for (auto& v : at(x, y).values) ref.values.push_back(std::move(v));
+      for (auto& v : at(x, y).wrongForms) ref.wrongForms.push_back(std::move(v));
     }
     std::erase_if(nearby, [](const Nearby& n) { return n.x < 0; });
   }
@@ -400,14 +401,13 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     const bool madeColourZero = n == 3 && readsEarlier && isZero(xyz) && !conditional.count({name, line});
     std::vector<std::string> alsoEquals;  // every quantity it equals, in order
     std::string mistakenAs;
+    for (const auto& q : ref.wrongForms)
+      if (mistakenAs.empty() && q.value.size() == xyz.size() && !(colourWithAlpha && !q.space.empty()) && !isZero(q.value) &&
+          largestComponentDifference(xyz, q.value) <= kProbeAgreement)
+        mistakenAs = label(q) + ", " + q.mistake;
     for (const auto* quantity : order) {
       const auto& q = *quantity;
       if (q.value.size() != xyz.size() || (colourWithAlpha && !q.space.empty())) continue;
-      if (!q.mistake.empty()) {
-        if (mistakenAs.empty() && !isZero(q.value) && largestComponentDifference(xyz, q.value) <= kProbeAgreement)
-          mistakenAs = label(q) + ", " + q.mistake;
-        continue;
-      }
       if (madeColourZero && sceneInput(q.name)) continue;
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
