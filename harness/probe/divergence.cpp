@@ -396,7 +396,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (point) std::stable_partition(order.begin(), order.end(), [](const reference::NamedValue* q) { return q->name == "P"; });
     const bool one = isOne(v.value);
     bool oneUnchecked = false;
-    const bool readsEarlier = std::any_of(out.variables.begin(), out.variables.end(), [&](const ProbedVariable& e) { return names(code, {e.name}); });
+    bool readsEarlier = false;  // a loop, not a lambda: clang 14 does not capture a structured binding
+    for (const auto& earlier : out.variables) readsEarlier = readsEarlier || names(code, {earlier.name});
     // Not in a branch: a branch not taken at some of the pixel's vertices leaves its probe 0 there.
     const bool madeColourZero = n == 3 && readsEarlier && isZero(xyz) && !conditional.count({name, line});
     std::vector<std::string> alsoEquals;  // every quantity it equals, in order
