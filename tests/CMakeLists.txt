@@ -72,6 +72,9 @@ target_link_libraries(mutation_tests PRIVATE phongcheck_glslang phongcheck_rende
 target_compile_definitions(mutation_tests PRIVATE PHONGCHECK_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
 phongcheck_compile_options(mutation_tests)
 add_test(NAME mutation COMMAND mutation_tests)
+# ~1 min here; under ASan + UBSan (.ci/sanitize, whose default limit is
+# 600 s) 551 s at 41 mutants beside the diagnosis test, past 600 at 42.
+set_tests_properties(mutation PROPERTIES TIMEOUT 1800)
 
 # Renderers drawn with for real (GL, unlike harness_tests).
 add_executable(render_tests render/two_renderers_test.cpp)
