@@ -459,25 +459,24 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
     if (out.firstDiverging()) break;  // the first that diverges: the ones after it inherit its error
   }
   if (out.variables.empty()) return std::nullopt;
+  ProbedVariable* first = out.firstDiverging() ? &out.variables.back() : nullptr;
+  const auto diverging = !first ? candidates.end() : std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+    return c.line == first->line && c.name == first->name;
+  });
+  if (diverging == candidates.end()) return out;
   // A diverging line that calls a helper with one return: the value is made
   // there, from what the line hands it (the walk probes declarations, and a
   // helper that only returns an expression has none).
-  if (ProbedVariable* first = out.firstDiverging() ? &out.variables.back() : nullptr) {
-    const auto diverging = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.line == first->line && c.name == first->name; });
-    for (const auto& helper : helpers) {
-      if (diverging == candidates.end() || !calls(diverging->code, helper.name)) continue;
-      std::vector<int> returns;
-      for (const auto& [line, code] : helper.lines)
-        if (names(code, {"return"})) returns.push_back(line);
-      if (returns.size() == 1 && returns.front() > 0) first->helperCalled = helper.name, first->helperReturnLine = returns.front();
-      break;
-    }
+  for (const auto& helper : helpers) {
+    if (!calls(diverging->code, helper.name)) continue;
+    std::vector<int> returns;
+    for (const auto& [line, code] : helper.lines)
+      if (names(code, {"return"})) returns.push_back(line);
+    if (returns.size() == 1 && returns.front() > 0) first->helperCalled = helper.name, first->helperReturnLine = returns.front();
+    break;
   }
-  if (ProbedVariable* first = out.firstDiverging() ? &out.variables.back() : nullptr; first && !perVertex && first->sameAs.empty()) {
-    const auto diverging = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.line == first->line && c.name == first->name; });
-    if (diverging != candidates.end())
-      suspectVaryings(*first, diverging->code, spec, scene, step, shaders, validated, mesh, request, x, y, validator, renderer);
-  }
+  if (!perVertex && first->sameAs.empty())
+    suspectVaryings(*first, diverging->code, spec, scene, step, shaders, validated, mesh, request, x, y, validator, renderer);
   return out;
 }
 
