@@ -26,6 +26,7 @@ add_library(phongcheck_core STATIC
   pipeline/precision_check.cpp
   pipeline/reference_cache.cpp
   pipeline/reference_prefetch.cpp
+  pipeline/served_references.cpp
   study/study.cpp
   pipeline/step_result.cpp
   pipeline/step_result_json.cpp

@@ -42,6 +42,7 @@ add_executable(harness_tests
   compare/compare_test.cpp
   pipeline/check_step_test.cpp
   pipeline/reference_prefetch_test.cpp
+  pipeline/served_references_test.cpp
   worker/job_message_test.cpp
   ladder/discriminability_test.cpp)
 target_link_libraries(harness_tests PRIVATE phongcheck_glslang GTest::gtest_main)

@@ -7,6 +7,7 @@
 #include "harness/cli/commands.h"
 #include "harness/cli/step_plan.h"
 #include "harness/pipeline/check_step.h"
+#include "harness/pipeline/served_references.h"
 #include "harness/render/renderer.h"
 #include "harness/suite/suite.h"
 #include "harness/validate/validator.h"
@@ -64,7 +65,9 @@ class TemporaryFolder {
 struct WorkerState {
   std::unique_ptr<Validator> validator;
   std::optional<RendererOrError> renderer;
-  ReferenceCache references;  // kept from job to job (a class asks for the same images again and again)
+  // Kept from job to job (a class asks for the same images again and again);
+  // a command `serve` forked starts with the server's (served_references.h).
+  ReferenceCache references = servedReferences() ? *servedReferences() : ReferenceCache{};
 };
 
 // Explicit bindings (--bind) first, then `shared` (a manifest's [bind]),

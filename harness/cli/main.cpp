@@ -19,6 +19,7 @@
 #include <exception>
 #include <optional>
 #include <iostream>
+#include <thread>
 
 namespace {
 
@@ -244,7 +245,12 @@ int dispatch(int argc, char** argv) {
     if (*gradeApp) return phongcheck::runGrade(grade);
     if (*mergeApp) return phongcheck::runMerge(merge);
     if (*serveApp) {
-      return phongcheck::runServe({serveIdle}, [](int childArgc, char** childArgv) {
+      const auto prepare = [] {
+        // The bundled ladder's images; a suite that cannot be read here is one its commands will report.
+        const phongcheck::SuiteOrError loaded = phongcheck::loadSuite(phongcheck::defaultSuitePath());
+        if (loaded.errors.empty()) phongcheck::computeServedReferences(loaded.suite, std::thread::hardware_concurrency());
+      };
+      return phongcheck::runServe({serveIdle, prepare}, [](int childArgc, char** childArgv) {
         std::cout.rdbuf(rawOut);  // the child cleans its output as any command does
         std::cerr.rdbuf(rawErr);
         return runCommandLine(childArgc, childArgv);

@@ -130,7 +130,7 @@ WorkerJob checkJob(std::vector<const PlannedStep*> jobs, const CommonOptions& co
     if (!state->renderer->renderer) return {decidedStep(p.spec->id, Status::Error, "no GL renderer: " + state->renderer->error), ""};
     if (unreadable) return {std::move(*unreadable), ""};
     CheckOptions options = p.options;
-    if (keepReferences) options.references = &state->references;
+    if (keepReferences || servedReferences()) options.references = &state->references;
     options.corruptUploads = fault.at("upload", p.spec->id);
     options.referencesAhead = spareCore;
     options.onVerdict = [&](const StepResult& verdict) {

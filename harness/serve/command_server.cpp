@@ -85,6 +85,7 @@ int runServe(const ServeOptions& options, const std::function<int(int, char**)>&
     std::cerr << "phongcheck: error: serve: " << error << "\n";
     return int(ExitCode::InternalError);
   }
+  if (options.prepare) options.prepare();
   sigset_t handled;
   sigemptyset(&handled);
   for (int sig : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&handled, sig);

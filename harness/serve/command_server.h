@@ -19,6 +19,10 @@ namespace phongcheck {
 
 struct ServeOptions {
   double idleSeconds = 1800.0;
+  // Run once the renderer is loaded and before the socket is offered:
+  // what every child should inherit ready-made (the ladder's reference
+  // images). Its threads must be gone when it returns (a fork keeps one).
+  std::function<void()> prepare;
 };
 
 // `command` runs in each child: the whole command line, as main() runs it.
