@@ -245,7 +245,8 @@ int dispatch(int argc, char** argv) {
     if (*gradeApp) return phongcheck::runGrade(grade);
     if (*mergeApp) return phongcheck::runMerge(merge);
     if (*serveApp) {
-      const auto prepare = [] {
+      const auto prepare = [] {  // what every served command's workers would otherwise each make
+        phongcheck::makeValidatorBuiltInsNow();
         // The bundled ladder's images; a suite that cannot be read here is one its commands will report.
         const phongcheck::SuiteOrError loaded = phongcheck::loadSuite(phongcheck::defaultSuitePath());
         if (loaded.errors.empty()) phongcheck::computeServedReferences(loaded.suite, std::thread::hardware_concurrency());

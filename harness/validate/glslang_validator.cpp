@@ -213,4 +213,20 @@ class GlslangValidator final : public Validator {
 
 std::unique_ptr<Validator> makeGlslangValidator() { return std::make_unique<GlslangValidator>(); }
 
+void makeValidatorBuiltInsNow() {
+  GlslangValidator validator;
+  for (const std::string version : {"", "#version 300 es\n"}) {
+    const bool es3 = !version.empty();
+    ShaderPair pair;
+    pair.vertex = {"built-ins.vert", version + "void main() { gl_Position = vec4(0.0); }\n", {}, nullptr};
+    pair.fragment = {"built-ins.frag",
+                     version + "precision mediump float;\n" + (es3 ? "out vec4 colour;\nvoid main() { colour = vec4(0.0); }\n"
+                                                                  : "void main() { gl_FragColor = vec4(0.0); }\n"),
+                     {},
+                     nullptr};
+    pair.target.webgl = es3 ? 2 : 1;
+    (void)validator.validate(pair);
+  }
+}
+
 }  // namespace phongcheck

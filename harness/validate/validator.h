@@ -59,4 +59,9 @@ class Validator {
 
 [[nodiscard]] std::unique_ptr<Validator> makeGlslangValidator();
 
+// Makes glslang's built-in symbol tables now (otherwise on first use, ~10 ms
+// a process) by validating a minimal pair of each GLSL ES version: a process
+// that forks workers (serve) calls it once, and they inherit the tables made.
+void makeValidatorBuiltInsNow();
+
 }  // namespace phongcheck
