@@ -93,6 +93,19 @@ Quantities quantitiesAt(const glm::dvec3& positionEye, const glm::dvec3& normalE
     values.push_back({"ambient + diffuse + specular" + of, "", v3(t.ambient + t.diffuse + t.specular)});  // one lamp's sum
     terms.insert(terms.end(), {{"ambient" + of, t.ambient}, {"diffuse" + of, t.diffuse}, {"specular" + of, t.specular}});
   }
+  // A light's diffuse and specular parts before its attenuation (`vec3 dif =
+  // Id·Kd·N·L;` then `att * (dif + spc)`): right so far, so the walk goes on
+  // to the line that attenuates them.
+  for (std::size_t k = 0; k < context.lights.size(); ++k) {
+    if (context.lights[k].light.attenuation == Attenuation::None) continue;
+    EyeLight unattenuated = context.lights[k];
+    unattenuated.light.attenuation = Attenuation::None;
+    const LightingTerms t = lightPoint(positionEye, N, {unattenuated}, context.scene->material, model.lighting);
+    const std::string of = k == 0 ? "" : " of light " + std::to_string(k);
+    values.push_back({"diffuse before Att" + of, "", v3(t.diffuse)});
+    values.push_back({"specular before Att" + of, "", v3(t.specular)});
+    values.push_back({"diffuse + specular before Att" + of, "", v3(t.diffuse + t.specular)});
+  }
   // Every partial sum of them (`vec3 c = Ke + Ia·Ka;` before the lamps are
   // added): a sum still being built is right so far, and a walk that took
   // it for a wrong value would stop a line early. Up to 7 terms (two lights).

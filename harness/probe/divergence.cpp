@@ -159,14 +159,17 @@ bool isOne(const std::vector<double>& v) { return v.size() == 1 && std::abs(v[0]
 
 // A probed 1 is the value of many quantities at one pixel: R·V at the
 // highlight's centre, length(N) of every unit normal, Att where the
-// lecture's min(1, ·) clamps it. So a 1 equals Att only where Att is 1, and
-// any other quantity only where it agrees at the pixels around as well and
-// changes there: a constant makes no "same as" claim (a factor that is 1
-// everywhere is not R·V, whatever R·V is at one pixel). Where no pixel
-// around is on the surface, nothing can be checked: said as "1".
+// lecture's min(1, ·) clamps it. So a 1 equals Att only where the scene's
+// lights attenuate (elsewhere Att is the constant 1, no quantity at all),
+// and any other quantity only where it agrees at the pixels around as well
+// and changes there: a constant makes no "same as" claim (a factor that is
+// 1 everywhere is not R·V, whatever R·V is at one pixel). Where no pixel
+// around is on the surface, or the quantity agrees there without changing,
+// nothing can be told: said as "1".
 enum class OneMatch { Yes, No, Unchecked };
-OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::vector<Nearby>& nearby, const FloatImage& drawn) {
-  if (q.name.rfind("Att", 0) == 0) return OneMatch::Yes;
+OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::vector<Nearby>& nearby, const FloatImage& drawn,
+                 bool attenuated) {
+  if (q.name.rfind("Att", 0) == 0) return attenuated ? OneMatch::Yes : OneMatch::No;
   if (nearby.empty()) return OneMatch::Unchecked;
   double lowest = INFINITY, highest = -INFINITY;
   for (const auto& n : nearby) {
@@ -174,7 +177,7 @@ OneMatch sameOne(const reference::NamedValue& q, std::size_t index, const std::v
     if (!(std::abs(drawn.at(n.x, n.y)[0] - there) <= kProbeAgreement)) return OneMatch::No;
     lowest = std::min(lowest, there), highest = std::max(highest, there);
   }
-  return highest - lowest > kProbeAgreement ? OneMatch::Yes : OneMatch::No;
+  return highest - lowest > kProbeAgreement ? OneMatch::Yes : OneMatch::Unchecked;
 }
 
 // Whether the shader normalises the variable `name` (`normalize(v_Normal)`,
@@ -287,6 +290,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   // value is 1, it is checked there too (sameOne).
   reference::PixelIntermediates ref;
   std::vector<Nearby> nearby;
+  const bool attenuated = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                      [](const reference::Light& l) { return l.attenuation != reference::Attenuation::None; });
   {
     const int x0 = std::max(0, x - kReach), y0 = std::max(0, y - kReach);
     const int width = std::min(spec.scene.width - 1, x + kReach) - x0 + 1, height = std::min(spec.scene.height - 1, y + kReach) - y0 + 1;
@@ -412,7 +417,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       if (madeColourZero && sceneInput(q.name)) continue;
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
-        const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn);
+        const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn, attenuated);
         if (match == OneMatch::Unchecked) oneUnchecked = true;
         if (match != OneMatch::Yes) continue;  // not this one, nor the nearest
       }
@@ -424,7 +429,8 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       // Only L and V have such a convention; a negated R is reflect(L, N), a mistake.
       if ((q.name == "L" || q.name == "V") && !isZero(q.value) && v.equals.empty() && agrees(negated, q.value))
         v.equals = "−" + label(q) + w + std::string(kOppositeSign);
-      if (d < nearest) nearest = d, v.closest = label(q), v.closestValue = q.value;
+      // A zero quantity is never the nearest: a wrong unit vector lies within 1 of it in every component.
+      if (d < nearest && !isZero(q.value)) nearest = d, v.closest = label(q), v.closestValue = q.value;
     }
     if (one && oneUnchecked && v.equals.empty()) v.equals = "1";
     // The quantity nearest a zero is only the smallest one there: no lead.

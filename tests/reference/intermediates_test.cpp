@@ -51,4 +51,32 @@ TEST(Intermediates, KnownWrongFormsAreListedApartFromTheQuantities) {
   }
 }
 
+const reference::NamedValue* find(const std::vector<reference::NamedValue>& list, const std::string& name) {
+  const auto it = std::find_if(list.begin(), list.end(), [&](const reference::NamedValue& v) { return v.name == name; });
+  return it == list.end() ? nullptr : &*it;
+}
+
+// A light's parts before its attenuation are quantities only where it
+// attenuates, and times Att they are the attenuated parts.
+TEST(Intermediates, TheTermsBeforeAttenuationAreThereOnlyWhereTheLightAttenuates) {
+  auto scene = litFront(64);
+  const auto mesh = reference::makeUvSphere(16, 8);
+  const auto plain = reference::intermediatesAt(scene, mesh, blinn(), 32, 30, 0.5, false);
+  ASSERT_TRUE(plain.covered) << plain.error;
+  EXPECT_FALSE(named(plain.values, "diffuse before Att"));
+
+  scene.lights[0].attenuation = reference::Attenuation::InverseDistance;
+  const auto at = reference::intermediatesAt(scene, mesh, blinn(), 32, 30, 0.5, false);
+  ASSERT_TRUE(at.covered) << at.error;
+  const auto *att = find(at.values, "Att"), *diffuse = find(at.values, "diffuse"), *before = find(at.values, "diffuse before Att");
+  const auto *specular = find(at.values, "specular"), *specularBefore = find(at.values, "specular before Att");
+  ASSERT_TRUE(att && diffuse && before && specular && specularBefore);
+  ASSERT_LT(att->value[0], 0.9);  // the light is far enough to dim the point
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_NEAR(before->value[c] * att->value[0], diffuse->value[c], 1e-12);
+    EXPECT_NEAR(specularBefore->value[c] * att->value[0], specular->value[c], 1e-12);
+  }
+  EXPECT_GT(before->value[0], diffuse->value[0]);
+}
+
 }  // namespace
