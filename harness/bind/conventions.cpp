@@ -65,6 +65,7 @@ constexpr std::array kAliases{
     Convention{"a_colr", "color"},
     Convention{"u_mvp", "clip_from_model"},
     Convention{"u_modelmat", "world_from_model"},
+    Convention{"modelmatrix", "world_from_model"},  // beside Angel's modelViewMatrix, and three.js's name
     Convention{"u_normalmat", "normal_world_from_model"},
     Convention{"u_viewmat", "eye_from_world"},
     Convention{"u_projectionmatrix", "clip_from_eye"},

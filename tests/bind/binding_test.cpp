@@ -44,6 +44,20 @@ TEST(Binding, ConventionNamesBindWithoutHelp) {
   EXPECT_EQ(plan.boundTo(phongcheck::QuantityKind::Normal)->variable, "a_Normal");
 }
 
+// Angel's and three.js's model matrix beside a model-view one: the world's, not the eye's.
+TEST(Binding, AnUnprefixedModelMatrixIsTheWorldFromModelMatrix) {
+  ProgramInterface interface;
+  interface.attributes = {{"vPosition", GlslType::Vec4}, {"vNormal", GlslType::Vec3}};
+  interface.uniforms = {{"modelMatrix", GlslType::Mat4}, {"modelViewMatrix", GlslType::Mat4}, {"projectionMatrix", GlslType::Mat4}};
+  const auto plan = phongcheck::planBindings(interface, request());
+  EXPECT_TRUE(plan.ok());
+  EXPECT_TRUE(plan.warnings.empty()) << plan.warnings.front();
+  ASSERT_NE(plan.boundTo(phongcheck::QuantityKind::WorldFromModel), nullptr);
+  EXPECT_EQ(plan.boundTo(phongcheck::QuantityKind::WorldFromModel)->variable, "modelMatrix");
+  ASSERT_NE(plan.boundTo(phongcheck::QuantityKind::EyeFromModel), nullptr);
+  EXPECT_EQ(plan.boundTo(phongcheck::QuantityKind::EyeFromModel)->variable, "modelViewMatrix");
+}
+
 TEST(Binding, ImpossibleTypeIsAnErrorNamingBoth) {
   ProgramInterface interface;
   interface.uniforms = {{"u_MvpMatrix", GlslType::Mat3}};
