@@ -30,12 +30,6 @@ bool greyLight(QuantityKind kind, GlslType type) {
   return lightColour && type == GlslType::Float;
 }
 
-// How the user binds NAME to a quantity where they give bindings.
-std::string bindAdvice(const BindingRequest& request, const std::string& name, const std::string& quantity) {
-  if (request.manifestName.empty()) return "bind it with --bind " + name + "=" + quantity;
-  return "bind it under [bind] in " + request.manifestName + ": \"" + name + "\" = \"" + quantity + "\"";
-}
-
 // An input nothing places, kept until all are known: elements of one array
 // share a warning.
 struct Unbound {
@@ -146,6 +140,7 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
     binding.quantity = parseQuantity(shared->second);
   } else {
     binding.quantity = conventions.quantity(variable.name);
+    binding.byName = binding.quantity.has_value();
   }
   if (binding.quantity) {
     const QuantityInfo& info = infoOf(binding.quantity->kind);
@@ -170,6 +165,11 @@ void bindOne(const ActiveVariable& variable, bool attribute, const BindingReques
 }
 
 }  // namespace
+
+std::string bindAdvice(const BindingRequest& request, const std::string& name, const std::string& quantity) {
+  if (request.manifestName.empty()) return "bind it with --bind " + name + "=" + quantity;
+  return "bind it under [bind] in " + request.manifestName + ": \"" + name + "\" = \"" + quantity + "\"";
+}
 
 const InputBinding* BindingPlan::boundTo(QuantityKind kind) const {
   auto it = std::find_if(inputs.begin(), inputs.end(), [&](const InputBinding& b) { return b.quantity && b.quantity->kind == kind; });

@@ -40,6 +40,10 @@ struct InputBinding {
   // writes them): it receives the grey of a grey light, and a scene with a
   // coloured one cannot be expressed (delivery.h: undeliverable).
   bool grey = false;
+  // Bound by the conventions table from its name alone, not by the user's
+  // words (--bind, [bind]) nor the ladder's own names: a guess, and a name
+  // says nothing of its space.
+  bool byName = false;
 };
 
 struct BindingPlan {
@@ -51,6 +55,9 @@ struct BindingPlan {
 };
 
 [[nodiscard]] BindingPlan planBindings(const ProgramInterface& interface, const BindingRequest& request);
+// How the user binds `name` to `quantity` where they give bindings: "bind
+// it with --bind …", or under [bind] in the request's manifest.
+[[nodiscard]] std::string bindAdvice(const BindingRequest& request, const std::string& name, const std::string& quantity);
 // The naming conventions over all of a program's active inputs at once.
 [[nodiscard]] ProgramConventions conventionsOf(const ProgramInterface& interface);
 

@@ -89,6 +89,21 @@ std::optional<Finding> wrongModelFinding(const FloatImage& image, const referenc
   return f;
 }
 
+// The light-in-world-space image is also what right eye-space code makes of
+// a light bound as the world-space position. Where phongcheck chose that
+// binding from a name alone, the claim says so, and how to bind the other
+// space: the mistake may be the binding's, not the code's.
+void sayTheGuessedBinding(Finding& f, const BindingPlan& plan, const BindingRequest& request) {
+  if (f.subject != "light-in-world-space") return;
+  for (const auto& b : plan.inputs) {
+    if (!b.byName || !b.quantity || b.quantity->kind != QuantityKind::LightPositionWorld) continue;
+    const Quantity eye{QuantityKind::LightPositionEye, b.quantity->light};
+    f.claim += fmt::format("; or the code is right and `{}` holds the light in eye coordinates: it was bound to {} by its name alone; "
+                           "if so, {}",
+                           b.variable, quantityName(*b.quantity), bindAdvice(request, b.variable, quantityName(eye)));
+  }
+}
+
 StepResult invalid(StepResult result, std::string reason) {
   result.status = Status::Invalid;
   result.reason = std::move(reason);
@@ -666,8 +681,10 @@ void explainScene(const JudgedScene& judged, const StepSpec& step, const Binding
   }
   for (auto& f : fitted) explanations.push_back(std::move(f));
   for (const auto& [subject, share] : termShares) shares[readingKey(finding_kind::kTermFit, subject)] = share;
-  if (auto f = wrongModelFinding(judged.drawn, delivered, mesh, step, judged.matchedModel, spec, settings, comparison.failingPixels, &shares))
+  if (auto f = wrongModelFinding(judged.drawn, delivered, mesh, step, judged.matchedModel, spec, settings, comparison.failingPixels, &shares)) {
+    sayTheGuessedBinding(*f, plan, bindingRequestFor(step, context.shaders, options));
     explanations.push_back(std::move(*f));
+  }
   context.sceneShares.push_back(std::move(shares));
   int mostExplained = 0;
   for (const auto& f : explanations) mostExplained = std::max(mostExplained, f.pixelsExplained);

@@ -58,6 +58,19 @@ TEST(Binding, AnUnprefixedModelMatrixIsTheWorldFromModelMatrix) {
   EXPECT_EQ(plan.boundTo(phongcheck::QuantityKind::EyeFromModel)->variable, "modelViewMatrix");
 }
 
+// What the conventions chose from a name alone is marked as such; the user's words are not.
+TEST(Binding, ABindingChosenByNameAloneIsMarked) {
+  ProgramInterface interface;
+  interface.attributes = {{"a_Position", GlslType::Vec4}, {"a_Normal", GlslType::Vec3}};
+  interface.uniforms = {{"u_LightPosition", GlslType::Vec3}, {"u_MvpMatrix", GlslType::Mat4}};
+  const auto byName = phongcheck::planBindings(interface, request());
+  ASSERT_NE(byName.boundTo(phongcheck::QuantityKind::LightPositionWorld), nullptr);
+  EXPECT_TRUE(byName.boundTo(phongcheck::QuantityKind::LightPositionWorld)->byName);
+  const auto said = phongcheck::planBindings(interface, request({{"u_LightPosition", "light[0].position_world"}}));
+  ASSERT_NE(said.boundTo(phongcheck::QuantityKind::LightPositionWorld), nullptr);
+  EXPECT_FALSE(said.boundTo(phongcheck::QuantityKind::LightPositionWorld)->byName);
+}
+
 TEST(Binding, ImpossibleTypeIsAnErrorNamingBoth) {
   ProgramInterface interface;
   interface.uniforms = {{"u_MvpMatrix", GlslType::Mat3}};
