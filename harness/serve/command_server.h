@@ -21,7 +21,8 @@ struct ServeOptions {
   double idleSeconds = 1800.0;
   // Run once the renderer is loaded and before the socket is offered:
   // what every child should inherit ready-made (the ladder's reference
-  // images). Its threads must be gone when it returns (a fork keeps one).
+  // images). Its threads must be joined when it returns: a fork copies only
+  // the thread that calls it.
   std::function<void()> prepare;
 };
 
