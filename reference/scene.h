@@ -58,6 +58,12 @@ struct Scene {
   std::vector<Light> lights;
   Material material;
   bool operator==(const Scene&) const = default;  // whole: the reference cache's key
+  // Whether any light dims with distance (elsewhere Att is the constant 1).
+  [[nodiscard]] bool anyLightAttenuates() const {
+    for (const Light& l : lights)
+      if (l.attenuation != Attenuation::None) return true;
+    return false;
+  }
 };
 
 }  // namespace reference

@@ -140,10 +140,9 @@ bool mayServe(const ProgramReading& reading, const StepSpec& step) {
   if (!(perPixel ? reading.pixelLights : reading.vertexLights)) return false;
   if (m.lighting.specular != reference::Specular::None && !reading.highlight) return false;
   if (step.scenes.empty()) return true;
-  const auto& lights = step.scenes.front().scene.lights;
-  if (lights.size() > 1 && reading.lights < int(lights.size())) return false;
-  const bool attenuated = std::any_of(lights.begin(), lights.end(), [](const reference::Light& l) { return l.attenuation != reference::Attenuation::None; });
-  return !attenuated || reading.distance;
+  const auto& scene = step.scenes.front().scene;
+  if (scene.lights.size() > 1 && reading.lights < int(scene.lights.size())) return false;
+  return !scene.anyLightAttenuates() || reading.distance;
 }
 
 std::vector<std::map<std::string, double>> switchSettings(const ProgramReading& reading, std::size_t limit) {

@@ -290,8 +290,6 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
   // value is 1, it is checked there too (sameOne).
   reference::PixelIntermediates ref;
   std::vector<Nearby> nearby;
-  const bool attenuated = std::any_of(scene.lights.begin(), scene.lights.end(),
-                                      [](const reference::Light& l) { return l.attenuation != reference::Attenuation::None; });
   {
     const int x0 = std::max(0, x - kReach), y0 = std::max(0, y - kReach);
     const int width = std::min(spec.scene.width - 1, x + kReach) - x0 + 1, height = std::min(spec.scene.height - 1, y + kReach) - y0 + 1;
@@ -417,7 +415,7 @@ std::optional<Divergence> findDivergence(const SceneSpec& spec, const reference:
       if (madeColourZero && sceneInput(q.name)) continue;
       const double d = largestComponentDifference(xyz, q.value);
       if (one && d <= kProbeAgreement) {
-        const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn, attenuated);
+        const auto match = sameOne(q, std::size_t(quantity - ref.values.data()), nearby, *drawn, scene.anyLightAttenuates());
         if (match == OneMatch::Unchecked) oneUnchecked = true;
         if (match != OneMatch::Yes) continue;  // not this one, nor the nearest
       }
