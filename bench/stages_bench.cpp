@@ -9,6 +9,7 @@
 // PHONGCHECK_BENCH_WARM_CACHE=1 to measure with the cache on.
 #include "harness/bind/delivery.h"
 #include "harness/compare/compare.h"
+#include "harness/core/resident_memory.h"
 #include "harness/pipeline/check_step.h"
 #include "harness/render/renderer.h"
 #include "harness/source/read_source.h"
@@ -20,7 +21,6 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <malloc.h>
 
 namespace {
 
@@ -40,8 +40,7 @@ struct Fixture {
 
   Fixture() {
     if (!std::getenv("PHONGCHECK_BENCH_WARM_CACHE")) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // as the CLI does
-    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    keepLargeBlocksInTheHeap();  // as the CLI does
     auto suite = loadSuite(PHONGCHECK_SHADERS_DIR "/ladder.toml");
     step = *suite.suite.find("1-normals");
     scene = step.scenes.front();

@@ -16,6 +16,7 @@ add_library(phongcheck_core STATIC
   core/diagnostic.cpp
   core/glsl_type.cpp
   core/plugin_path.cpp
+  core/resident_memory.cpp
   core/natural_order.cpp
   core/sha256.cpp
   core/terminal.cpp

@@ -30,6 +30,7 @@ add_executable(harness_tests
   core/clean_text_test.cpp
   core/sha256_test.cpp
   core/text_diff_test.cpp
+  core/resident_memory_test.cpp
   report/html_report_test.cpp
   report/versions_report_test.cpp
   report/class_report_test.cpp

@@ -2,6 +2,7 @@
 #include "harness/cli/command_support.h"
 #include "harness/cli/commands.h"
 #include "harness/core/clean_text.h"
+#include "harness/core/resident_memory.h"
 #include "harness/core/status.h"
 #include "harness/core/terminal.h"
 #include "harness/core/version.h"
@@ -11,7 +12,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -299,11 +299,7 @@ int runCommandLine(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Keep large buffers (images, rasters) in the heap instead of fresh mmaps
-  // that fault in again on every allocation: measured here, the second
-  // reference render of a run fell from ~11.7 ms to ~1.6 ms.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  phongcheck::keepLargeBlocksInTheHeap();
   if (const auto served = phongcheck::runThroughServer(argc, argv)) return *served;
   return runCommandLine(argc, argv);
 }

@@ -1,5 +1,6 @@
 #include "harness/serve/command_server.h"
 
+#include "harness/core/resident_memory.h"
 #include "harness/core/status.h"
 #include "harness/render/renderer.h"
 #include "harness/serve/server_wire.h"
@@ -86,6 +87,7 @@ int runServe(const ServeOptions& options, const std::function<int(int, char**)>&
     return int(ExitCode::InternalError);
   }
   if (options.prepare) options.prepare();
+  collapseIntoHugePages();  // what every child inherits, read at one touch per 2 MiB (resident_memory.h)
   sigset_t handled;
   sigemptyset(&handled);
   for (int sig : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&handled, sig);

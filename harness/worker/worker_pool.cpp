@@ -1,6 +1,7 @@
 #include "harness/worker/worker_pool.h"
 
 #include "harness/core/descriptor_io.h"
+#include "harness/core/resident_memory.h"
 #include "harness/core/sanitizers.h"
 
 #include <fmt/format.h>
@@ -39,6 +40,7 @@ constexpr int kOutOfMemoryExit = 86;
     const rlimit limit{bytes, bytes};
     setrlimit(RLIMIT_AS, &limit);
   }
+  pretouchHeap();  // after the limit: under a small one it is skipped, not fatal
   const auto send = [resultsOut](const JobMessage& m) {
     const std::string message = encodeJobMessage(m);
     const auto size = std::uint32_t(message.size());
