@@ -14,8 +14,9 @@ namespace phongcheck {
 // In a process about to fork many children (serve, once it has made what
 // they inherit): its large anonymous mappings moved into transparent huge
 // pages (madvise MADV_COLLAPSE, Linux 6.1+), so a child reads them at a
-// touch per 2 MiB. Best effort: a kernel without it leaves them as they
-// are. Returns the bytes it moved.
+// touch per 2 MiB. Only mappings mostly resident: a sparse one (a
+// sanitizer's shadow) is left alone. Best effort: a kernel without it
+// leaves them as they are. Returns the bytes it moved.
 std::size_t collapseIntoHugePages();
 
 // Every phongcheck process, first thing: blocks under 32 MiB (images,
