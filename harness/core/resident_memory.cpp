@@ -6,7 +6,6 @@
 #include <sys/mman.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -39,20 +38,20 @@ std::size_t collapseIntoHugePages() {
   struct Region {
     std::uintptr_t start = 0, end = 0;
     bool own = false;  // private, writable, anonymous: the heap and its mappings, not a file's, not the stack
-    std::uintptr_t residentBytes = 0;
+    std::size_t residentBytes = 0;
   };
   std::vector<Region> regions;
   std::ifstream smaps("/proc/self/smaps");
   for (std::string line; std::getline(smaps, line);) {
     if (line.rfind("Rss:", 0) == 0 && !regions.empty()) {
-      regions.back().residentBytes = std::uintptr_t(std::stoull(line.substr(4))) << 10;
+      regions.back().residentBytes = std::size_t(std::stoull(line.substr(4))) << 10;
       continue;
     }
     std::istringstream fields(line);
     std::string range, permissions, offset, device, inode, path;
     if (!(fields >> range >> permissions >> offset >> device >> inode)) continue;
     const auto dash = range.find('-');
-    if (dash == std::string::npos || range.find(':') != std::string::npos) continue;  // a field line, not a mapping's
+    if (dash == std::string::npos || range.find(':') != std::string::npos) continue;  // a field line ("VmFlags: rd wr …"), not a mapping's
     fields >> path;
     Region r;
     r.start = std::stoull(range.substr(0, dash), nullptr, 16);

@@ -2,7 +2,7 @@
 //
 // On the virtual machines phongcheck runs on, a process's first touch of a
 // page costs microseconds, even of a page its parent already had (measured:
-// a child reading 128 MiB it inherited, 150 ms in 4 KiB pages, 5 ms in
+// a child reading 128 MiB it inherited, 150 ms in 4 KiB pages, 4–7 ms in
 // 2 MiB ones). A server's children and a worker's later steps pay that
 // again and again unless the pages are few and kept.
 #pragma once
@@ -28,7 +28,7 @@ void keepLargeBlocksInTheHeap();
 // In a worker, before its first step: the heap starts with 24 MiB touched
 // once, in huge pages where the kernel has them, so a step's images and
 // Mesa's buffers land on pages already touched (measured: the served
-// ladder 204 -> 157 ms on 2 cores, medians of 9).
+// ladder 205 -> 156 ms on 2 cores, medians of 9 alternating runs).
 void pretouchHeap();
 
 }  // namespace phongcheck

@@ -78,13 +78,13 @@ TEST(ResidentMemory, WhatAServerMadeLiesInHugePagesWhereTheKernelCan) {
     constexpr std::size_t kBytes = std::size_t(16) << 20;
     char* block = static_cast<char*>(std::malloc(kBytes));
     std::memset(block, 1, kBytes);
-    if (hugeKilobytesAround(block + kBytes / 2) != 0) return 3;  // already huge: the test would prove nothing
+    if (hugeKilobytesAround(block + kBytes / 2) != 0) return 3;  // already huge, or not found: the test would prove nothing
     if (collapseIntoHugePages() == 0) return 2;                   // the kernel has no MADV_COLLAPSE, or no THP
     const bool kept = block[kBytes / 2] == 1 && block[kBytes - 1] == 1;
     return kept && hugeKilobytesAround(block + kBytes / 2) >= 2048 ? 0 : 1;
   });
   if (outcome == 2) GTEST_SKIP() << "this kernel moves nothing into huge pages";
-  if (outcome == 3) GTEST_SKIP() << "the block was in huge pages before the call";
+  if (outcome == 3) GTEST_SKIP() << "the block was in huge pages before the call, or smaps did not show its mapping";
   EXPECT_EQ(outcome, 0);
 }
 
